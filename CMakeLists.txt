@@ -1,0 +1,91 @@
+cmake_minimum_required(VERSION 3.20)
+project(rootless VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROOTLESS_WERROR "Treat warnings as errors" OFF)
+option(ROOTLESS_TESTS "Build the test suite" ON)
+option(ROOTLESS_BENCHMARKS "Build the benchmark programs" ON)
+option(ROOTLESS_MUJOCO "Time MuJoCo beside rootless in the benchmarks (libmujoco-dev)" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense sunlinsoldense)
+pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+
+set(ROOTLESS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wmissing-prototypes
+    -Wstrict-prototypes -Wpointer-arith -Wcast-qual -Wundef)
+if(ROOTLESS_WERROR)
+  list(APPEND ROOTLESS_WARNINGS -Werror)
+endif()
+
+# ---- the library ------------------------------------------------------------
+add_library(rootless
+  src/status.c
+  src/model.c
+  src/gait.c
+  src/linalg.c
+  src/kinematics.c
+  src/inertia.c
+  src/friction.c
+  src/drive.c
+  src/dynamics.c
+  src/tangent.c
+  src/decompose.c
+  src/observe.c
+  src/initial.c
+  src/sim_options.c
+  src/sim_cvodes.c
+  src/linsol_structured.c
+  src/problem_yaml.c
+)
+add_library(rootless::rootless ALIAS rootless)
+target_include_directories(rootless
+  PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(rootless PRIVATE ${ROOTLESS_WARNINGS})
+target_compile_definitions(rootless PRIVATE ROOTLESS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rootless
+  PUBLIC  SUNDIALS::cvodes_shared
+  PRIVATE SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML m)
+set_target_properties(rootless PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# ---- the command-line program -------------------------------------------------
+add_executable(rootless_cli
+  src/cli/main.c
+  src/cli/args.c
+  src/cli/atomic_file.c
+  src/cli/trajectory_csv.c
+  src/cli/cmd_simulate.c
+  src/cli/cmd_analyze.c
+)
+set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)
+target_include_directories(rootless_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(rootless_cli PRIVATE ${ROOTLESS_WARNINGS})
+target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rootless_cli PRIVATE rootless m)
+
+# ---- install ------------------------------------------------------------------
+install(TARGETS rootless rootless_cli EXPORT rootlessTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/rootless DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rootlessTargets NAMESPACE rootless::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rootless)
+configure_file(cmake/rootless.pc.in rootless.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootless.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---- tests and benchmarks -------------------------------------------------------
+if(ROOTLESS_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

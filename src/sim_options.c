@@ -1,0 +1,43 @@
+/* sim_options.c: integrator option defaults and their validation. */
+#include <math.h>
+#include <stdio.h>
+
+#include "rootless/sim.h"
+
+rr_SimOptions rr_default_sim_options(void) {
+  rr_SimOptions o;
+  o.duration = 10.0;
+  o.output_step = 0.01;
+  o.rtol = 1e-8;
+  o.atol = 1e-10;
+  o.method = RR_METHOD_BDF;
+  o.linear_solver = RR_LINSOL_STRUCTURED;
+  o.max_steps = 100000;
+  o.max_step = 0.0;
+  return o;
+}
+
+static rr_Status bad(char *err, int errlen, const char *msg) {
+  if (err && errlen > 0) snprintf(err, (size_t)errlen, "%s", msg);
+  return RR_ERR_INPUT;
+}
+
+rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, int errlen) {
+  if (!(o->duration > 0) || !isfinite(o->duration))
+    return bad(err, errlen, "simulation.duration: must be a finite number > 0");
+  if (!(o->output_step > 0) || !isfinite(o->output_step))
+    return bad(err, errlen, "simulation.output_step: must be a finite number > 0");
+  if (!(o->rtol > 0) || !(o->rtol < 1))
+    return bad(err, errlen, "simulation.rtol: must be in (0, 1)");
+  if (o->rtol < 1e-15) return bad(err, errlen, "simulation.rtol: below 1e-15, under round-off");
+  if (!(o->atol > 0) || !isfinite(o->atol))
+    return bad(err, errlen, "simulation.atol: must be a finite number > 0");
+  if (o->method != RR_METHOD_BDF && o->method != RR_METHOD_ADAMS)
+    return bad(err, errlen, "simulation.method: must be bdf or adams");
+  if (o->linear_solver != RR_LINSOL_STRUCTURED && o->linear_solver != RR_LINSOL_DENSE)
+    return bad(err, errlen, "simulation.linear_solver: must be structured or dense");
+  if (o->max_steps < 1) return bad(err, errlen, "simulation.max_steps: must be >= 1");
+  if (!(o->max_step >= 0) || !isfinite(o->max_step))
+    return bad(err, errlen, "simulation.max_step: must be a finite number >= 0");
+  return RR_OK;
+}

@@ -1,0 +1,18 @@
+# The test suite: one cmocka program per library module, and CLI tests that
+# run the real `rootless` binary. Every test here must be able to fail.
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+# rr_add_test(NAME SOURCES...): a cmocka program linked to the library, which
+# may also see the library's private headers in src/.
+function(rr_add_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${ROOTLESS_WARNINGS})
+  target_link_libraries(${name} PRIVATE rootless PkgConfig::CMOCKA m)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "ROOTLESS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROOTLESS_BIN=$<TARGET_FILE:rootless_cli>")
+endfunction()
+
+rr_add_test(test_gait test_gait.c)
+rr_add_test(test_problem test_problem.c)
