@@ -5,13 +5,14 @@
 #include <string.h>
 
 #include "rootless/gait.h"
+#include "rr_math.h"
 
 rr_GaitParams rr_default_gait_params(void) {
-  rr_GaitParams p = {M_PI / 6.0, M_PI, 2.0 * M_PI / 3.0, 0.0};
+  rr_GaitParams p = {RR_PI / 6.0, RR_PI, 2.0 * RR_PI / 3.0, 0.0};
   return p;
 }
 
-double rr_default_gait_phase0(void) { return M_PI / 3.0; }
+double rr_default_gait_phase0(void) { return RR_PI / 3.0; }
 
 rr_Gait rr_gait_constant(const rr_GaitParams *p, double phase0) {
   rr_Gait g;

@@ -15,6 +15,8 @@
 #ifndef ROOTLESS_SIM_H
 #define ROOTLESS_SIM_H
 
+#include <signal.h>
+
 #include "rootless/gait.h"
 #include "rootless/model.h"
 #include "rootless/status.h"
@@ -56,7 +58,8 @@ typedef struct rr_SimStats {
   long lin_setups;   /* Newton matrix factorizations */
   long nonlin_iters; /* Newton iterations */
   long err_fails;    /* local error test failures */
-  long sens_rhs_evals;/* sensitivity right-hand-side evaluations (per direction) */
+  long sens_rhs_evals;/* calls of the sensitivity right-hand side (each covers every direction) */
+  long tangent_evals; /* analytic tangent directions evaluated (Jacobian columns, sensitivities) */
   double last_step;  /* last step size (s) */
 } rr_SimStats;
 
@@ -103,6 +106,14 @@ rr_Status rr_sim_get_sensitivities(rr_Sim *sim, double *S);
  * on, their derivatives along every direction (ns x RR_NQUAD, row-major; may
  * be NULL). */
 rr_Status rr_sim_quadratures(rr_Sim *sim, double *q, double *dq);
+
+/* Include the quadratures in the local error test (default off; takes
+ * effect at the next reset). */
+void rr_sim_set_quadrature_errcon(rr_Sim *sim, int errcon);
+
+/* Watch a flag (set by a signal handler): once it is nonzero the next
+ * right-hand side stops the integration with RR_ERR_INTERRUPTED. */
+void rr_sim_set_interrupt(rr_Sim *sim, const volatile sig_atomic_t *flag);
 
 double rr_sim_time(const rr_Sim *sim);
 void rr_sim_stats(const rr_Sim *sim, rr_SimStats *stats);
