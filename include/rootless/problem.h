@@ -5,7 +5,36 @@
  * read with libfyaml; `--set key.path=value` overrides apply to the parsed
  * document before validation. Every key is checked against a schema: unknown
  * keys, wrong types, missing required keys and out-of-range or non-finite
- * values are rejected with "FILE:LINE:COL: key: what is wrong". */
+ * values are rejected with "FILE:LINE:COL: key: what is wrong".
+ *
+ * The keys (SI units; * marks the required ones):
+ *   name, description                        strings, default ""
+ *   robot.links*                             N, integer in [2, RR_MAX_LINKS]
+ *   robot.length* robot.mass* robot.inertia* a number > 0, broadcast, or a list of N
+ *   nominal.type                             RPR | PPR (default PPR)
+ *   nominal.base                             [bx, by] (default [0, 0])
+ *   nominal.singular_distance                > 0
+ *   friction.model                           viscous | coulomb | none
+ *   friction.ct cn mu_t mu_n g               >= 0
+ *   friction.cr                              >= 0, or `auto` (the default:
+ *                                            c_n l_i^2 / 12 per link, stored as -1)
+ *   friction.eps                             > 0
+ *   drive.type                               compliant | prescribed
+ *   drive.stiffness drive.damping            >= 0, a number (broadcast) or a list of N-1
+ *   gait.amplitude* gait.frequency* gait.phase_lag*, gait.offset, gait.phase0
+ *   initial.head*                            [x, y, phi]
+ *   initial.nominal_rates                    zero | momentum-free
+ *   simulation.duration*                     > 0
+ *   simulation.output_step                   > 0 and <= duration
+ *   simulation.rtol                          in [1e-15, 1)
+ *   simulation.atol                          > 0
+ *   simulation.method                        bdf | adams
+ *   simulation.linear_solver                 structured | dense
+ *   simulation.max_steps                     integer >= 1
+ *   simulation.max_step                      >= 0 (0: no limit)
+ * Defaults are those of rr_default_model_def(), rr_default_friction_def(),
+ * rr_default_gait_params(), rr_default_gait_phase0() and
+ * rr_default_sim_options(), except nominal.type (PPR). */
 #ifndef ROOTLESS_PROBLEM_H
 #define ROOTLESS_PROBLEM_H
 
@@ -22,6 +51,8 @@ extern "C" {
 
 typedef struct rr_Problem {
   char *source;          /* file name the problem was read from (owned) */
+  char *name;            /* top-level `name:`, "" when absent (owned, never NULL) */
+  char *description;     /* top-level `description:`, "" when absent (owned, never NULL) */
 
   /* robot: (N) arrays, owned; scalars in the file are broadcast */
   int links;
@@ -45,20 +76,30 @@ typedef struct rr_Problem {
 
 /* Where a problem diagnostic points. */
 typedef struct rr_ProblemError {
-  char message[512];     /* "FILE:LINE:COL: key.path: what is wrong" */
+  char message[512];     /* "FILE:LINE:COL: key.path: what is wrong", or
+                            "--set KEY=VALUE: key.path: what is wrong" */
+  char key[128];         /* the dotted key path the message is about ("" if none) */
+  int line, column;      /* 1-based position in the file; 0 when not from the file */
 } rr_ProblemError;
 
 /* Read a problem file and apply overrides ("dotted.key=value", YAML flow
  * syntax for the value) in order. On success *out is a fully resolved
- * problem (every default filled in) to free with rr_problem_free. */
+ * problem (every default filled in) to free with rr_problem_free. On failure
+ * *out is NULL and err (if not NULL) says why: RR_ERR_IO when the file cannot
+ * be read, RR_ERR_INPUT for anything wrong in it or in an override,
+ * RR_ERR_MEMORY when an allocation fails. */
 rr_Status rr_problem_load(const char *path, const char *const *overrides,
                           int noverrides, rr_Problem **out, rr_ProblemError *err);
 
 void rr_problem_free(rr_Problem *p);
 
 /* Write the resolved problem as YAML that rr_problem_load reads back to the
- * same values (every key present, defaults filled in). */
+ * same values (every key present, defaults filled in, doubles as %.17g).
+ * Returns RR_ERR_IO if writing fails. */
 rr_Status rr_problem_write_yaml(const rr_Problem *p, FILE *f);
+
+/* The problem's constant gait: *out points at p->gait, so p must outlive it. */
+rr_Status rr_problem_gait(const rr_Problem *p, rr_Gait *out);
 
 #ifdef __cplusplus
 }
