@@ -62,6 +62,8 @@ add_executable(rootless_cli
   src/cli/main.c
   src/cli/args.c
   src/cli/atomic_file.c
+  src/cli/progress.c
+  src/cli/run.c
   src/cli/trajectory_csv.c
   src/cli/cmd_simulate.c
   src/cli/cmd_analyze.c
@@ -69,7 +71,9 @@ add_executable(rootless_cli
 set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)
 target_include_directories(rootless_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(rootless_cli PRIVATE ${ROOTLESS_WARNINGS})
-target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERSION}")
+# the CLI uses POSIX (signals, mkstemp, fsync, getopt_long); the library is plain C11
+target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERSION}"
+  _POSIX_C_SOURCE=200809L)
 target_link_libraries(rootless_cli PRIVATE rootless m)
 
 # ---- install ------------------------------------------------------------------

@@ -20,8 +20,8 @@
 #include "rootless/sim.h"
 #include "sim_impl.h"
 
-/* smoothing power of the positive-power integrand (W) */
-#define RR_ENERGY_SMOOTHING 1e-4
+/* default smoothing power of the positive-power integrand (W) */
+#define RR_ENERGY_SMOOTHING 1e-2
 
 struct rr_Sim {
   const rr_Model *model;
@@ -45,6 +45,7 @@ struct rr_Sim {
 
   /* sensitivities: ns directions, np gait parameters */
   int ns, np, errcon, quad_errcon;
+  double energy_eps;          /* smoothing of max(P, 0) (W) */
   int ns_cap;
   size_t dp_cap, dref_cap;    /* doubles allocated in dp, dref */
   double *S0, *dp;            /* (ns x nx), (ns x np) */
@@ -271,10 +272,9 @@ static int sens_rhs(int Ns, realtype t, N_Vector yv, N_Vector ydotv, N_Vector *y
   return 0;
 }
 
-static double smooth_pos(double x) {
-  const double e = RR_ENERGY_SMOOTHING;
-  return 0.5 * (x + sqrt(x * x + e * e));
-}
+/* max(x, 0) smoothed over a width e: (x + sqrt(x^2 + e^2)) / 2 */
+static double smooth_pos(double x, double e) { return 0.5 * (x + sqrt(x * x + e * e)); }
+static double smooth_pos_dx(double x, double e) { return 0.5 * (1.0 + x / sqrt(x * x + e * e)); }
 
 /* joint torques, joint rates and ground power at a state, into tau, qd */
 static rr_Status power_terms(rr_Sim *s, double t, const double *y, double *tau, double *qd,
@@ -314,7 +314,7 @@ static int quad_rhs(realtype t, N_Vector yv, N_Vector qdot, void *user) {
   for (int j = 0; j < s->nj; j++) {
     double pw = tau[j] * qd[j];
     effort += tau[j] * tau[j];
-    energy += smooth_pos(pw);
+    energy += smooth_pos(pw, s->energy_eps);
     work += pw;
   }
   double *q = N_VGetArrayPointer(qdot);
@@ -376,7 +376,7 @@ static int quad_sens_rhs(int Ns, realtype t, N_Vector yv, N_Vector *yS, N_Vector
     for (int j = 0; j < nj; j++) {
       double pw = tau[j] * qd[j], dpw = dtau_a[j] * qd[j] + tau[j] * dqd[j];
       de += 2.0 * tau[j] * dtau_a[j];
-      den += 0.5 * (1.0 + pw / sqrt(pw * pw + RR_ENERGY_SMOOTHING * RR_ENERGY_SMOOTHING)) * dpw;
+      den += smooth_pos_dx(pw, s->energy_eps) * dpw;
       dw += dpw;
     }
     for (int k = 0; k < m->N; k++)
@@ -408,6 +408,7 @@ rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt, char *err
   s->n = model->n;
   s->nj = model->nj;
   s->quad_errcon = 0;
+  s->energy_eps = RR_ENERGY_SMOOTHING;
   if (SUNContext_Create(NULL, &s->ctx) != 0) goto oom;
   s->cv = CVodeCreate(opt->method == RR_METHOD_ADAMS ? CV_ADAMS : CV_BDF, s->ctx);
   s->y = N_VNew_Serial(s->nx, s->ctx);
@@ -472,6 +473,15 @@ rr_Status rr_sim_set_tolerances(rr_Sim *s, double rtol, double atol) {
 void rr_sim_set_interrupt(rr_Sim *s, const volatile sig_atomic_t *flag) { s->interrupt = flag; }
 
 void rr_sim_set_quadrature_errcon(rr_Sim *s, int errcon) { s->quad_errcon = errcon; }
+
+rr_Status rr_sim_set_energy_smoothing(rr_Sim *s, double eps) {
+  if (!(eps > 0) || !isfinite(eps)) {
+    snprintf(s->err, sizeof s->err, "energy smoothing must be a finite power > 0 W");
+    return RR_ERR_INPUT;
+  }
+  s->energy_eps = eps;
+  return RR_OK;
+}
 
 rr_Status rr_sim_set_sensitivities(rr_Sim *s, int ns, const double *S0, const double *dp,
                                    int np, int errcon) {
@@ -578,7 +588,7 @@ static rr_Status init_cvodes(rr_Sim *s, double t0) {
     return fail(s, RR_ERR_INPUT, "CVodeQuadSensReInit", f);
   }
   CVodeQuadSensEEtolerances(s->cv);
-  CVodeSetQuadSensErrCon(s->cv, SUNFALSE);
+  CVodeSetQuadSensErrCon(s->cv, s->quad_errcon ? SUNTRUE : SUNFALSE);
   return RR_OK;
 }
 

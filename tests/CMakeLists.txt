@@ -14,5 +14,16 @@ function(rr_add_test name)
     ENVIRONMENT "ROOTLESS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROOTLESS_BIN=$<TARGET_FILE:rootless_cli>")
 endfunction()
 
+rr_add_test(test_dynamics test_dynamics.c)
 rr_add_test(test_gait test_gait.c)
 rr_add_test(test_problem test_problem.c)
+rr_add_test(test_sim test_sim.c)
+rr_add_test(test_decompose test_decompose.c)
+
+# CLI tests: shell scripts that run the built binary
+function(rr_add_cli_test name)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh)
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "ROOTLESS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROOTLESS_BIN=$<TARGET_FILE:rootless_cli>")
+endfunction()
+rr_add_cli_test(test_simulate_cli)

@@ -66,7 +66,8 @@ typedef struct rr_SimStats {
 /* Integrated quadratures, in this order (see rr_sim_quadratures). */
 enum {
   RR_QUAD_EFFORT = 0,       /* integral of sum_j tau_j^2 (N^2 m^2 s) */
-  RR_QUAD_ENERGY = 1,       /* integral of sum_j max(tau_j q_dot_j, 0), smoothed (J) */
+  RR_QUAD_ENERGY = 1,       /* integral of sum_j max(tau_j q_dot_j, 0), smoothed (J);
+                               see rr_sim_set_energy_smoothing */
   RR_QUAD_DRIVE_WORK = 2,   /* integral of tau_e . theta_dot (J) */
   RR_QUAD_FRICTION_WORK = 3,/* integral of tau_f . theta_dot (J), <= 0 */
   RR_NQUAD = 4
@@ -110,6 +111,11 @@ rr_Status rr_sim_quadratures(rr_Sim *sim, double *q, double *dq);
 /* Include the quadratures in the local error test (default off; takes
  * effect at the next reset). */
 void rr_sim_set_quadrature_errcon(rr_Sim *sim, int errcon);
+
+/* The width e (W) of the smoothed max(P, 0) = (P + sqrt(P^2 + e^2)) / 2 in
+ * RR_QUAD_ENERGY; default 1e-2 W. Smaller is closer to the true positive
+ * work but less smooth for an optimizer. */
+rr_Status rr_sim_set_energy_smoothing(rr_Sim *sim, double eps);
 
 /* Watch a flag (set by a signal handler): once it is nonzero the next
  * right-hand side stops the integration with RR_ERR_INTERRUPTED. */

@@ -1,0 +1,117 @@
+/* args.c: what every subcommand shares: messages, problem loading, clocks. */
+#include <errno.h>
+#include <getopt.h>
+#include <string.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "cli/cli.h"
+
+void rr_cli_error(const char *cmd, const char *fmt, ...) {
+  va_list ap;
+  fprintf(stderr, "rootless %s: ", cmd);
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fputc('\n', stderr);
+}
+
+int rr_cli_exit_code(rr_Status st) {
+  switch (rr_status_exit_code(st)) {
+    case 0: return RR_EXIT_OK;
+    case 2: return RR_EXIT_INPUT;
+    case 130: return RR_EXIT_INTERRUPTED;
+    default: return st == RR_ERR_MEMORY ? RR_EXIT_INTERNAL : RR_EXIT_NUMERIC;
+  }
+}
+
+rr_Problem *rr_cli_load_problem(const char *cmd, const rr_CommonArgs *args, int *exit_code) {
+  rr_Problem *p = NULL;
+  rr_ProblemError perr;
+  if (!args->problem) {
+    rr_cli_error(cmd, "no problem file given (usage: rootless %s PROBLEM.yaml ...)", cmd);
+    *exit_code = RR_EXIT_INPUT;
+    return NULL;
+  }
+  rr_Status st = rr_problem_load(args->problem, args->sets, args->nsets, &p, &perr);
+  if (st != RR_OK) {
+    fprintf(stderr, "rootless %s: %s\n", cmd, perr.message);
+    *exit_code = rr_cli_exit_code(st);
+    return NULL;
+  }
+  *exit_code = RR_EXIT_OK;
+  return p;
+}
+
+int rr_cli_parse_double(const char *s, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) return -1;
+  *out = v;
+  return 0;
+}
+
+double rr_cli_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int rr_cli_parse(const char *cmd, int argc, char **argv, const struct option *extra,
+                 rr_OptionFn on_opt, void *user, void (*usage)(FILE *), rr_CommonArgs *a) {
+  struct option opts[32];
+  int no = 0;
+  opts[no++] = (struct option){"set", required_argument, NULL, 's'};
+  opts[no++] = (struct option){"quiet", no_argument, NULL, 'q'};
+  opts[no++] = (struct option){"help", no_argument, NULL, 'h'};
+  for (int i = 0; extra && extra[i].name && no < 31; i++) opts[no++] = extra[i];
+  opts[no] = (struct option){NULL, 0, NULL, 0};
+  memset(a, 0, sizeof *a);
+  a->sets = calloc((size_t)argc + 1, sizeof(char *));
+  if (!a->sets) return RR_EXIT_INTERNAL;
+  optind = 1;
+  opterr = 0;
+  for (;;) {
+    int c = getopt_long(argc, argv, "+:", opts, NULL);
+    if (c == -1) {
+      if (optind >= argc) break;
+      /* a positional argument, with options allowed after it */
+      if (a->problem) {
+        rr_cli_error(cmd, "more than one problem file ('%s' and '%s')", a->problem, argv[optind]);
+        return RR_EXIT_INPUT;
+      }
+      a->problem = argv[optind++];
+      continue;
+    }
+    switch (c) {
+      case 's':
+        a->sets[a->nsets++] = optarg;
+        break;
+      case 'q':
+        a->quiet = 1;
+        break;
+      case 'h':
+        usage(stdout);
+        return RR_EXIT_OK;
+      case ':':
+        rr_cli_error(cmd, "option '%s' needs a value (see rootless %s --help)", argv[optind - 1], cmd);
+        return RR_EXIT_INPUT;
+      case '?':
+        rr_cli_error(cmd, "unknown option '%s' (see rootless %s --help)", argv[optind - 1], cmd);
+        return RR_EXIT_INPUT;
+      default: {
+        int code = on_opt ? on_opt(c, optarg, user) : RR_EXIT_INPUT;
+        if (code >= 0) return code;
+      }
+    }
+  }
+  return -1;
+}
+
+void rr_cli_args_free(rr_CommonArgs *a) {
+  free(a->sets);
+  a->sets = NULL;
+}

@@ -1,0 +1,69 @@
+/* main.c: `rootless COMMAND ...`: dispatch to one file per subcommand. */
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli/cli.h"
+
+volatile sig_atomic_t rr_cli_interrupted = 0;
+
+static void on_signal(int sig) {
+  (void)sig;
+  rr_cli_interrupted = 1;
+}
+
+typedef struct Command {
+  const char *name;
+  rr_CommandFn fn;
+  const char *summary;
+} Command;
+
+static const Command commands[] = {
+    {"simulate", rr_cmd_simulate, "integrate a problem's gait and write its trajectory (CSV)"},
+    {"analyze", rr_cmd_analyze, "the Eq. 6-11 decomposition at a time, and its checks along a run"},
+};
+#define NCOMMANDS ((int)(sizeof commands / sizeof commands[0]))
+
+static void usage(FILE *f) {
+  fprintf(f,
+          "usage: rootless COMMAND [ARGS...]\n"
+          "       rootless COMMAND --help\n"
+          "       rootless --version\n\n"
+          "Gait planning for rootless redundant (snake) robots on a dynamic nominal mechanism.\n\n"
+          "commands:\n");
+  for (int i = 0; i < NCOMMANDS; i++) fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+  fprintf(f,
+          "\nexit codes:\n"
+          "  0    success\n"
+          "  1    internal error (out of memory, a bug)\n"
+          "  2    bad input: usage, problem file (FILE:LINE:COL: key: reason), unusable output path\n"
+          "  3    numerical failure: integrator, singularity, solver; target not reached\n"
+          "  130  interrupted (SIGINT, SIGTERM); no output file is left behind\n\n"
+          "The model is described in docs/MODEL.md; problem keys in README.md.\n");
+}
+
+int main(int argc, char **argv) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+
+  if (argc < 2) {
+    usage(stderr);
+    return RR_EXIT_INPUT;
+  }
+  if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+    usage(stdout);
+    return RR_EXIT_OK;
+  }
+  if (!strcmp(argv[1], "--version")) {
+    printf("rootless %s\n", ROOTLESS_VERSION);
+    return RR_EXIT_OK;
+  }
+  for (int i = 0; i < NCOMMANDS; i++)
+    if (!strcmp(argv[1], commands[i].name)) return commands[i].fn(argc - 1, argv + 1);
+  fprintf(stderr, "rootless: unknown command '%s' (try rootless --help)\n", argv[1]);
+  return RR_EXIT_INPUT;
+}
