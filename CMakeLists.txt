@@ -84,6 +84,9 @@ install(TARGETS rootless rootless_cli EXPORT rootlessTargets
 install(DIRECTORY include/rootless DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT rootlessTargets NAMESPACE rootless::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rootless)
+configure_file(cmake/rootlessConfig.cmake.in rootlessConfig.cmake @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootlessConfig.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rootless)
 configure_file(cmake/rootless.pc.in rootless.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootless.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,21 @@
+#!/bin/sh
+# install-deps.sh: the Debian 12 packages rootless builds, tests and
+# benchmarks with. Run as root (or with sudo). Safe to run again.
+set -eu
+export DEBIAN_FRONTEND=noninteractive
+# packages, one concern per line
+PACKAGES="
+  cmake make gcc pkg-config
+  libsundials-dev
+  libfyaml-dev
+  libcmocka-dev
+  libmujoco-dev
+"
+if [ "$(id -u)" != 0 ]; then
+  echo "install-deps.sh: run as root (sudo $0)" >&2
+  exit 2
+fi
+apt-get update -qq
+# shellcheck disable=SC2086
+apt-get install -y -qq --no-install-recommends $PACKAGES >/dev/null
+echo "install-deps.sh: installed:$(echo $PACKAGES | tr -s ' \n' ' ')"
