@@ -67,6 +67,13 @@ add_executable(rootless_cli
   src/cli/trajectory_csv.c
   src/cli/cmd_simulate.c
   src/cli/cmd_analyze.c
+  src/cli/trajectory_read.c
+  src/cli/body_geometry.c
+  src/cli/figure_opts.c
+  src/cli/gnuplot.c
+  src/cli/cmd_plot.c
+  src/cli/animate_html.c
+  src/cli/cmd_animate.c
 )
 set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)
 target_include_directories(rootless_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -74,7 +81,7 @@ target_compile_options(rootless_cli PRIVATE ${ROOTLESS_WARNINGS})
 # the CLI uses POSIX (signals, mkstemp, fsync, getopt_long); the library is plain C11
 target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERSION}"
   _POSIX_C_SOURCE=200809L)
-target_link_libraries(rootless_cli PRIVATE rootless m)
+target_link_libraries(rootless_cli PRIVATE rootless PkgConfig::FYAML m)
 
 # ---- install ------------------------------------------------------------------
 install(TARGETS rootless rootless_cli EXPORT rootlessTargets

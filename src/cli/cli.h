@@ -114,4 +114,100 @@ typedef struct rr_RunResult {
 void rr_cli_run(const rr_Problem *p, const rr_Model *m, const rr_Gait *g, rr_SampleFn fn,
                 void *user, rr_Progress *progress, rr_RunResult *res);
 
+/* --- figures and animations (trajectory_read.c, body_geometry.c,
+ *     figure_opts.c, gnuplot.c, animate_html.c) ----------------------------- */
+
+/* A trajectory CSV read back into memory: the header's column names and every
+ * row, all values finite, t strictly increasing. Any CSV with the columns
+ * t, x, y, phi, q1..q{nj} is accepted; other columns are looked up by name. */
+typedef struct rr_Trajectory {
+  char *source;           /* file name, or a label for in-memory data (owned) */
+  int ncols;
+  char **names;           /* (ncols) column names (owned) */
+  long nrows, cap;
+  double *v;              /* (nrows x ncols) row-major values (owned) */
+  int nj;                 /* number of joint columns q1..q{nj} (links - 1) */
+} rr_Trajectory;
+
+/* Read a trajectory CSV. Returns 0, or RR_EXIT_INPUT with err saying what is
+ * wrong ("FILE:LINE: ..."): unreadable file, no header, a missing t/x/y/phi/q1
+ * column, a row of the wrong arity, a non-numeric or non-finite value, time
+ * not increasing, no rows; RR_EXIT_INTERNAL when out of memory. */
+int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errlen);
+/* An empty trajectory with the columns of rr_csv_header for nj joints, to fill
+ * with rr_trajectory_append (e.g. from a planner's samples). 0 or RR_EXIT_INTERNAL. */
+int rr_trajectory_init(rr_Trajectory *tr, const char *label, int nj);
+/* Append one observation as a row (the columns and order of rr_csv_row). */
+int rr_trajectory_append(rr_Trajectory *tr, const rr_Observation *o);
+/* Column index of name, or -1. */
+int rr_trajectory_col(const rr_Trajectory *tr, const char *name);
+/* Check that every name in the NULL-terminated list is a column; otherwise
+ * RR_EXIT_INPUT with err naming the first missing one. */
+int rr_trajectory_require(const rr_Trajectory *tr, const char *const *names, char *err, int errlen);
+void rr_trajectory_free(rr_Trajectory *tr);
+
+/* Joint positions of the body (MODEL.md section 1): xy[0] = head tip p_0,
+ * xy[i] = p_{i-1} - l_i e(phi_i) for i = 1..nj+1, phi_{i+1} = phi_i + q_i.
+ * pose (3), q (nj), length (nj+1), xy ((nj+2) x 2), caller's storage. */
+void rr_body_points(const double pose[3], const double *q, int nj, const double *length,
+                    double *xy);
+/* The body of row r of a trajectory into xy ((nj+2) x 2). */
+void rr_trajectory_body(const rr_Trajectory *tr, long r, const double *length, double *xy);
+
+/* A target pose to draw: the head pose (x, y, phi) and its tolerances
+ * (position in m, heading in rad; 0 = not drawn). */
+typedef struct rr_FigureTarget {
+  int set;
+  double pose[3];
+  double position_tol, heading_tol;
+} rr_FigureTarget;
+
+/* Options plot and animate share: where link lengths and the target come from. */
+typedef struct rr_FigureOpts {
+  const char *problem;    /* --problem PROBLEM.yaml: link lengths from robot.length */
+  const char **sets;      /* --set KEY=VALUE applied to it (argv storage) */
+  int nsets;
+  const char *length;     /* --length L or L1,L2,...: link lengths (m) */
+  const char *target;     /* --target X,Y,PHI */
+  const char *tolerance;  /* --tolerance POS[,HEADING] */
+  const char *plan;       /* --plan RESULT.json: target from a plan result */
+} rr_FigureOpts;
+
+/* Resolve the link lengths for a robot of nlinks links from --problem (with
+ * --set) or --length into *length (malloc'd, caller frees). Without either,
+ * *length is NULL and 0 is returned when !required; otherwise an exit code
+ * after printing the reason as "rootless CMD: ...". */
+int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, int nlinks, int required,
+                      double **length);
+/* Resolve the target from --plan, --target and --tolerance (later ones win).
+ * Returns 0, or an exit code after printing the reason. */
+int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t);
+/* Append the getopt_long entries of the shared options (--problem --set
+ * --length --target --tolerance --plan, values 300..305) to opts at index n;
+ * returns the new count. rr_figure_opt stores one; 1 when it was one of them. */
+int rr_figure_add_options(struct option *opts, int n);
+int rr_figure_opt(rr_FigureOpts *o, int val, const char *arg);
+
+/* Run gnuplot (ROOTLESS_GNUPLOT, else `gnuplot` on PATH) on the script in
+ * `script` (rewound and read as its standard input) with its standard output
+ * going to out_fd. Returns 0, or RR_EXIT_INTERNAL with err saying why: gnuplot
+ * cannot be started (the message says how to install it) or it reported an
+ * error (its message quoted); RR_EXIT_INTERRUPTED after SIGINT/SIGTERM. */
+int rr_gnuplot_run(FILE *script, int out_fd, char *err, int errlen);
+
+/* Write a self-contained HTML page (inline script and data, no network) that
+ * plays the trajectory on a canvas: play/pause, time slider, speed, head path
+ * trail, and the target (NULL or !set: none). length (nj+1) link lengths (m).
+ * title may be NULL. The page reads ?t=T (show time T, paused), ?speed=S,
+ * ?play=0|1 and ?w=W&h=H (a fixed canvas size in CSS pixels), and keeps a machine-readable state in <pre id="probe"> (time,
+ * frame, and the world-to-canvas map: px = ox + scale x, py = oy - scale y in
+ * CSS pixels from the canvas's top-left at canvas_left, canvas_top), which is
+ * how tests/cli/test_animate_cli.sh checks it. Returns 0, or -1 when writing
+ * fails (errno set). */
+int rr_animate_write(FILE *f, const rr_Trajectory *tr, const double *length,
+                     const rr_FigureTarget *target, const char *title);
+
+int rr_cmd_plot(int argc, char **argv);
+int rr_cmd_animate(int argc, char **argv);
+
 #endif

@@ -1,0 +1,164 @@
+/* figure_opts.c: what plot and animate need beyond the trajectory: the link
+ * lengths (the CSV does not hold them) and the target pose to draw. */
+#include <errno.h>
+#include <getopt.h>
+#include <libfyaml.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+
+/* parse "a,b,c" into at most max finite doubles; returns the count or -1 */
+static int parse_list(const char *s, double *out, int max) {
+  int n = 0;
+  const char *p = s;
+  for (;;) {
+    char buf[64];
+    const char *e = strchr(p, ',');
+    size_t len = e ? (size_t)(e - p) : strlen(p);
+    if (n >= max || len == 0 || len >= sizeof buf) return -1;
+    memcpy(buf, p, len);
+    buf[len] = '\0';
+    if (rr_cli_parse_double(buf, &out[n++]) != 0) return -1;
+    if (!e) return n;
+    p = e + 1;
+  }
+}
+
+int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, int nlinks, int required,
+                      double **length) {
+  *length = NULL;
+  if (o->problem && o->length) {
+    rr_cli_error(cmd, "give the link lengths once: --problem or --length, not both");
+    return RR_EXIT_INPUT;
+  }
+  if (!o->problem && !o->length) {
+    if (!required) return 0;
+    rr_cli_error(cmd,
+                 "the trajectory CSV does not hold the link lengths: give --problem PROBLEM.yaml "
+                 "(with the same --set overrides as the run) or --length L[,L2,...]");
+    return RR_EXIT_INPUT;
+  }
+  double *len = malloc((size_t)nlinks * sizeof *len);
+  if (!len) return RR_EXIT_INTERNAL;
+  if (o->length) {
+    int n = parse_list(o->length, len, nlinks);
+    if (n == 1)
+      for (int i = 1; i < nlinks; i++) len[i] = len[0];
+    if (n != 1 && n != nlinks) {
+      rr_cli_error(cmd, "--length '%s': expected one length or %d, comma-separated (m)", o->length,
+                   nlinks);
+      free(len);
+      return RR_EXIT_INPUT;
+    }
+  } else {
+    rr_Problem *p = NULL;
+    rr_ProblemError perr;
+    rr_Status st = rr_problem_load(o->problem, o->sets, o->nsets, &p, &perr);
+    if (st != RR_OK) {
+      fprintf(stderr, "rootless %s: --problem: %s\n", cmd, perr.message);
+      free(len);
+      return rr_cli_exit_code(st);
+    }
+    if (p->links != nlinks) {
+      rr_cli_error(cmd, "--problem %s has %d links, but the trajectory has %d (%d joint columns)",
+                   o->problem, p->links, nlinks, nlinks - 1);
+      rr_problem_free(p);
+      free(len);
+      return RR_EXIT_INPUT;
+    }
+    memcpy(len, p->length, (size_t)nlinks * sizeof *len);
+    rr_problem_free(p);
+  }
+  for (int i = 0; i < nlinks; i++)
+    if (!(len[i] > 0)) {
+      rr_cli_error(cmd, "link %d: length %g is not positive", i + 1, len[i]);
+      free(len);
+      return RR_EXIT_INPUT;
+    }
+  *length = len;
+  return 0;
+}
+
+/* a number at a path of the plan result ("/target/pose/0"), 0 when found */
+static int json_number(struct fy_document *doc, const char *path, double *out) {
+  struct fy_node *n = fy_node_by_path(fy_document_root(doc), path, (size_t)-1, FYNWF_DONT_FOLLOW);
+  const char *s = n && fy_node_is_scalar(n) ? fy_node_get_scalar0(n) : NULL;
+  return s && rr_cli_parse_double(s, out) == 0 ? 0 : -1;
+}
+
+/* the target of a plan result: target: {pose: [x, y, phi], tolerance: {position, heading}} */
+static int read_plan(const char *cmd, const char *path, rr_FigureTarget *t) {
+  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET};
+  struct fy_document *doc = fy_document_build_from_file(&cfg, path);
+  if (!doc) {
+    rr_cli_error(cmd, "--plan %s: cannot read it as JSON (%s)", path,
+                 errno ? strerror(errno) : "syntax error");
+    return RR_EXIT_INPUT;
+  }
+  static const char *const pose[3] = {"/target/pose/0", "/target/pose/1", "/target/pose/2"};
+  for (int i = 0; i < 3; i++)
+    if (json_number(doc, pose[i], &t->pose[i]) != 0) {
+      rr_cli_error(cmd, "--plan %s: no numeric target.pose [x, y, phi]", path);
+      fy_document_destroy(doc);
+      return RR_EXIT_INPUT;
+    }
+  t->set = 1;
+  /* tolerances are optional: a plan without them draws the pose alone */
+  if (json_number(doc, "/target/tolerance/position", &t->position_tol) != 0) t->position_tol = 0;
+  if (json_number(doc, "/target/tolerance/heading", &t->heading_tol) != 0) t->heading_tol = 0;
+  fy_document_destroy(doc);
+  return 0;
+}
+
+int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t) {
+  memset(t, 0, sizeof *t);
+  if (o->plan) {
+    int code = read_plan(cmd, o->plan, t);
+    if (code) return code;
+  }
+  if (o->target) {
+    if (parse_list(o->target, t->pose, 3) != 3) {
+      rr_cli_error(cmd, "--target '%s': expected X,Y,PHI (m, m, rad)", o->target);
+      return RR_EXIT_INPUT;
+    }
+    t->set = 1;
+  }
+  if (o->tolerance) {
+    double tol[2] = {0, 0};
+    int n = parse_list(o->tolerance, tol, 2);
+    if (n < 1 || tol[0] < 0 || tol[1] < 0) {
+      rr_cli_error(cmd, "--tolerance '%s': expected POS[,HEADING] >= 0 (m, rad)", o->tolerance);
+      return RR_EXIT_INPUT;
+    }
+    if (!t->set) {
+      rr_cli_error(cmd, "--tolerance needs a target (--target X,Y,PHI or --plan RESULT.json)");
+      return RR_EXIT_INPUT;
+    }
+    t->position_tol = tol[0];
+    if (n == 2) t->heading_tol = tol[1];
+  }
+  return 0;
+}
+
+int rr_figure_add_options(struct option *opts, int n) {
+  static const struct option shared[] = {
+      {"problem", required_argument, NULL, 300}, {"set", required_argument, NULL, 301},
+      {"length", required_argument, NULL, 302},  {"target", required_argument, NULL, 303},
+      {"tolerance", required_argument, NULL, 304}, {"plan", required_argument, NULL, 305}};
+  for (size_t i = 0; i < sizeof shared / sizeof shared[0]; i++) opts[n++] = shared[i];
+  return n;
+}
+
+int rr_figure_opt(rr_FigureOpts *o, int val, const char *arg) {
+  switch (val) {
+    case 300: o->problem = arg; return 1;
+    case 301: o->sets[o->nsets++] = arg; return 1; /* sets has room for argc entries */
+    case 302: o->length = arg; return 1;
+    case 303: o->target = arg; return 1;
+    case 304: o->tolerance = arg; return 1;
+    case 305: o->plan = arg; return 1;
+    default: return 0;
+  }
+}

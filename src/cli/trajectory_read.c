@@ -1,0 +1,239 @@
+/* trajectory_read.c: trajectory CSVs (of `rootless simulate` and
+ * `rootless plan --trajectory`) read back for plots and animations, or
+ * collected in memory from observations. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+
+static char *dup_str(const char *s, size_t n) {
+  char *d = malloc(n + 1);
+  if (!d) return NULL;
+  memcpy(d, s, n);
+  d[n] = '\0';
+  return d;
+}
+
+void rr_trajectory_free(rr_Trajectory *tr) {
+  if (tr->names)
+    for (int i = 0; i < tr->ncols; i++) free(tr->names[i]);
+  free(tr->names);
+  free(tr->v);
+  free(tr->source);
+  memset(tr, 0, sizeof *tr);
+}
+
+int rr_trajectory_col(const rr_Trajectory *tr, const char *name) {
+  for (int i = 0; i < tr->ncols; i++)
+    if (!strcmp(tr->names[i], name)) return i;
+  return -1;
+}
+
+int rr_trajectory_require(const rr_Trajectory *tr, const char *const *names, char *err, int errlen) {
+  for (int i = 0; names[i]; i++)
+    if (rr_trajectory_col(tr, names[i]) < 0) {
+      snprintf(err, (size_t)errlen, "%s: no column '%s' (is this a rootless trajectory CSV?)",
+               tr->source, names[i]);
+      return RR_EXIT_INPUT;
+    }
+  return 0;
+}
+
+/* grow the row storage to hold one more row */
+static int reserve_row(rr_Trajectory *tr) {
+  if (tr->nrows < tr->cap) return 0;
+  long cap = tr->cap ? 2 * tr->cap : 256;
+  double *v = realloc(tr->v, (size_t)cap * (size_t)tr->ncols * sizeof *v);
+  if (!v) return -1;
+  tr->v = v;
+  tr->cap = cap;
+  return 0;
+}
+
+/* split a header line into column names */
+static int parse_header(rr_Trajectory *tr, char *line) {
+  int n = 1;
+  for (char *c = line; *c; c++) n += *c == ',';
+  tr->names = calloc((size_t)n, sizeof *tr->names);
+  if (!tr->names) return -1;
+  char *s = line;
+  for (int i = 0; i < n; i++) {
+    char *e = strchr(s, ',');
+    size_t len = e ? (size_t)(e - s) : strlen(s);
+    while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\r')) len--;
+    while (len > 0 && *s == ' ') s++, len--;
+    if (!(tr->names[i] = dup_str(s, len))) return -1;
+    tr->ncols = i + 1;
+    s = e ? e + 1 : s + len;
+  }
+  return 0;
+}
+
+/* the number of joints: the longest run q1, q2, ... of columns */
+static int count_joints(const rr_Trajectory *tr) {
+  char name[32];
+  int nj = 0;
+  for (;;) {
+    snprintf(name, sizeof name, "q%d", nj + 1);
+    if (rr_trajectory_col(tr, name) < 0) return nj;
+    nj++;
+  }
+}
+
+/* the t, x, y, phi, q1..q{nj} columns every reader needs */
+static int check_columns(rr_Trajectory *tr, char *err, int errlen) {
+  static const char *const base[] = {"t", "x", "y", "phi", "q1", NULL};
+  int code = rr_trajectory_require(tr, base, err, errlen);
+  if (code) return code;
+  for (int i = 0; i < tr->ncols; i++)
+    for (int j = 0; j < i; j++)
+      if (!strcmp(tr->names[i], tr->names[j])) {
+        snprintf(err, (size_t)errlen, "%s:1: column '%s' appears twice", tr->source, tr->names[i]);
+        return RR_EXIT_INPUT;
+      }
+  tr->nj = count_joints(tr);
+  /* readers take the joint angles as one run of columns, as the writer puts them */
+  int q1 = rr_trajectory_col(tr, "q1");
+  for (int j = 2; j <= tr->nj; j++) {
+    char name[32];
+    snprintf(name, sizeof name, "q%d", j);
+    if (rr_trajectory_col(tr, name) != q1 + j - 1) {
+      snprintf(err, (size_t)errlen, "%s:1: columns q1..q%d are not adjacent", tr->source, tr->nj);
+      return RR_EXIT_INPUT;
+    }
+  }
+  return 0;
+}
+
+/* parse one data row into the next slot */
+static int parse_row(rr_Trajectory *tr, char *line, long lineno, char *err, int errlen) {
+  double *row = tr->v + (size_t)tr->nrows * (size_t)tr->ncols;
+  char *s = line;
+  int k = 0;
+  for (;;) {
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    while (*end == ' ' || *end == '\r') end++;
+    if (end == s || (*end != ',' && *end != '\0')) {
+      char *e = strchr(s, ',');
+      int len = e ? (int)(e - s) : (int)strlen(s);
+      snprintf(err, (size_t)errlen, "%s:%ld: column %d ('%s'): '%.*s' is not a number", tr->source,
+               lineno, k + 1, k < tr->ncols ? tr->names[k] : "?", len > 40 ? 40 : len, s);
+      return RR_EXIT_INPUT;
+    }
+    if (k < tr->ncols) {
+      if (!isfinite(v) || errno == ERANGE) {
+        snprintf(err, (size_t)errlen, "%s:%ld: column '%s': non-finite value", tr->source, lineno,
+                 tr->names[k]);
+        return RR_EXIT_INPUT;
+      }
+      row[k] = v;
+    }
+    k++;
+    if (*end == '\0') break;
+    s = end + 1;
+  }
+  if (k != tr->ncols) {
+    snprintf(err, (size_t)errlen, "%s:%ld: %d values, but the header has %d columns", tr->source,
+             lineno, k, tr->ncols);
+    return RR_EXIT_INPUT;
+  }
+  if (tr->nrows > 0 && !(row[0] > row[-tr->ncols])) {
+    snprintf(err, (size_t)errlen, "%s:%ld: time %.15g does not increase (previous row %.15g)",
+             tr->source, lineno, row[0], row[-tr->ncols]);
+    return RR_EXIT_INPUT;
+  }
+  tr->nrows++;
+  return 0;
+}
+
+int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errlen) {
+  memset(tr, 0, sizeof *tr);
+  if (!(tr->source = dup_str(path, strlen(path)))) return RR_EXIT_INTERNAL;
+  FILE *f = fopen(path, "r");
+  if (!f) {
+    snprintf(err, (size_t)errlen, "cannot read '%s': %s", path, strerror(errno));
+    rr_trajectory_free(tr);
+    return RR_EXIT_INPUT;
+  }
+  char *line = NULL;
+  size_t cap = 0;
+  ssize_t len;
+  long lineno = 0;
+  int code = 0;
+  while ((len = getline(&line, &cap, f)) >= 0) {
+    lineno++;
+    while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r')) line[--len] = '\0';
+    if (len == 0 || line[0] == '#') continue; /* blank lines and comments */
+    if (!tr->names) {
+      if (parse_header(tr, line) != 0) code = RR_EXIT_INTERNAL;
+      else code = check_columns(tr, err, errlen);
+    } else if (reserve_row(tr) != 0) {
+      code = RR_EXIT_INTERNAL;
+    } else {
+      code = parse_row(tr, line, lineno, err, errlen);
+    }
+    if (code) break;
+  }
+  if (!code && ferror(f)) {
+    snprintf(err, (size_t)errlen, "reading '%s' failed", path);
+    code = RR_EXIT_INPUT;
+  }
+  free(line);
+  fclose(f);
+  if (!code && !tr->names) {
+    snprintf(err, (size_t)errlen, "%s: empty file (no header row)", path);
+    code = RR_EXIT_INPUT;
+  } else if (!code && tr->nrows == 0) {
+    snprintf(err, (size_t)errlen, "%s: a header but no rows", path);
+    code = RR_EXIT_INPUT;
+  }
+  if (code == RR_EXIT_INTERNAL) snprintf(err, (size_t)errlen, "out of memory reading '%s'", path);
+  if (code) rr_trajectory_free(tr);
+  return code;
+}
+
+int rr_trajectory_init(rr_Trajectory *tr, const char *label, int nj) {
+  memset(tr, 0, sizeof *tr);
+  /* the column names come from the writer itself, so the two never drift */
+  char *buf = NULL;
+  size_t size = 0;
+  FILE *m = open_memstream(&buf, &size);
+  if (!m) return RR_EXIT_INTERNAL;
+  rr_csv_header(m, nj);
+  if (fclose(m) != 0) {
+    free(buf);
+    return RR_EXIT_INTERNAL;
+  }
+  if (size > 0 && buf[size - 1] == '\n') buf[size - 1] = '\0';
+  int bad = !(tr->source = dup_str(label, strlen(label))) || parse_header(tr, buf) != 0;
+  free(buf);
+  if (bad) {
+    rr_trajectory_free(tr);
+    return RR_EXIT_INTERNAL;
+  }
+  tr->nj = nj;
+  return 0;
+}
+
+int rr_trajectory_append(rr_Trajectory *tr, const rr_Observation *o) {
+  if (reserve_row(tr) != 0) return RR_EXIT_INTERNAL;
+  /* format the row exactly as the CSV writer does and read it back */
+  char *buf = NULL;
+  size_t size = 0;
+  FILE *m = open_memstream(&buf, &size);
+  if (!m) return RR_EXIT_INTERNAL;
+  rr_csv_row(m, o, tr->nj);
+  if (fclose(m) != 0) {
+    free(buf);
+    return RR_EXIT_INTERNAL;
+  }
+  if (size > 0 && buf[size - 1] == '\n') buf[size - 1] = '\0';
+  char err[256];
+  int code = parse_row(tr, buf, tr->nrows + 2, err, sizeof err);
+  free(buf);
+  return code;
+}
