@@ -10,6 +10,9 @@ PACKAGES="
   libfyaml-dev
   libcmocka-dev
   libmujoco-dev
+  gnuplot-nox
+  chromium
+  libpng-dev
 "
 if [ "$(id -u)" != 0 ]; then
   echo "install-deps.sh: run as root (sudo $0)" >&2

@@ -27,3 +27,22 @@ function(rr_add_cli_test name)
     ENVIRONMENT "ROOTLESS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROOTLESS_BIN=$<TARGET_FILE:rootless_cli>")
 endfunction()
 rr_add_cli_test(test_simulate_cli)
+
+# Figures and animations: plot needs gnuplot, animate's browser check needs
+# chromium and png_probe (libpng); each test is skipped (exit 77) without them.
+pkg_check_modules(PNG QUIET IMPORTED_TARGET libpng)
+if(PNG_FOUND)
+  add_executable(png_probe tools/png_probe.c)
+  target_compile_options(png_probe PRIVATE ${ROOTLESS_WARNINGS})
+  target_link_libraries(png_probe PRIVATE PkgConfig::PNG)
+  set(RR_PNG_PROBE "ROOTLESS_PNG_PROBE=$<TARGET_FILE:png_probe>")
+else()
+  message(STATUS "libpng not found: the animation test will skip its browser check")
+  set(RR_PNG_PROBE "ROOTLESS_PNG_PROBE=")
+endif()
+foreach(t test_plot_cli test_animate_cli)
+  rr_add_cli_test(${t})
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT ${RR_PNG_PROBE}
+    "ROOTLESS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/${t}")
+  set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()

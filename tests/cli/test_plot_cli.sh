@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# rootless plot through the real binary: every kind in SVG and PNG, labels and
+# target in the figure, the body drawn where MODEL.md's geometry puts it, and
+# every class of bad input (exit 2, a reason naming file and line, no output).
+# Skipped (exit 77) where gnuplot is not installed.
+. "$(dirname "$0")/lib.sh"
+
+P="$SRC/problems/paper-8r.yaml"
+A="$WORK/a.csv"
+B="$WORK/b.csv"
+L=0.1
+PROBE=${ROOTLESS_PNG_PROBE:-}
+
+# a missing gnuplot is a clear message, exit 1, and no file; checked first, as
+# it needs no gnuplot
+run 0 -- simulate "$P" --set simulation.duration=1 --quiet --out "$A"
+ROOTLESS_GNUPLOT=/nonexistent/gnuplot run 1 -- plot "$A" --out "$WORK/x.svg"
+stderr_has "cannot run '/nonexistent/gnuplot'.*gnuplot-nox"; no_file "$WORK/x.svg"
+if ! command -v gnuplot >/dev/null; then
+  [ "$FAILS" = 0 ] || { finish; exit; }
+  echo "SKIP: no gnuplot on PATH (apt-get install gnuplot-nox, or scripts/install-deps.sh)"
+  exit 77
+fi
+
+run 0 -- simulate "$P" --set simulation.duration=1 --set gait.amplitude=0.7 --quiet --out "$B"
+run 0 -- plot --help; stdout_has "usage: rootless plot"; stdout_has "--kind"
+
+# --- every kind, overlaid inputs with their labels ---
+run 0 -- plot "$A" "$B" --label "A = pi/6" --label "A = 0.7" --out "$WORK/nom.svg"
+grep -q '<svg' "$WORK/nom.svg" || fail "nominal: not an SVG"
+grep -q 'A = pi/6' "$WORK/nom.svg" && grep -q 'A = 0.7' "$WORK/nom.svg" || fail "nominal: labels missing"
+grep -q 'displacements' "$WORK/nom.svg" || fail "nominal: no title"
+for d in 1 2; do
+  run 0 -- plot "$A" --derivative $d --out "$WORK/nom$d.svg"
+done
+grep -q 'velocities' "$WORK/nom1.svg" || fail "--derivative 1: not velocities"
+grep -q 'accelerations' "$WORK/nom2.svg" || fail "--derivative 2: not accelerations"
+run 0 -- plot "$A" --kind joints --out "$WORK/j.svg"; grep -q '>q8<' "$WORK/j.svg" || fail "joints: no q8"
+run 0 -- plot "$A" --kind joints --derivative 1 --out "$WORK/dj.svg"; grep -q '>dq8<' "$WORK/dj.svg" || fail "joint rates: no dq8"
+run 0 -- plot "$A" "$B" --kind torques --out "$WORK/tq.svg"; grep -q '>tau1<' "$WORK/tq.svg" || fail "torques: no tau1"
+run 0 -- plot "$A" --kind path --problem "$P" --target 0.9,0.4,0.5 --tolerance 0.05,0.2 --out "$WORK/path.svg"
+for s in 'head path' 'start' 'end' 'target ±0.05 m' 'heading ±0.2 rad' 'body every 0.2 s'; do
+  grep -q "$s" "$WORK/path.svg" || fail "path: no '$s' in the figure"
+done
+run 0 -- plot "$A" --kind path --length $L --size 640x480 --out "$WORK/path.png"
+[ "$(head -c 8 "$WORK/path.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "path.png: not a PNG"
+if [ -n "$PROBE" ] && [ -x "$PROBE" ]; then
+  [ "$("$PROBE" "$WORK/path.png" --size)" = "640 480" ] || fail "--size 640x480 gave $("$PROBE" "$WORK/path.png" --size)"
+fi
+
+# --- the path figure draws the body where the geometry says: with one
+# snapshot (the last row), the gnuplot data of that body is the head tip and
+# the tail computed here from the CSV ---
+run 0 -- plot "$A" --kind path --length $L --snapshots 1 --script "$WORK/path.gp" --out "$WORK/p1.svg"
+awk -F, -v L=$L 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { row = $0 } END {
+    split(row, v, ","); nj = 0; while (("q" (nj + 1)) in c) nj++
+    x = v[c["x"]]; y = v[c["y"]]; phi = v[c["phi"]]
+    printf "%.6f %.6f\n", x, y
+    for (i = 1; i <= nj + 1; i++) { x -= L * cos(phi); y -= L * sin(phi); if (i <= nj) phi += v[c["q" i]] }
+    printf "%.6f %.6f\n", x, y }' "$A" >"$WORK/want"
+awk '/^\$S0 << EOD/ { on = 1; next } on && /^EOD/ { exit } on && NF == 3 { p[n++] = $1 " " $2 }
+  END { printf "%.6f %.6f\n%.6f %.6f\n", substr(p[0], 1, index(p[0], " ")), substr(p[0], index(p[0], " ") + 1),
+        substr(p[n - 1], 1, index(p[n - 1], " ")), substr(p[n - 1], index(p[n - 1], " ") + 1) }' \
+  "$WORK/path.gp" >"$WORK/got"
+cmp -s "$WORK/want" "$WORK/got" || fail "path body: head and tail $(tr '\n' ' ' <"$WORK/got"), expected $(tr '\n' ' ' <"$WORK/want")"
+[ "$(awk '/^\$S0 << EOD/ { on = 1; next } on && /^EOD/ { exit } on && NF == 3 { n++ } END { print n }' "$WORK/path.gp")" = 10 ] \
+  || fail "path body: expected 10 joint positions (9 links)"
+
+# --- an existing output is replaced only by a complete new one ---
+echo "keep me" >"$WORK/keep.svg"
+run 2 -- plot "$A" --kind path --out "$WORK/keep.svg"
+grep -q "keep me" "$WORK/keep.svg" || fail "a failed plot overwrote its --out file"
+
+# --- bad input: exit 2, a reason, no file ---
+bad() { # bad PATTERN -- ARGS...
+  local pat=$1; shift; shift
+  run 2 -- plot "$@" --out "$WORK/bad.svg" && stderr_has "$pat"
+  no_file "$WORK/bad.svg"
+}
+bad "no trajectory given" --
+bad "--kind 'bogus'" -- "$A" --kind bogus
+bad "--derivative '3'" -- "$A" --derivative 3
+bad "does not apply to --kind torques" -- "$A" --kind torques --derivative 1
+bad "link lengths" -- "$A" --kind path
+bad "apply to --kind path only" -- "$A" --target 1,2,3
+bad "--size" -- "$A" --size 10x10
+bad "2 --label options for 1 inputs" -- "$A" --label a --label b
+bad "cannot read" -- "$WORK/missing.csv"
+run 2 -- plot "$A" --out "$WORK/bad.pdf"; stderr_has "must end in .svg or .png"; no_file "$WORK/bad.pdf"
+: >"$WORK/empty.csv"
+bad "empty.csv: empty file" -- "$WORK/empty.csv"
+head -1 "$A" >"$WORK/header.csv"
+bad "header.csv: a header but no rows" -- "$WORK/header.csv"
+sed '1s/,d2,/,dd,/' "$A" >"$WORK/nod2.csv"
+bad "nod2.csv: no column 'd2'" -- "$WORK/nod2.csv"
+sed '1s/^t,/time,/' "$A" >"$WORK/not.csv"
+bad "no column 't'" -- "$WORK/not.csv"
+sed '4s/$/,1.0/' "$A" >"$WORK/long.csv"
+bad "long.csv:4: 49 values, but the header has 48 columns" -- "$WORK/long.csv"
+awk -F, -v OFS=, 'NR == 6 { $3 = "inf" } 1' "$A" >"$WORK/inf.csv"
+bad "inf.csv:6: column 'y': non-finite" -- "$WORK/inf.csv"
+awk -F, -v OFS=, 'NR == 3 { $2 = "abc" } 1' "$A" >"$WORK/abc.csv"
+bad "abc.csv:3: column 2 \('x'\): 'abc' is not a number" -- "$WORK/abc.csv"
+awk -F, -v OFS=, 'NR == 9 { $1 = "0" } 1' "$A" >"$WORK/time.csv"
+bad "time.csv:9: time 0 does not increase" -- "$WORK/time.csv"
+finish
