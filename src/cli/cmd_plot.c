@@ -34,6 +34,7 @@ static void usage(FILE *f) {
           "  --target X,Y,PHI     path: the target head pose (m, m, rad)\n"
           "  --tolerance P[,H]    path: its position (m) and heading (rad) tolerance\n"
           "  --plan RESULT.json   path: the target and tolerance of a plan result\n"
+          "  --time T0:T1         nominal, joints, torques: only this time window (s)\n"
           "  --size WxH           image size in pixels\n"
           "  --script FILE.gp     also write the gnuplot script (to restyle the figure)\n"
           "  --help               this text\n\n"
@@ -53,6 +54,7 @@ static const char *colour(int i) { return colours[i % NCOLOURS]; }
 
 typedef struct Plot {
   int kind, derivative, snapshots, width, height;
+  double t_from, t_to;           /* --time window; t_to <= t_from: the whole run */
   const char *title, *out, *script;
   int ninputs;
   const char **inputs, **labels; /* (ninputs) */
@@ -116,6 +118,11 @@ static void put_title(FILE *f, const char *cmd, const Plot *p, const char *fallb
   fputs(p->title ? " noenhanced\n" : "\n", f);
 }
 
+/* the --time window, when given */
+static void put_xrange(FILE *f, const Plot *p) {
+  if (p->t_to > p->t_from) fprintf(f, "set xrange [%.10g:%.10g]\n", p->t_from, p->t_to);
+}
+
 /* Figs. 2-4: theta_1, d_2, theta_3 (or their rates) against time, inputs overlaid */
 static int script_nominal(FILE *f, const Plot *p, char *err, int errlen) {
   static const char *const names[3][3] = {
@@ -139,15 +146,17 @@ static int script_nominal(FILE *f, const Plot *p, char *err, int errlen) {
   char fallback[256];
   snprintf(fallback, sizeof fallback, "Nominal joint %s (RPR: θ_1, d_2, θ_3)", what[p->derivative]);
   put_title(f, "set multiplot layout 3,1 title", p, fallback);
-  fputs("set lmargin 14\nset key top right\n", f);
+  /* drawn last input first, so the first lies on top; the key keeps the order */
+  fputs("set lmargin 14\nset key top right invert\n", f);
+  put_xrange(f, p);
   for (int k = 0; k < 3; k++) {
     fprintf(f, "set ylabel '%s'\n", ylabels[p->derivative][k]);
     fprintf(f, k == 2 ? "set xlabel 't (s)'\n" : "unset xlabel\n");
     if (k > 0 && p->ninputs > 1) fputs("unset key\n", f);
     fputs("plot ", f);
-    for (int i = 0; i < p->ninputs; i++) {
-      fprintf(f, "%s$D%d using 1:%d with lines lw 1.5 lc rgb '%s' title ", i ? ", " : "", i, k + 2,
-              colour(i));
+    for (int i = p->ninputs - 1; i >= 0; i--) {
+      fprintf(f, "%s$D%d using 1:%d with lines lw 1.5 lc rgb '%s' title ",
+              i < p->ninputs - 1 ? ", " : "", i, k + 2, colour(i));
       put_text(f, p->labels[i]);
       fputs(" noenhanced", f);
     }
@@ -191,6 +200,7 @@ static int script_joints(FILE *f, const Plot *p, char *err, int errlen) {
   fprintf(f, "set lmargin 12\nset rmargin 12\nset key outside right top\n"
              "set ylabel '%s'\nset xlabel 't (s)'\n",
           ylabel);
+  put_xrange(f, p);
   for (int i = 0; i < p->ninputs; i++) {
     const rr_Trajectory *tr = &p->traj[i];
     if (p->ninputs > 1) {
@@ -285,7 +295,7 @@ static int script_path(FILE *f, const Plot *p) {
   snprintf(fallback, sizeof fallback, "Head path and body%s", p->target.set ? " with the target" : "");
   put_title(f, "set title", p, fallback);
   fputs("set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
-        "set key outside below center horizontal maxrows 3 width 2\n"
+        "set key outside right top vertical\n"
         "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ",
         f);
   double dt = 0;
@@ -347,6 +357,7 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
   opts[n++] = (struct option){"title", required_argument, NULL, 't'};
   opts[n++] = (struct option){"snapshots", required_argument, NULL, 'n'};
   opts[n++] = (struct option){"size", required_argument, NULL, 'z'};
+  opts[n++] = (struct option){"time", required_argument, NULL, 'w'};
   opts[n++] = (struct option){"script", required_argument, NULL, 'g'};
   opts[n++] = (struct option){"help", no_argument, NULL, 'h'};
   n = rr_figure_add_options(opts, n);
@@ -398,6 +409,15 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
           return RR_EXIT_INPUT;
         }
         break;
+      case 'w': {
+        char extra;
+        if (sscanf(optarg, "%lf:%lf%c", &p->t_from, &p->t_to, &extra) != 2 || !isfinite(p->t_from) ||
+            !isfinite(p->t_to) || !(p->t_to > p->t_from)) {
+          rr_cli_error("plot", "--time '%s': expected T0:T1 with T0 < T1 (s)", optarg);
+          return RR_EXIT_INPUT;
+        }
+        break;
+      }
       case 'h': usage(stdout); return RR_EXIT_OK;
       case ':':
         rr_cli_error("plot", "option '%s' needs a value (see rootless plot --help)", argv[optind - 1]);
@@ -424,6 +444,10 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
                  kind_names[p->kind]);
     return RR_EXIT_INPUT;
   }
+  if (p->kind == KIND_PATH && p->t_to > p->t_from) {
+    rr_cli_error("plot", "--time applies to nominal, joints and torques, not to --kind path");
+    return RR_EXIT_INPUT;
+  }
   if (p->kind != KIND_PATH && (fo->target || fo->tolerance || fo->plan)) {
     rr_cli_error("plot", "--target, --tolerance and --plan apply to --kind path only");
     return RR_EXIT_INPUT;
@@ -447,14 +471,46 @@ static int save_script(FILE *script, const char *path, char *err, int errlen) {
   return rr_atomic_commit(&af, err, errlen) != 0 ? RR_EXIT_INPUT : 0;
 }
 
+/* height over width of what a path figure shows: head paths, bodies, target */
+static double path_aspect(const Plot *p) {
+  double box[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+  int nl = p->traj[0].nj + 1;
+  double *xy = malloc(2 * (size_t)(nl + 1) * sizeof *xy);
+  if (!xy) return 0.6;
+  for (int i = 0; i < p->ninputs; i++) {
+    const rr_Trajectory *tr = &p->traj[i];
+    long step = tr->nrows > 400 ? tr->nrows / 400 : 1;
+    for (long r = 0; r < tr->nrows; r += step) {
+      rr_trajectory_body(tr, r, p->length, xy);
+      for (int j = 0; j <= nl; j++) {
+        box[0] = fmin(box[0], xy[2 * j]), box[2] = fmax(box[2], xy[2 * j]);
+        box[1] = fmin(box[1], xy[2 * j + 1]), box[3] = fmax(box[3], xy[2 * j + 1]);
+      }
+    }
+  }
+  free(xy);
+  if (p->target.set) {
+    double r = fmax(p->target.position_tol, p->length[0]);
+    box[0] = fmin(box[0], p->target.pose[0] - r), box[2] = fmax(box[2], p->target.pose[0] + r);
+    box[1] = fmin(box[1], p->target.pose[1] - r), box[3] = fmax(box[3], p->target.pose[1] + r);
+  }
+  double w = box[2] - box[0], h = box[3] - box[1];
+  return w > 0 && h > 0 ? h / w : 1.0;
+}
+
 static int draw(Plot *p, char *err, int errlen) {
   int png = ends_with(p->out, ".png");
   if (!png && !ends_with(p->out, ".svg")) {
     snprintf(err, (size_t)errlen, "--out %s: the file name must end in .svg or .png", p->out);
     return RR_EXIT_INPUT;
   }
-  if (!p->width) {
-    p->width = p->kind == KIND_PATH ? 1000 : 900;
+  if (!p->width && p->kind == KIND_PATH) {
+    /* the plot area (about width - 420 px beside the key) at the data's aspect */
+    p->width = 1100;
+    double hgt = 680 * path_aspect(p) * 1.1 + 180;
+    p->height = (int)(hgt < 380 ? 380 : hgt > 1100 ? 1100 : hgt);
+  } else if (!p->width) {
+    p->width = 900;
     p->height = p->kind == KIND_NOMINAL ? 900
                 : p->kind == KIND_PATH  ? 700
                                         : 200 + 260 * p->ninputs;

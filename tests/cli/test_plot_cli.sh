@@ -35,6 +35,8 @@ for d in 1 2; do
 done
 grep -q 'velocities' "$WORK/nom1.svg" || fail "--derivative 1: not velocities"
 grep -q 'accelerations' "$WORK/nom2.svg" || fail "--derivative 2: not accelerations"
+run 0 -- plot "$A" --time 0.2:0.4 --script "$WORK/time.gp" --out "$WORK/time.svg"
+grep -q '^set xrange \[0.2:0.4\]' "$WORK/time.gp" || fail "--time 0.2:0.4: no x range in the script"
 run 0 -- plot "$A" --kind joints --out "$WORK/j.svg"; grep -q '>q8<' "$WORK/j.svg" || fail "joints: no q8"
 run 0 -- plot "$A" --kind joints --derivative 1 --out "$WORK/dj.svg"; grep -q '>dq8<' "$WORK/dj.svg" || fail "joint rates: no dq8"
 run 0 -- plot "$A" "$B" --kind torques --out "$WORK/tq.svg"; grep -q '>tau1<' "$WORK/tq.svg" || fail "torques: no tau1"
@@ -85,6 +87,8 @@ bad "does not apply to --kind torques" -- "$A" --kind torques --derivative 1
 bad "link lengths" -- "$A" --kind path
 bad "apply to --kind path only" -- "$A" --target 1,2,3
 bad "--size" -- "$A" --size 10x10
+bad "--time '2:1'" -- "$A" --time 2:1
+bad "--time applies to" -- "$A" --kind path --length $L --time 0:1
 bad "2 --label options for 1 inputs" -- "$A" --label a --label b
 bad "cannot read" -- "$WORK/missing.csv"
 run 2 -- plot "$A" --out "$WORK/bad.pdf"; stderr_has "must end in .svg or .png"; no_file "$WORK/bad.pdf"
