@@ -3,7 +3,7 @@
  * M is at most (RR_MAX_LINKS + 2) square and usually 5 to 35: a plain
  * Cholesky in registers beats a LAPACK call's overhead at these sizes (the
  * same choice as MuJoCo's mj_factorM). The Newton matrices of the integrator
- * use SUNDIALS' own dense LU instead (linsol_structured.c). */
+ * are LU-factored in linsol_structured.c instead. */
 #include <math.h>
 
 #include "data_impl.h"
@@ -28,17 +28,20 @@ int rru_cholesky(int n, const double *A, double *L) {
 }
 
 void rru_cholesky_solve(int n, const double *L, double *x) {
-  /* L y = b, then L^T x = y */
-  for (int i = 0; i < n; i++) {
-    const double *Li = L + i * n;
-    double s = x[i];
-    for (int k = 0; k < i; k++) s -= Li[k] * x[k];
-    x[i] = s / Li[i];
+  /* Both sweeps subtract a solved unknown from the rows still open instead
+   * of forming one dot product per row: the updates are independent, so
+   * the only chain left is one multiply per unknown. The reciprocals of the
+   * diagonal do not depend on x and are computed off that chain. */
+  for (int j = 0; j < n; j++) { /* L y = b, column by column */
+    double yj = x[j] * (1.0 / L[j * n + j]);
+    x[j] = yj;
+    for (int i = j + 1; i < n; i++) x[i] -= L[i * n + j] * yj;
   }
-  for (int i = n - 1; i >= 0; i--) {
-    double s = x[i];
-    for (int k = i + 1; k < n; k++) s -= L[k * n + i] * x[k];
-    x[i] = s / L[i * n + i];
+  for (int k = n - 1; k >= 0; k--) { /* L^T x = y: row k of L is column k of L^T */
+    const double *Lk = L + k * n;
+    double xk = x[k] * (1.0 / Lk[k]);
+    x[k] = xk;
+    for (int i = 0; i < k; i++) x[i] -= Lk[i] * xk;
   }
 }
 
