@@ -8,10 +8,16 @@
  *   (I - gamma A_v - gamma^2 A_x) v = r_v + gamma A_x r_x,   x = r_x + gamma v,
  * an LU of n^3/3 flops instead of (2n)^3/3: 8 times less factorization. The
  * reduced matrix is read straight off A, so it needs no knowledge of the
- * Jacobian beyond the exact identity blocks our Jacobian function writes. */
+ * Jacobian beyond the exact identity blocks our Jacobian function writes.
+ *
+ * The LU is our own: Debian builds SUNDIALS without optimization (-O0), and
+ * its SUNDlsMat_denseGETRF / GETRS were 6% of a paper-8r run, more than the
+ * rest of this solver. lu_factor and lu_solve are the same algorithm,
+ * operation for operation, so factors and solutions are bit-for-bit
+ * SUNDIALS' own. */
+#include <math.h>
 #include <stdlib.h>
 
-#include <sundials/sundials_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "sim_impl.h"
@@ -26,6 +32,58 @@ typedef struct StructuredContent {
 } StructuredContent;
 
 #define CONTENT(S) ((StructuredContent *)(S)->content)
+
+/* LU with partial pivoting of the n-square column-major a (a[j] is column
+ * j), in place, pivots in p. Returns 0, or k + 1 when pivot k is zero. */
+static sunindextype lu_factor(realtype **a, sunindextype n, sunindextype *p) {
+  for (sunindextype k = 0; k < n; k++) {
+    realtype *col_k = a[k];
+    sunindextype l = k;
+    for (sunindextype i = k + 1; i < n; i++)
+      if (fabs(col_k[i]) > fabs(col_k[l])) l = i;
+    p[k] = l;
+    if (col_k[l] == 0) return k + 1;
+    if (l != k)
+      for (sunindextype j = 0; j < n; j++) {
+        realtype t = a[j][l];
+        a[j][l] = a[j][k];
+        a[j][k] = t;
+      }
+    /* multipliers below the pivot, then the trailing columns */
+    realtype mult = 1.0 / col_k[k];
+    for (sunindextype i = k + 1; i < n; i++) col_k[i] *= mult;
+    for (sunindextype j = k + 1; j < n; j++) {
+      realtype *col_j = a[j], a_kj = col_j[k];
+      if (a_kj != 0)
+        for (sunindextype i = k + 1; i < n; i++) col_j[i] -= a_kj * col_k[i];
+    }
+  }
+  return 0;
+}
+
+/* b <- (LU)^-1 P b for the factors of lu_factor */
+static void lu_solve(realtype **a, sunindextype n, const sunindextype *p, realtype *b) {
+  for (sunindextype k = 0; k < n; k++) {
+    sunindextype pk = p[k];
+    if (pk != k) {
+      realtype t = b[k];
+      b[k] = b[pk];
+      b[pk] = t;
+    }
+  }
+  /* b[k] is read into a local: the compiler cannot tell that the updates
+   * below never write it */
+  for (sunindextype k = 0; k < n - 1; k++) { /* L y = b, unit diagonal */
+    const realtype *col_k = a[k], bk = b[k];
+    for (sunindextype i = k + 1; i < n; i++) b[i] -= col_k[i] * bk;
+  }
+  for (sunindextype k = n - 1; k > 0; k--) { /* U x = y */
+    const realtype *col_k = a[k];
+    const realtype bk = (b[k] /= col_k[k]);
+    for (sunindextype i = 0; i < k; i++) b[i] -= col_k[i] * bk;
+  }
+  b[0] /= a[0][0];
+}
 
 static SUNLinearSolver_Type ls_type(SUNLinearSolver S) {
   (void)S;
@@ -55,7 +113,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A) {
       bl[j][i] = lower_left;
       r[j][i] = a[n + j][n + i] + g * lower_left;
     }
-  c->last_flag = SUNDlsMat_denseGETRF(r, n, n, c->piv);
+  c->last_flag = lu_factor(r, n, c->piv);
   return c->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
 }
 
@@ -73,7 +131,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, real
     realtype rx = bd[j];
     for (sunindextype i = 0; i < n; i++) v[i] -= bl[j][i] * rx;
   }
-  SUNDlsMat_denseGETRS(SM_COLS_D(c->R), n, c->piv, v);
+  lu_solve(SM_COLS_D(c->R), n, c->piv, v);
   for (sunindextype i = 0; i < n; i++) xd[i] = bd[i] + c->gamma * v[i];
   c->last_flag = 0;
   return SUNLS_SUCCESS;
