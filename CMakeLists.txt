@@ -42,6 +42,7 @@ add_library(rootless
   src/sim_options.c
   src/sim_cvodes.c
   src/linsol_structured.c
+  src/sundials_fast.c
   src/problem_yaml.c
 )
 add_library(rootless::rootless ALIAS rootless)

@@ -414,6 +414,11 @@ rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt, char *err
   s->y = N_VNew_Serial(s->nx, s->ctx);
   s->q = N_VNew_Serial(RR_NQUAD, s->ctx);
   s->J = SUNDenseMatrix(s->nx, s->nx, s->ctx);
+  /* Debian's SUNDIALS is built unoptimized: give CVODES our compiled
+   * vector and matrix kernels (sundials_fast.c); its clones inherit them */
+  rr__nvector_fast_ops(s->y);
+  rr__nvector_fast_ops(s->q);
+  rr__dense_fast_ops(s->J);
   s->LS = opt->linear_solver == RR_LINSOL_DENSE ? SUNLinSol_Dense(s->y, s->J, s->ctx)
                                                 : rr__linsol_structured(s->nh, s->ctx);
   s->d = rr_data_create(model);
