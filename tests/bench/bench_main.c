@@ -297,10 +297,10 @@ static void part_work_precision(const Opts *o, const rr_Problem *p, const double
 
 /* --- 3. equal accuracy ------------------------------------------------------------- */
 
-/* The loosest rtol on a half-decade ladder whose run and the next tighter
- * one both reach tol; its run timed. Returns 0 or -1 (none reached). */
+/* The loosest rtol on a half-decade ladder (1e-5 .. 1e-12) whose run and
+ * the next tighter one both reach tol. Returns 0, or -1 when none does. */
 static int rootless_at_tol(const Opts *o, const rr_Problem *p, rr_Method method,
-                           const double ref[3], br_Run *out, double *rtol_out) {
+                           const double ref[3], double *rtol_out) {
   int prev_ok = 0;
   double prev = 0;
   for (int k = 10; k <= 24; k++) {
@@ -309,7 +309,6 @@ static int rootless_at_tol(const Opts *o, const rr_Problem *p, rr_Method method,
     br_run(p, method, rtol, 1e-2 * rtol, 1, &r);
     int ok = r.status == RR_OK && bu_pose_error(r.pose, ref) <= o->tol;
     if (ok && prev_ok) {
-      br_run(p, method, prev, 1e-2 * prev, o->reps, out);
       *rtol_out = prev;
       return 0;
     }
@@ -319,115 +318,142 @@ static int rootless_at_tol(const Opts *o, const rr_Problem *p, rr_Method method,
   return -1;
 }
 
-typedef struct Rk4Result {
-  long nsteps;
-  double h, err, wall;
-} Rk4Result;
+/* MuJoCo's side of a problem: its robot in PPR coordinates (MuJoCo's) and
+ * the initial state mapped to them */
+typedef struct Rk4Case {
+  rr_Model *model;
+  rr_Gait gait;
+  bm_Snake *snake;
+  double *q0, *v0; /* (N+2) each */
+  double T;
+} Rk4Case;
 
-/* error of an RK4 run with nsteps, +inf when it went unstable */
-static double rk4_error(bm_Snake *sn, const double *q0, const double *v0, double T, long nsteps,
-                        const double ref[3]) {
-  double pose[3];
-  if (bm_rk4_run(sn, q0, v0, T, nsteps, pose) != 0) return INFINITY;
-  return bu_pose_error(pose, ref);
+static void rk4_case_free(Rk4Case *c) {
+  bm_destroy(c->snake);
+  free(c->q0);
+  rr_model_destroy(c->model);
+}
+
+static int rk4_case_init(Rk4Case *c, const rr_Problem *p) {
+  memset(c, 0, sizeof *c);
+  if (!bm_available()) return -1;
+  rr_ModelDef def = p->model;
+  def.nominal = RR_NOMINAL_PPR;
+  const int n = p->links + 2;
+  char err[1024] = "";
+  c->model = rr_model_create(&def, err, sizeof err);
+  c->q0 = malloc((size_t)(2 * n) * sizeof(double));
+  c->T = p->sim.duration;
+  if (!c->model || !c->q0 || rr_problem_gait(p, &c->gait) != RR_OK) return -1;
+  c->v0 = c->q0 + n;
+  if (br_initial_ppr(p, c->q0, c->v0) != RR_OK) return -1;
+  c->snake = bm_create(c->model, &c->gait, err, sizeof err);
+  if (!c->snake) fprintf(stderr, "bench: %s\n", err);
+  return c->snake ? 0 : -1;
+}
+
+/* error of an RK4 run with nsteps (+inf when it went unstable); its wall
+ * time in *wall if not NULL */
+static double rk4_error(Rk4Case *c, long nsteps, const double ref[3], double *wall) {
+  double pose[3], t0 = bu_now();
+  int st = bm_rk4_run(c->snake, c->q0, c->v0, c->T, nsteps, pose);
+  if (wall) *wall = bu_now() - t0;
+  return st == 0 ? bu_pose_error(pose, ref) : INFINITY;
 }
 
 /* The largest fixed step reaching tol: double the step count from h = 10 ms
- * until a count and twice it both pass, then bisect the count to 1%. */
-static int rk4_at_tol(const Opts *o, bm_Snake *sn, const double *q0, const double *v0, double T,
-                      const double ref[3], Rk4Result *out) {
-  long lo = 0, hi = (long)ceil(T / 1e-2);
+ * until a count and twice it both pass, then bisect the count to 1%.
+ * Returns the count, or -1. */
+static long rk4_at_tol(const Opts *o, Rk4Case *c, const double ref[3]) {
+  long lo = 0, hi = (long)ceil(c->T / 1e-2);
   for (;;) {
     if (hi > 400000000L) return -1;
-    if (rk4_error(sn, q0, v0, T, hi, ref) <= o->tol &&
-        rk4_error(sn, q0, v0, T, 2 * hi, ref) <= o->tol)
+    if (rk4_error(c, hi, ref, NULL) <= o->tol && rk4_error(c, 2 * hi, ref, NULL) <= o->tol)
       break;
     lo = hi;
     hi *= 2;
   }
   while (hi - lo > 1 && hi - lo > hi / 100) {
     long mid = lo + (hi - lo) / 2;
-    if (rk4_error(sn, q0, v0, T, mid, ref) <= o->tol)
+    if (rk4_error(c, mid, ref, NULL) <= o->tol)
       hi = mid;
     else
       lo = mid;
   }
-  double *walls = malloc((size_t)o->reps * sizeof(double));
-  if (!walls) return -1;
-  double err = 0;
-  for (int r = 0; r < o->reps; r++) {
-    double t0 = bu_now();
-    err = rk4_error(sn, q0, v0, T, hi, ref);
-    walls[r] = bu_now() - t0;
-  }
-  out->nsteps = hi;
-  out->h = T / (double)hi;
-  out->err = err;
-  out->wall = bu_median(walls, o->reps);
-  free(walls);
-  return 0;
+  return hi;
 }
 
-/* MuJoCo's side: the problem's robot and initial state in PPR coordinates */
-static int rk4_for_problem(const Opts *o, const rr_Problem *p, const double ref[3],
-                           Rk4Result *rk) {
-  rr_ModelDef def = p->model;
-  def.nominal = RR_NOMINAL_PPR; /* MuJoCo's coordinates */
-  rr_Model *mp = rr_model_create(&def, NULL, 0);
-  rr_Gait g;
-  const int n = p->links + 2;
-  double *q0 = malloc((size_t)(2 * n) * sizeof(double));
-  char err[1024] = "";
-  bm_Snake *sn = NULL;
-  int ok = mp && q0 && rr_problem_gait(p, &g) == RR_OK &&
-           br_initial_ppr(p, q0, q0 + n) == RR_OK &&
-           (sn = bm_create(mp, &g, err, sizeof err)) != NULL &&
-           rk4_at_tol(o, sn, q0, q0 + n, p->sim.duration, ref, rk) == 0;
-  if (err[0]) fprintf(stderr, "bench: %s\n", err);
-  bm_destroy(sn);
-  free(q0);
-  rr_model_destroy(mp);
-  return ok ? 0 : -1;
+/* one equal-accuracy contestant: a rootless method at its rtol, or RK4 */
+typedef struct Contestant {
+  int found;
+  double rtol;   /* rootless */
+  long nsteps;   /* RK4 */
+  double err, *walls;
+  br_Run run;    /* rootless: the last timed run */
+} Contestant;
+
+/* the contestants' runs in turn, reps times, so that the machine's noise
+ * falls on all alike */
+static void time_in_turn(const Opts *o, const rr_Problem *p, const double ref[3],
+                         const rr_Method *methods, Contestant *ct, Rk4Case *rk) {
+  for (int r = 0; r < o->reps; r++) {
+    for (int mi = 0; mi < 2; mi++) {
+      if (!ct[mi].found) continue;
+      br_run(p, methods[mi], ct[mi].rtol, 1e-2 * ct[mi].rtol, 1, &ct[mi].run);
+      ct[mi].walls[r] = ct[mi].run.wall;
+      ct[mi].err = bu_pose_error(ct[mi].run.pose, ref);
+    }
+    if (ct[2].found) ct[2].err = rk4_error(rk, ct[2].nsteps, ref, &ct[2].walls[r]);
+  }
+}
+
+static void print_contestants(const Opts *o, const rr_Method *methods, Contestant *ct,
+                              double T, double *ratio) {
+  printf("| integrator | setting | pose error | steps | RHS evals (MuJoCo: mj_forward calls) | "
+         "wall (ms) | / RK4 |\n|---|---|---|---|---|---|---|\n");
+  double wall[3], best = INFINITY;
+  for (int k = 0; k < 3; k++) wall[k] = ct[k].found ? bu_median(ct[k].walls, o->reps) : NAN;
+  for (int mi = 0; mi < 2; mi++) {
+    if (!ct[mi].found) {
+      printf("| rootless %s | no rtol down to 1e-12 reached %.0e |\n", method_name(methods[mi]),
+             o->tol);
+      continue;
+    }
+    const rr_SimStats *st = &ct[mi].run.stats;
+    best = fmin(best, wall[mi]);
+    printf("| rootless %s | rtol %.1e | %.2e | %ld | %ld | %.1f | %.4f |\n",
+           method_name(methods[mi]), ct[mi].rtol, ct[mi].err, st->steps, st->rhs_evals,
+           1e3 * wall[mi], wall[mi] / wall[2]);
+  }
+  if (ct[2].found)
+    printf("| MuJoCo RK4 | h %.3e s | %.2e | %ld | %ld | %.1f | 1 |\n", T / (double)ct[2].nsteps,
+           ct[2].err, ct[2].nsteps, 4 * ct[2].nsteps, 1e3 * wall[2]);
+  else
+    printf("| MuJoCo RK4 | not run (%s) |\n", bm_available() ? "no step reached tol" : bm_version());
+  *ratio = best / wall[2];
+  printf("\n");
 }
 
 static void equal_accuracy(const Opts *o, const char *label, const rr_Problem *p,
                            const double ref[3], double *ratio) {
   const rr_Method methods[2] = {RR_METHOD_BDF, RR_METHOD_ADAMS};
-  br_Run runs[2];
-  double rtols[2];
-  int found[2];
+  Contestant ct[3];
+  memset(ct, 0, sizeof ct);
+  double *walls = calloc((size_t)(3 * o->reps), sizeof(double));
+  if (!walls) return;
+  for (int k = 0; k < 3; k++) ct[k].walls = walls + k * o->reps;
   for (int mi = 0; mi < 2; mi++)
-    found[mi] = rootless_at_tol(o, p, methods[mi], ref, &runs[mi], &rtols[mi]) == 0;
-  Rk4Result rk = {0};
-  int have_rk = bm_available() && rk4_for_problem(o, p, ref, &rk) == 0;
-
-  printf("### %s\n\n", label);
-  printf("| integrator | setting | pose error | steps | RHS evals (MuJoCo: mj_forward calls) | "
-         "wall (ms) | / RK4 |\n|---|---|---|---|---|---|---|\n");
-  double best = INFINITY;
-  for (int mi = 0; mi < 2; mi++) {
-    if (!found[mi]) {
-      printf("| rootless %s | no rtol down to 1e-12 reached %.0e |\n", method_name(methods[mi]),
-             o->tol);
-      continue;
-    }
-    const br_Run *r = &runs[mi];
-    best = fmin(best, r->wall);
-    printf("| rootless %s | rtol %.1e | %.2e | %ld | %ld | %.1f | ", method_name(methods[mi]),
-           rtols[mi], bu_pose_error(r->pose, ref), r->stats.steps, r->stats.rhs_evals,
-           1e3 * r->wall);
-    if (have_rk)
-      printf("%.4f |\n", r->wall / rk.wall);
-    else
-      printf("- |\n");
+    ct[mi].found = rootless_at_tol(o, p, methods[mi], ref, &ct[mi].rtol) == 0;
+  Rk4Case rk;
+  if (rk4_case_init(&rk, p) == 0) {
+    ct[2].nsteps = rk4_at_tol(o, &rk, ref);
+    ct[2].found = ct[2].nsteps > 0;
   }
-  if (have_rk)
-    printf("| MuJoCo RK4 | h %.3e s | %.2e | %ld | %ld | %.1f | 1 |\n", rk.h, rk.err, rk.nsteps,
-           4 * rk.nsteps, 1e3 * rk.wall);
-  else
-    printf("| MuJoCo RK4 | not run (%s) |\n", bm_available() ? "no step reached tol" : bm_version());
-  *ratio = have_rk && isfinite(best) ? best / rk.wall : NAN;
-  printf("\n");
+  time_in_turn(o, p, ref, methods, ct, &rk);
+  rk4_case_free(&rk);
+  printf("### %s\n\n", label);
+  print_contestants(o, methods, ct, p->sim.duration, ratio);
+  free(walls);
 }
 
 /* paper-8r with uniform-rod inertia, K = 1e3 and D = 2: stiff */
@@ -452,7 +478,9 @@ static void part_equal_accuracy(const Opts *o, const rr_Problem *p, const double
          "accuracy, with the next tighter one reaching it too. MuJoCo: the largest fixed RK4\n"
          "step (mj_step, 4 mj_forward per step) reaching it, found by doubling the step count\n"
          "from h = 10 ms until a count and twice it pass, then bisecting the count to 1%%.\n"
-         "Both against the same rootless reference; times exclude model creation.\n\n");
+         "Both against the same rootless reference. The timed runs of the three contestants\n"
+         "are taken in turn, %d rounds, medians; times exclude model creation.\n\n",
+         o->reps);
   equal_accuracy(o, "paper-8r", p, ref, &sum->run_ratio[0]);
   rr_Problem *ps = load_stiff(o);
   double sref[3];
