@@ -59,8 +59,8 @@ run 2 -- animate "$CSV" --length $L --out "$WORK/no/such/dir/a.html"; stderr_has
 CHROMIUM=${ROOTLESS_CHROMIUM:-$(command -v chromium || command -v chromium-browser || true)}
 PROBE=${ROOTLESS_PNG_PROBE:-}
 if [ "$FAILS" != 0 ]; then finish; exit; fi
-if [ -z "$CHROMIUM" ]; then
-  echo "SKIP: no chromium on PATH (apt-get install chromium, or scripts/install-deps.sh); $CHECKS checks passed without a browser"
+if [ -z "$CHROMIUM" ] || [ ! -x "$CHROMIUM" ]; then
+  echo "SKIP: no chromium ${CHROMIUM:+at $CHROMIUM }(apt-get install chromium, or scripts/install-deps.sh); $CHECKS checks passed without a browser"
   exit 77
 fi
 if [ -z "$PROBE" ] || [ ! -x "$PROBE" ]; then
