@@ -17,6 +17,9 @@ include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense sunlinsoldense)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+find_package(OpenMP REQUIRED COMPONENTS C)
 
 set(ROOTLESS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wmissing-prototypes
     -Wstrict-prototypes -Wpointer-arith -Wcast-qual -Wundef)
@@ -44,6 +47,10 @@ add_library(rootless
   src/linsol_structured.c
   src/sundials_fast.c
   src/problem_yaml.c
+  src/shooting.c
+  src/solve_ipopt.c
+  src/plan.c
+  src/result_json.c
 )
 add_library(rootless::rootless ALIAS rootless)
 target_include_directories(rootless
@@ -55,7 +62,8 @@ target_compile_definitions(rootless PRIVATE ROOTLESS_VERSION="${PROJECT_VERSION}
 target_link_libraries(rootless
   PUBLIC  SUNDIALS::cvodes_shared
   PRIVATE SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML m)
+          SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML PkgConfig::IPOPT PkgConfig::CJSON
+          OpenMP::OpenMP_C m)
 set_target_properties(rootless PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line program -------------------------------------------------
@@ -68,6 +76,7 @@ add_executable(rootless_cli
   src/cli/trajectory_csv.c
   src/cli/cmd_simulate.c
   src/cli/cmd_analyze.c
+  src/cli/cmd_plan.c
   src/cli/trajectory_read.c
   src/cli/body_geometry.c
   src/cli/figure_opts.c

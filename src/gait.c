@@ -21,10 +21,13 @@ rr_Gait rr_gait_constant(const rr_GaitParams *p, double phase0) {
   g.params = p;
   g.phase0 = phase0;
   g.node_phase = NULL;
+  g.phase_param = 0;
   return g;
 }
 
-int rr_gait_nparams(const rr_Gait *g) { return RR_GAIT_NPARAMS * g->nnodes; }
+int rr_gait_nparams(const rr_Gait *g) {
+  return RR_GAIT_NPARAMS * g->nnodes + (g->phase_param ? 1 : 0);
+}
 
 static int finite4(const rr_GaitParams *p) {
   return isfinite(p->amplitude) && isfinite(p->frequency) && isfinite(p->phase_lag) &&
@@ -221,9 +224,10 @@ void rr_gait_reference_dp(const rr_Gait *g, double t, int njoints, double *dth, 
         dw = b.dw[k];
         ddw = b.ddw[k];
       }
-      /* phase sensitivity to omega_m */
+      /* phase sensitivity to omega_m: through every complete segment before
+       * a when the node phases are integrals, and through this one */
       double Psi = 0;
-      if (g->nnodes > 1) {
+      if (g->nnodes > 1 && !g->node_phase) {
         for (int l = 0; l < b.a; l++) {
           double h = g->times[l + 1] - g->times[l];
           if (m == l) Psi += 0.5 * h;
@@ -246,6 +250,16 @@ void rr_gait_reference_dp(const rr_Gait *g, double t, int njoints, double *dth, 
       }
     }
   }
-  if (first) *first = 0;
-  if (count) *count = RR_GAIT_NPARAMS * (last + 1);
+  int lo = g->node_phase ? RR_GAIT_NPARAMS * b.a : 0;
+  if (g->phase_param) {
+    /* psi(t) = phase0 + ...: d/d phase0 of (theta, theta_dot, theta_ddot) */
+    for (int j = 0; j < njoints; j++) {
+      JointPartials P;
+      joint_partials(&c, j, &P);
+      for (int o = 0; o < 3; o++)
+        if (out[o]) out[o][(size_t)j * (size_t)np + (size_t)(np - 1)] = P.phi[o][0];
+    }
+  }
+  if (first) *first = lo;
+  if (count) *count = (g->phase_param ? np : RR_GAIT_NPARAMS * (last + 1)) - lo;
 }

@@ -16,10 +16,15 @@ static rr_Status rpr_motion(const rr_Model *m, rr_Data *d, rr_Observation *o,
   double vx = o->pose_rate[0], vy = o->pose_rate[1];
   double ax = o->pose_acc[0], ay = o->pose_acc[1];
   double r2 = dx * dx + dy * dy, r = sqrt(r2);
-  if (!(r >= m->dmin)) {
+  o->rpr_defined = r >= m->dmin;
+  if (!o->rpr_defined) {
+    memset(o->rpr, 0, sizeof o->rpr);
+    memset(o->rpr_rate, 0, sizeof o->rpr_rate);
+    memset(o->rpr_acc, 0, sizeof o->rpr_acc);
+    if (m->nominal == RR_NOMINAL_PPR) return RR_OK;
     snprintf(d->err, sizeof d->err,
-             "the head tip is %.3g m from the base point (%g, %g): the RPR coordinates are "
-             "undefined there; move nominal.base",
+             "the head tip is %.3g m from the base point (%g, %g): the RPR nominal mechanism "
+             "is singular there; move nominal.base",
              r, m->base[0], m->base[1]);
     return RR_ERR_SINGULAR;
   }

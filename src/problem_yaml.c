@@ -66,7 +66,9 @@ typedef enum Kind {
   K_REAL,    /* double */
   K_REALS,   /* doubles: .count inline (double[count]) or owned (double *) per link/joint */
   K_ENUM,    /* an int-sized enum spelled as one of .names */
-  K_STRING   /* char *, owned, never NULL after loading */
+  K_STRING,  /* char *, owned, never NULL after loading */
+  K_BOOL,    /* int, true | false */
+  K_OPTIONS  /* rr_SolverOptions: a free-form mapping of scalars (solver options), owned */
 } Kind;
 
 enum { REQ = 1u << 0, BCAST = 1u << 1 }; /* Key.flags */
@@ -107,6 +109,11 @@ _Static_assert(sizeof(rr_DriveType) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_NominalRates) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Method) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_LinearSolver) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_TargetPoint) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_PlanMode) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_Objective) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_Terminal) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_Expect) == sizeof(int), "enum size");
 
 static const Name NOMINAL_NAMES[] = {{"RPR", RR_NOMINAL_RPR}, {"PPR", RR_NOMINAL_PPR}, {NULL, 0}};
 static const Name FRICTION_NAMES[] = {{"viscous", RR_FRICTION_VISCOUS},
@@ -123,6 +130,48 @@ static const Name METHOD_NAMES[] = {{"bdf", RR_METHOD_BDF}, {"adams", RR_METHOD_
 static const Name LINSOL_NAMES[] = {{"structured", RR_LINSOL_STRUCTURED},
                                     {"dense", RR_LINSOL_DENSE},
                                     {NULL, 0}};
+
+static const Name POINT_NAMES[] = {{"head", RR_TARGET_HEAD}, {"com", RR_TARGET_COM}, {NULL, 0}};
+static const Name MODE_NAMES[] = {{"constant", RR_PLAN_CONSTANT},
+                                  {"schedule", RR_PLAN_SCHEDULE},
+                                  {NULL, 0}};
+static const Name OBJECTIVE_NAMES[] = {{"effort", RR_OBJECTIVE_EFFORT},
+                                       {"energy", RR_OBJECTIVE_ENERGY},
+                                       {"time", RR_OBJECTIVE_TIME},
+                                       {"none", RR_OBJECTIVE_NONE},
+                                       {NULL, 0}};
+static const Name TERMINAL_NAMES[] = {{"equality", RR_TERMINAL_EQUALITY},
+                                      {"box", RR_TERMINAL_BOX},
+                                      {NULL, 0}};
+static const Name EXPECT_NAMES[] = {{"reachable", RR_EXPECT_REACHABLE},
+                                    {"unreachable", RR_EXPECT_UNREACHABLE},
+                                    {NULL, 0}};
+
+static int check_bounds(const double *b, const char *what, char *msg, size_t len) {
+  if (b[0] <= b[1]) return 0;
+  snprintf(msg, len, "%s: lower bound %.15g above upper bound %.15g", what, b[0], b[1]);
+  return 1;
+}
+static int check_horizon_bounds(const rr_Problem *p, char *msg, size_t len) {
+  return check_bounds(p->plan.horizon_bounds, "[T_min, T_max]", msg, len);
+}
+static int check_amplitude(const rr_Problem *p, char *msg, size_t len) {
+  return check_bounds(p->plan.bounds[0], "[lo, hi]", msg, len);
+}
+static int check_frequency(const rr_Problem *p, char *msg, size_t len) {
+  return check_bounds(p->plan.bounds[1], "[lo, hi]", msg, len);
+}
+static int check_phase_lag(const rr_Problem *p, char *msg, size_t len) {
+  return check_bounds(p->plan.bounds[2], "[lo, hi]", msg, len);
+}
+static int check_offset(const rr_Problem *p, char *msg, size_t len) {
+  return check_bounds(p->plan.bounds[3], "[lo, hi]", msg, len);
+}
+static int check_objective(const rr_Problem *p, char *msg, size_t len) {
+  if (p->plan.objective != RR_OBJECTIVE_TIME || p->plan.mode == RR_PLAN_CONSTANT) return 0;
+  snprintf(msg, len, "time needs plan.mode constant (a schedule's node times move with T)");
+  return 1;
+}
 
 /* owned lists take their default entry from the library's default model */
 static double fill_stiffness(void) { return rr_default_model_def().stiffness[0]; }
@@ -190,6 +239,51 @@ static const Key SCHEMA[] = {
     {KEY("simulation.linear_solver", K_ENUM, sim.linear_solver), .names = LINSOL_NAMES},
     {KEY("simulation.max_steps", K_LONG, sim.max_steps), GE(1)},
     {KEY("simulation.max_step", K_REAL, sim.max_step), GE(0)},
+
+    SECTION("target"),
+    {KEY("target.pose", K_REALS, target.pose), .count = 3, .word = "free", .word_value = NAN},
+    {KEY("target.point", K_ENUM, target.point), .names = POINT_NAMES},
+    SECTION("target.tolerance"),
+    {KEY("target.tolerance.position", K_REAL, target.tol_position), GT(0)},
+    {KEY("target.tolerance.heading", K_REAL, target.tol_heading), GT(0)},
+
+    SECTION("plan"),
+    {KEY("plan.horizon", K_REAL, plan.horizon), GT(0)},
+    {KEY("plan.horizon_bounds", K_REALS, plan.horizon_bounds), .count = 2, GT(0),
+     .check = check_horizon_bounds},
+    {KEY("plan.segments", K_INT, plan.segments), GE(1), LE(1000)},
+    {KEY("plan.mode", K_ENUM, plan.mode), .names = MODE_NAMES},
+    {KEY("plan.objective", K_ENUM, plan.objective), .names = OBJECTIVE_NAMES,
+     .check = check_objective},
+    {KEY("plan.terminal", K_ENUM, plan.terminal), .names = TERMINAL_NAMES},
+    SECTION("plan.bounds"),
+    {KEY("plan.bounds.amplitude", K_REALS, plan.bounds[0]), .count = 2, GE(0),
+     .check = check_amplitude},
+    {KEY("plan.bounds.frequency", K_REALS, plan.bounds[1]), .count = 2, .check = check_frequency},
+    {KEY("plan.bounds.phase_lag", K_REALS, plan.bounds[2]), .count = 2, .check = check_phase_lag},
+    {KEY("plan.bounds.offset", K_REALS, plan.bounds[3]), .count = 2, .check = check_offset},
+    {KEY("plan.joint_limit", K_REAL, plan.joint_limit), GT(0)},
+    {KEY("plan.torque_limit", K_REAL, plan.torque_limit), GE(0)},
+    {KEY("plan.starts", K_INT, plan.starts), GE(1), LE(256)},
+    {KEY("plan.derivative_check", K_BOOL, plan.derivative_check)},
+    {KEY("plan.rtol", K_REAL, plan.rtol), GE(1e-15), LT(1)},
+    {KEY("plan.atol", K_REAL, plan.atol), GT(0)},
+    {KEY("plan.verify_rtol", K_REAL, plan.verify_rtol), GE(1e-15), LT(1)},
+    {KEY("plan.verify_atol", K_REAL, plan.verify_atol), GT(0)},
+    {KEY("plan.sens_errcon", K_BOOL, plan.sens_errcon)},
+    {KEY("plan.threads", K_INT, plan.threads), GE(0), LE(256)},
+    {KEY("plan.solver", K_STRING, solver)},
+    {KEY("plan.ipopt", K_OPTIONS, plan.ipopt)},
+    SECTION("plan.nlopt"),
+    {KEY("plan.nlopt.maxeval", K_LONG, plan.nlopt.maxeval), GE(1)},
+    {KEY("plan.nlopt.xtol_rel", K_REAL, plan.nlopt.xtol_rel), GE(0)},
+    {KEY("plan.nlopt.ftol_abs", K_REAL, plan.nlopt.ftol_abs), GE(0)},
+    {KEY("plan.nlopt.maxtime", K_REAL, plan.nlopt.maxtime), GE(0)},
+    {KEY("plan.nlopt.weight_heading", K_REAL, plan.nlopt.weight_heading), GE(0)},
+    {KEY("plan.nlopt.weight_objective", K_REAL, plan.nlopt.weight_objective), GE(0)},
+    {KEY("plan.nlopt.seed", K_INT, plan.nlopt.seed), GE(0)},
+
+    {KEY("expect", K_ENUM, expect), .names = EXPECT_NAMES},
 };
 
 #define NKEYS (sizeof SCHEMA / sizeof SCHEMA[0])
@@ -207,6 +301,10 @@ static void problem_defaults(rr_Problem *p) {
   p->phase0 = rr_default_gait_phase0();
   p->nominal_rates = RR_RATES_ZERO;
   p->sim = rr_default_sim_options();
+  p->target = rr_default_target();
+  p->plan = rr_default_plan_options();
+  p->plan.horizon = 0.0; /* absent: simulation.duration (resolved after reading) */
+  p->expect = RR_EXPECT_REACHABLE;
 }
 
 /* ---- schema look-ups ------------------------------------------------------- */
@@ -688,6 +786,64 @@ static rr_Status read_string(Loader *L, const Key *k, struct fy_node *n, struct 
   return *out ? RR_OK : no_memory(L);
 }
 
+static rr_Status read_bool(Loader *L, const Key *k, struct fy_node *n, struct fy_node *fb,
+                           int *out) {
+  static const char *yes[] = {"true", "True", "TRUE"}, *no[] = {"false", "False", "FALSE"};
+  char text[TEXT_LEN], got[96];
+  if (scalar_text(n, text, sizeof text) && is_plain(n))
+    for (int i = 0; i < 3; i++) {
+      if (strcmp(text, yes[i]) == 0) return (*out = 1, RR_OK);
+      if (strcmp(text, no[i]) == 0) return (*out = 0, RR_OK);
+    }
+  return fail_at(L, n, fb, k->path, "expected true or false, got %s", describe(n, got, sizeof got));
+}
+
+/* A free-form mapping of solver options: each value an integer, a number or
+ * a word, kept as given for the solver to judge. */
+static rr_Status read_options(Loader *L, const Key *k, struct fy_node *n, struct fy_node *fb,
+                              rr_SolverOptions *out) {
+  char got[96], path[PATH_LEN], text[TEXT_LEN];
+  out->n = 0;
+  out->items = NULL;
+  if (is_null(n)) return RR_OK;
+  if (!fy_node_is_mapping(n))
+    return fail_at(L, n, fb, k->path, "expected a mapping of solver options, got %s",
+                   describe(n, got, sizeof got));
+  int m = fy_node_mapping_item_count(n);
+  out->items = calloc((size_t)(m > 0 ? m : 1), sizeof(rr_SolverOption));
+  if (!out->items) return no_memory(L);
+  void *it = NULL;
+  struct fy_node_pair *pr;
+  while ((pr = fy_node_mapping_iterate(n, &it))) {
+    struct fy_node *kn = fy_node_pair_key(pr), *v = fy_node_pair_value(pr);
+    rr_SolverOption *o = &out->items[out->n];
+    if (!scalar_text(kn, o->name, sizeof o->name))
+      return fail_at(L, kn, n, k->path, "option names must be short words, got %s",
+                     describe(kn, got, sizeof got));
+    snprintf(path, sizeof path, "%s.%s", k->path, o->name);
+    if (!scalar_text(v, text, sizeof text) || strlen(text) >= sizeof o->string)
+      return fail_at(L, v, kn, path, "expected a number or a word, got %s",
+                     describe(v, got, sizeof got));
+    if (is_plain(v) && is_nonfinite_text(text))
+      return fail_at(L, v, kn, path, "not a finite number: %s", text);
+    if (is_plain(v) && is_integer_text(text)) {
+      errno = 0;
+      o->integer = strtol(text, NULL, 10);
+      if (errno == ERANGE) return fail_at(L, v, kn, path, "integer out of range: %s", text);
+      o->type = RR_OPT_INTEGER;
+    } else if (is_plain(v) && is_number_text(text)) {
+      o->number = parse_double(text);
+      if (!isfinite(o->number)) return fail_at(L, v, kn, path, "not a finite number: %s", text);
+      o->type = RR_OPT_NUMBER;
+    } else {
+      memcpy(o->string, text, strlen(text) + 1); /* fits: checked above */
+      o->type = RR_OPT_STRING;
+    }
+    out->n++;
+  }
+  return RR_OK;
+}
+
 /* ---- lists ----------------------------------------------------------------- */
 
 /* "3 values", "9 values, one per link (robot.links = 9)" */
@@ -774,6 +930,8 @@ static rr_Status read_key(Loader *L, const Key *k, struct fy_node *n, struct fy_
       if (!st) memcpy(dst, &e, sizeof e);
       return st;
     case K_STRING: return read_string(L, k, n, kn, dst);
+    case K_BOOL: return read_bool(L, k, n, kn, dst);
+    case K_OPTIONS: return read_options(L, k, n, kn, dst);
   }
   return RR_OK;
 }
@@ -794,6 +952,12 @@ static rr_Status read_all(Loader *L) {
 }
 
 static void link_model(rr_Problem *p) {
+  if (!(p->plan.horizon > 0)) p->plan.horizon = p->sim.duration;
+  if (p->solver && !p->solver[0]) {
+    free(p->solver);
+    p->solver = dup_text("ipopt", 5);
+  }
+  snprintf(p->plan.solver, sizeof p->plan.solver, "%s", p->solver ? p->solver : "ipopt");
   p->model.nlinks = p->links;
   p->model.length = p->length;
   p->model.mass = p->mass;
@@ -810,6 +974,8 @@ static rr_Status library_checks(Loader *L) {
   rr_model_destroy(m);
   if (rr_sim_options_check(&L->p->sim, msg, (int)sizeof msg) != RR_OK)
     return report(L, RR_ERR_INPUT, NOWHERE, "", "%s", msg);
+  if (rr_plan_options_check(&L->p->plan, NULL, msg, (int)sizeof msg) != RR_OK)
+    return report(L, RR_ERR_INPUT, locate_key(L, (size_t)find_key("plan")), "plan", "%s", msg);
   rr_Gait g;
   rr_problem_gait(L->p, &g);
   if (rr_gait_check(&g, msg, (int)sizeof msg) != RR_OK)
@@ -967,6 +1133,8 @@ static rr_Status check_override_key(Loader *L, Where w, const char *key) {
       return report(L, RR_ERR_INPUT, w, path, "%s", msg);
     }
     if (!dot) return RR_OK;
+    if (SCHEMA[i].kind == K_OPTIONS && !strchr(dot + 1, '.') && dot[1])
+      return RR_OK; /* a solver option: the solver judges its name */
     if (SCHEMA[i].kind != K_SECTION)
       return report(L, RR_ERR_INPUT, w, key, "%s takes a value, not keys", path);
     snprintf(section, sizeof section, "%s", path);
@@ -1124,6 +1292,7 @@ void rr_problem_free(rr_Problem *p) {
   for (size_t i = 0; i < NKEYS; i++) {
     if (SCHEMA[i].kind == K_STRING) free(*(char **)field(p, &SCHEMA[i]));
     if (per_n(&SCHEMA[i])) free(*(double **)field(p, &SCHEMA[i]));
+    if (SCHEMA[i].kind == K_OPTIONS) free(((rr_SolverOptions *)field(p, &SCHEMA[i]))->items);
   }
   free(p->source);
   free(p);
@@ -1222,6 +1391,19 @@ static void write_key(FILE *f, const rr_Problem *p, const Key *k) {
       fputs(enum_name(k, e), f);
       break;
     case K_STRING: write_string(f, *(const char *const *)src); break;
+    case K_BOOL: fputs(*(const int *)src ? "true" : "false", f); break;
+    case K_OPTIONS: {
+      const rr_SolverOptions *o = src;
+      if (o->n == 0) fputs("{}", f);
+      for (int i = 0; i < o->n; i++) {
+        const rr_SolverOption *it = &o->items[i];
+        fprintf(f, "\n%*s%s: ", 2 * depth(k->path) + 2, "", it->name);
+        if (it->type == RR_OPT_INTEGER) fprintf(f, "%ld", it->integer);
+        else if (it->type == RR_OPT_NUMBER) write_real(f, k, it->number);
+        else write_string(f, it->string);
+      }
+      break;
+    }
   }
   fputc('\n', f);
 }
@@ -1231,4 +1413,33 @@ rr_Status rr_problem_write_yaml(const rr_Problem *p, FILE *f) {
   fputs("# rootless problem, resolved: every key with its value\n", f);
   for (size_t i = 0; i < NKEYS; i++) write_key(f, p, &SCHEMA[i]);
   return ferror(f) ? RR_ERR_IO : RR_OK;
+}
+
+/* The resolved problem as JSON (for plan results): our YAML, re-emitted by
+ * libfyaml in JSON mode. */
+char *rr_problem_to_json(const rr_Problem *p) {
+  FILE *f = tmpfile();
+  if (!f) return NULL;
+  char *text = NULL, *json = NULL;
+  long len = -1;
+  if (rr_problem_write_yaml(p, f) == RR_OK && fflush(f) == 0) len = ftell(f);
+  if (len >= 0 && (text = malloc((size_t)len + 1)) != NULL) {
+    rewind(f);
+    if (fread(text, 1, (size_t)len, f) == (size_t)len) {
+      text[len] = '\0';
+      struct fy_parse_cfg cfg;
+      memset(&cfg, 0, sizeof cfg);
+      cfg.flags = FYPCF_QUIET;
+      cfg.diag = quiet_diag();
+      struct fy_document *doc = fy_document_build_from_string(&cfg, text, (size_t)len);
+      if (doc) {
+        json = fy_emit_document_to_string(doc, FYECF_MODE_JSON | FYECF_WIDTH_INF);
+        fy_document_destroy(doc);
+      }
+      if (cfg.diag) fy_diag_destroy(cfg.diag);
+    }
+  }
+  free(text);
+  fclose(f);
+  return json;
 }

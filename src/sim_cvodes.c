@@ -30,12 +30,11 @@ struct rr_Sim {
   SUNContext ctx;
   void *cv;
   N_Vector y, q;
+  N_Vector yt, ydt;           /* scratch for rr_sim_rhs */
   SUNMatrix J;
   SUNLinearSolver LS;
   rr_Data *d;
   rr_Gait gait;
-  double *phases;
-  int phases_cap;
   double *ref, *refd, *refdd; /* (nj) */
   double *Mv;                 /* (3 x n) nominal rows of M, prescribed drive */
   double Lvv[9];              /* Cholesky factor of M_vv, prescribed drive */
@@ -413,6 +412,8 @@ rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt, char *err
   s->cv = CVodeCreate(opt->method == RR_METHOD_ADAMS ? CV_ADAMS : CV_BDF, s->ctx);
   s->y = N_VNew_Serial(s->nx, s->ctx);
   s->q = N_VNew_Serial(RR_NQUAD, s->ctx);
+  s->yt = N_VNew_Serial(s->nx, s->ctx);
+  s->ydt = N_VNew_Serial(s->nx, s->ctx);
   s->J = SUNDenseMatrix(s->nx, s->nx, s->ctx);
   /* Debian's SUNDIALS is built unoptimized: give CVODES our compiled
    * vector and matrix kernels (sundials_fast.c); its clones inherit them */
@@ -424,7 +425,7 @@ rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt, char *err
   s->d = rr_data_create(model);
   const size_t n = (size_t)s->n, nj = (size_t)s->nj;
   s->ref = calloc(9 * nj + 3 * n + 5 * n, sizeof(double));
-  if (!s->cv || !s->y || !s->q || !s->J || !s->LS || !s->d || !s->ref) goto oom;
+  if (!s->cv || !s->y || !s->q || !s->yt || !s->ydt || !s->J || !s->LS || !s->d || !s->ref) goto oom;
   s->refd = s->ref + nj;
   s->refdd = s->refd + nj;
   s->Mv = s->refdd + nj;
@@ -454,11 +455,12 @@ void rr_sim_destroy(rr_Sim *s) {
   if (s->J) SUNMatDestroy(s->J);
   if (s->y) N_VDestroy(s->y);
   if (s->q) N_VDestroy(s->q);
+  if (s->yt) N_VDestroy(s->yt);
+  if (s->ydt) N_VDestroy(s->ydt);
   if (s->yS) N_VDestroyVectorArray(s->yS, s->ns_cap);
   if (s->qS) N_VDestroyVectorArray(s->qS, s->ns_cap);
   rr_data_destroy(s->d);
   free(s->ref);
-  free(s->phases);
   free(s->S0);
   free(s->dp);
   free(s->dref);
@@ -599,6 +601,7 @@ static rr_Status init_cvodes(rr_Sim *s, double t0) {
 
 rr_Status rr_sim_reset(rr_Sim *s, double t0, const double *y0, const rr_Gait *g) {
   s->err[0] = s->rhs_err[0] = s->cv_err[0] = '\0';
+  s->ntangent = 0; /* like CVODES' own counters, from this reset on */
   s->rhs_status = RR_OK;
   if (rr_gait_check(g, s->err, sizeof s->err) != RR_OK) return RR_ERR_INPUT;
   if (!isfinite(t0)) return fail(s, RR_ERR_INPUT, "rr_sim_reset: t0 is not finite", 0);
@@ -614,16 +617,6 @@ rr_Status rr_sim_reset(rr_Sim *s, double t0, const double *y0, const rr_Gait *g)
     return RR_ERR_INPUT;
   }
   s->gait = *g;
-  if (g->nnodes > 1 && !g->node_phase) {
-    if (g->nnodes > s->phases_cap) {
-      free(s->phases);
-      s->phases = malloc((size_t)g->nnodes * sizeof(double));
-      s->phases_cap = s->phases ? g->nnodes : 0;
-      if (!s->phases) return RR_ERR_MEMORY;
-    }
-    rr_gait_node_phases(g, s->phases);
-    s->gait.node_phase = s->phases;
-  }
   memcpy(N_VGetArrayPointer(s->y), y0, (size_t)s->nx * sizeof(double));
   return init_cvodes(s, t0);
 }
@@ -674,6 +667,20 @@ rr_Status rr_sim_quadratures(rr_Sim *s, double *q, double *dq) {
     if (f != CV_SUCCESS) return fail(s, RR_ERR_INTEGRATOR, "CVodeGetQuadSens", f);
     for (int i = 0; i < s->ns; i++)
       memcpy(dq + (size_t)i * RR_NQUAD, N_VGetArrayPointer(s->qS[i]), RR_NQUAD * sizeof(double));
+  }
+  return RR_OK;
+}
+
+rr_Status rr_sim_rhs(rr_Sim *s, const rr_Gait *g, double t, const double *y, double *ydot) {
+  rr_Gait saved = s->gait;
+  s->gait = *g;
+  memcpy(N_VGetArrayPointer(s->yt), y, (size_t)s->nx * sizeof(double));
+  int f = rhs(t, s->yt, s->ydt, s);
+  memcpy(ydot, N_VGetArrayPointer(s->ydt), (size_t)s->nx * sizeof(double));
+  s->gait = saved;
+  if (f != 0) {
+    snprintf(s->err, sizeof s->err, "right-hand side at t = %.9g s: %s", t, s->rhs_err);
+    return s->rhs_status != RR_OK ? s->rhs_status : RR_ERR_NONFINITE;
   }
   return RR_OK;
 }

@@ -16,7 +16,7 @@ static const rr_GaitParams nodes[4] = {
 static const double times[4] = {0.0, 0.7, 1.5, 2.0};
 
 static rr_Gait schedule(void) {
-  rr_Gait g = {4, times, nodes, 0.4, NULL};
+  rr_Gait g = {4, times, nodes, 0.4, NULL, 0};
   return g;
 }
 
@@ -74,7 +74,7 @@ static void test_schedule_continuity(void **state) {
                               nodes[2].offset)) < 1e-12);
 }
 
-static void check_param_derivatives(const rr_Gait *g0, rr_GaitParams *params) {
+static void check_param_derivatives(rr_Gait *g0, rr_GaitParams *params) {
   int np = rr_gait_nparams(g0);
   double dth[NJ * 16], dthd[NJ * 16], dthdd[NJ * 16];
   const double h = 1e-6;
@@ -82,7 +82,9 @@ static void check_param_derivatives(const rr_Gait *g0, rr_GaitParams *params) {
     int first, count;
     rr_gait_reference_dp(g0, t, NJ, dth, dthd, dthdd, &first, &count);
     for (int q = 0; q < np; q++) {
-      double *x = (double *)&params[q / 4] + q % 4, x0 = *x;
+      /* the parameter itself: a node's (A, omega, beta, gamma), or phase0 */
+      double *x = (g0->phase_param && q == np - 1) ? &g0->phase0 : (double *)&params[q / 4] + q % 4;
+      double x0 = *x;
       double p[3][NJ], m[3][NJ];
       *x = x0 + h;
       rr_gait_reference(g0, t, NJ, p[0], p[1], p[2]);
@@ -115,15 +117,30 @@ static void test_schedule_param_derivatives(void **state) {
   (void)state;
   rr_GaitParams p[4];
   memcpy(p, nodes, sizeof p);
-  rr_Gait g = {4, times, p, 0.4, NULL};
+  rr_Gait g = {4, times, p, 0.4, NULL, 0};
   check_param_derivatives(&g, p);
+}
+
+/* one shooting segment's gait: two nodes, the phase at the first a parameter */
+static void test_segment_param_derivatives(void **state) {
+  (void)state;
+  rr_GaitParams p[2];
+  memcpy(p, nodes + 1, sizeof p);
+  const double seg[2] = {0.7, 1.5};
+  rr_Gait g = {2, seg, p, 1.1, NULL, 1};
+  assert_int_equal(rr_gait_nparams(&g), 9);
+  check_param_derivatives(&g, p);
+  rr_GaitParams c = nodes[0];
+  rr_Gait k = rr_gait_constant(&c, 0.2);
+  k.phase_param = 1;
+  check_param_derivatives(&k, &c);
 }
 
 static void test_check(void **state) {
   (void)state;
   char err[128];
   double bad_times[4] = {0.0, 0.7, 0.7, 2.0};
-  rr_Gait g = {4, bad_times, nodes, 0.4, NULL};
+  rr_Gait g = {4, bad_times, nodes, 0.4, NULL, 0};
   assert_int_equal(rr_gait_check(&g, err, sizeof err), RR_ERR_INPUT);
   rr_GaitParams p = nodes[0];
   p.frequency = NAN;
@@ -138,6 +155,7 @@ int main(void) {
       cmocka_unit_test(test_schedule_continuity),
       cmocka_unit_test(test_constant_param_derivatives),
       cmocka_unit_test(test_schedule_param_derivatives),
+      cmocka_unit_test(test_segment_param_derivatives),
       cmocka_unit_test(test_check),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -33,6 +33,7 @@ typedef struct rr_Gait {
   const rr_GaitParams *params; /* (nnodes) parameter vector at each node */
   double phase0;               /* psi(t_0) (rad); for a constant gait psi(0) */
   const double *node_phase;    /* (nnodes) psi at each node; NULL: computed on the fly */
+  int phase_param;             /* nonzero: phase0 is a parameter too (see rr_gait_reference_dp) */
 } rr_Gait;
 
 /* The paper's gait: A = pi/6, omega = pi, beta = 2 pi/3, gamma = 0, psi_0 = pi/3. */
@@ -55,10 +56,12 @@ void rr_gait_reference(const rr_Gait *g, double t, int njoints,
 
 /* Derivatives of the reference with respect to the gait's parameters.
  * For a constant gait the parameters are (A, omega, beta, gamma); for a
- * schedule, the 4 parameters of every node in order, 4 * nnodes in all.
- * Outputs are row-major (njoints x nparams); any may be NULL. Only the
- * columns of nodes that influence time t are nonzero, and *first, *count
- * (if not NULL) give that column range. The phase0 is not a parameter. */
+ * schedule, the 4 parameters of every node in order, 4 * nnodes in all; with
+ * phase_param set, phase0 is one more, the last. Outputs are row-major
+ * (njoints x nparams); any may be NULL. Only the columns in [*first, *first
+ * + *count) (if not NULL) can be nonzero at time t. With node_phase given,
+ * the node phases are taken as they are (not as integrals of omega), so
+ * the derivatives see only the current segment's omega. */
 void rr_gait_reference_dp(const rr_Gait *g, double t, int njoints,
                           double *dth, double *dthd, double *dthdd,
                           int *first, int *count);

@@ -42,12 +42,18 @@
 
 #include "rootless/gait.h"
 #include "rootless/model.h"
+#include "rootless/plan.h"
 #include "rootless/sim.h"
 #include "rootless/status.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+typedef enum rr_Expect {
+  RR_EXPECT_REACHABLE = 0,  /* a gait within the bounds reaches the target */
+  RR_EXPECT_UNREACHABLE = 1 /* none does: every solver must report it not reached */
+} rr_Expect;
 
 typedef struct rr_Problem {
   char *source;          /* file name the problem was read from (owned) */
@@ -72,6 +78,15 @@ typedef struct rr_Problem {
 
   /* simulation */
   rr_SimOptions sim;
+
+  /* planning: the target and the plan options (plan.ipopt items owned);
+   * plan.horizon absent means simulation.duration */
+  rr_Target target;
+  rr_PlanOptions plan;
+  char *solver;          /* plan.solver (owned): "ipopt" or "nlopt:ALG" */
+
+  /* benchmark problems: what a planner should find */
+  rr_Expect expect;
 } rr_Problem;
 
 /* Where a problem diagnostic points. */
@@ -97,6 +112,10 @@ void rr_problem_free(rr_Problem *p);
  * same values (every key present, defaults filled in, doubles as %.17g).
  * Returns RR_ERR_IO if writing fails. */
 rr_Status rr_problem_write_yaml(const rr_Problem *p, FILE *f);
+
+/* The resolved problem as a JSON object text (malloc'd; free it), or NULL
+ * when out of memory. */
+char *rr_problem_to_json(const rr_Problem *p);
 
 /* The problem's constant gait: *out points at p->gait, so p must outlive it. */
 rr_Status rr_problem_gait(const rr_Problem *p, rr_Gait *out);

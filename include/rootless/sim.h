@@ -51,6 +51,7 @@ typedef struct rr_SimOptions {
 rr_SimOptions rr_default_sim_options(void);
 rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, int errlen);
 
+/* Counts since the last reset (CVodeReInit starts CVODES' counters afresh). */
 typedef struct rr_SimStats {
   long steps;        /* internal steps */
   long rhs_evals;    /* right-hand-side evaluations, the Jacobian's included */
@@ -120,6 +121,10 @@ rr_Status rr_sim_set_energy_smoothing(rr_Sim *sim, double eps);
 /* Watch a flag (set by a signal handler): once it is nonzero the next
  * right-hand side stops the integration with RR_ERR_INTERRUPTED. */
 void rr_sim_set_interrupt(rr_Sim *sim, const volatile sig_atomic_t *flag);
+
+/* The right-hand side y_dot = f(t, y) under gait g (nstates each), outside
+ * any integration. */
+rr_Status rr_sim_rhs(rr_Sim *sim, const rr_Gait *g, double t, const double *y, double *ydot);
 
 double rr_sim_time(const rr_Sim *sim);
 void rr_sim_stats(const rr_Sim *sim, rr_SimStats *stats);

@@ -23,6 +23,7 @@ extern volatile sig_atomic_t rr_cli_interrupted;
 typedef int (*rr_CommandFn)(int argc, char **argv);
 int rr_cmd_simulate(int argc, char **argv);
 int rr_cmd_analyze(int argc, char **argv);
+int rr_cmd_plan(int argc, char **argv);
 
 /* --- shared option handling (args.c) ---------------------------------------- */
 

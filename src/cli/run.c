@@ -16,6 +16,7 @@ void rr_cli_run(const rr_Problem *p, const rr_Model *m, const rr_Gait *g, rr_Sam
   rr_Sim *sim = NULL;
   rr_Observation o;
   double th1 = 0, t0 = rr_cli_now();
+  int have_th1 = 0;
   if (!y || !buf || !d) {
     res->status = RR_ERR_MEMORY;
     snprintf(res->message, sizeof res->message, "out of memory");
@@ -45,12 +46,15 @@ void rr_cli_run(const rr_Problem *p, const rr_Model *m, const rr_Gait *g, rr_Sam
       snprintf(res->message, sizeof res->message, "%s", rr_sim_error(sim));
       break;
     }
-    res->status = rr_observe(m, d, g, t, y, k > 0 ? &th1 : NULL, &o);
+    res->status = rr_observe(m, d, g, t, y, k > 0 && have_th1 ? &th1 : NULL, &o);
     if (res->status != RR_OK) {
       snprintf(res->message, sizeof res->message, "at t = %.6g s: %s", t, rr_data_error(d));
       break;
     }
-    th1 = o.rpr[0];
+    if (o.rpr_defined) {
+      th1 = o.rpr[0];
+      have_th1 = 1;
+    }
     res->t_end = t;
     if (fn && fn(&o, y, user)) break;
     if (progress) {

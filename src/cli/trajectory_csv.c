@@ -27,9 +27,13 @@ void rr_csv_row(FILE *f, const rr_Observation *o, int nj) {
   vals(f, o->pose_rate, 3);
   vals(f, o->qd, nj);
   vals(f, o->pose_acc, 3);
-  vals(f, o->rpr, 3);
-  vals(f, o->rpr_rate, 3);
-  vals(f, o->rpr_acc, 3);
+  if (o->rpr_defined) {
+    vals(f, o->rpr, 3);
+    vals(f, o->rpr_rate, 3);
+    vals(f, o->rpr_acc, 3);
+  } else {
+    fputs(",,,,,,,,,", f); /* undefined on the base point: left empty, never NaN */
+  }
   vals(f, o->com, 2);
   vals(f, o->com_vel, 2);
   vals(f, o->tau, nj);

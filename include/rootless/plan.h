@@ -1,0 +1,188 @@
+/* rootless/plan.h: gait planning to a target head pose.
+ *
+ * Direct multiple shooting (Bock and Plitt) over serpenoid gait parameters:
+ * the horizon [0, T] is split into S segments; the decision variables are the
+ * gait parameters (one vector, or one per node for a schedule) and the state
+ * at every node after the first (the first is the initial state, with the
+ * joints on the reference, so it depends on the gait). Constraints: continuity
+ * between segments, the terminal pose on the target (or within a box of the
+ * tolerance), joint limits at the nodes and |A| + |gamma| <= q_max, an
+ * optional torque limit. Derivatives come from CVODES forward sensitivities;
+ * the NLP is solved by Ipopt (a limited-memory Hessian) or, for comparison, by
+ * an NLopt algorithm on the single-shooting terminal error. Every result is
+ * verified by one tight single-shooting simulation of the returned gait. */
+#ifndef ROOTLESS_PLAN_H
+#define ROOTLESS_PLAN_H
+
+#include "rootless/gait.h"
+#include "rootless/model.h"
+#include "rootless/sim.h"
+#include "rootless/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum rr_PlanMode {
+  RR_PLAN_CONSTANT = 0, /* one parameter vector for the whole horizon */
+  RR_PLAN_SCHEDULE = 1  /* a vector at each of the S+1 nodes, smoothly blended */
+} rr_PlanMode;
+
+typedef enum rr_Objective {
+  RR_OBJECTIVE_EFFORT = 0, /* integral of sum tau_j^2 */
+  RR_OBJECTIVE_ENERGY = 1, /* integral of positive mechanical power, smoothed */
+  RR_OBJECTIVE_TIME = 2,   /* the horizon T itself, free within plan.horizon_bounds */
+  RR_OBJECTIVE_NONE = 3    /* feasibility only */
+} rr_Objective;
+
+typedef enum rr_TargetPoint {
+  RR_TARGET_HEAD = 0, /* the head tip (x_h, y_h) and heading phi_1 */
+  RR_TARGET_COM = 1   /* the centre of mass, and the head's heading phi_1 */
+} rr_TargetPoint;
+
+typedef enum rr_Terminal {
+  RR_TERMINAL_EQUALITY = 0, /* the terminal pose equals the target */
+  RR_TERMINAL_BOX = 1       /* each component within the tolerance of the target */
+} rr_Terminal;
+
+typedef struct rr_Target {
+  double pose[3];          /* x, y (m), phi (rad); NaN marks a free component */
+  rr_TargetPoint point;
+  double tol_position;     /* (m): distance of the reached point from the target */
+  double tol_heading;      /* (rad) */
+} rr_Target;
+
+/* One solver option from a free-form problem-file mapping (plan.ipopt). */
+typedef enum rr_OptionType { RR_OPT_NUMBER = 0, RR_OPT_INTEGER = 1, RR_OPT_STRING = 2 } rr_OptionType;
+typedef struct rr_SolverOption {
+  char name[64];
+  rr_OptionType type;
+  double number;
+  long integer;
+  char string[64];
+} rr_SolverOption;
+typedef struct rr_SolverOptions {
+  int n;
+  rr_SolverOption *items; /* (n), owned by whoever filled it */
+} rr_SolverOptions;
+
+typedef struct rr_NloptOptions {
+  long maxeval;       /* objective evaluations */
+  double xtol_rel;
+  double ftol_abs;
+  double maxtime;     /* s; 0: none */
+  double weight_heading; /* (m/rad)^2: weight of the heading error against position */
+  double weight_objective; /* weight of the plan objective in the NLopt cost */
+  int seed;           /* for the global algorithms */
+} rr_NloptOptions;
+
+typedef struct rr_PlanOptions {
+  double horizon;          /* T (s) */
+  double horizon_bounds[2];/* [T_min, T_max] (s) with RR_OBJECTIVE_TIME */
+  int segments;            /* S >= 1 */
+  rr_PlanMode mode;
+  rr_Objective objective;
+  rr_Terminal terminal;
+  double bounds[4][2];     /* [lo, hi] of (A, omega, beta, gamma) */
+  double joint_limit;      /* q_max (rad) */
+  double torque_limit;     /* |tau_j| at the nodes (N m); 0: none */
+  int starts;              /* deterministic initial guesses, the best verified kept */
+  int derivative_check;    /* compare the constraint Jacobian with central differences */
+  double rtol, atol;       /* integrator tolerances while iterating */
+  double verify_rtol, verify_atol; /* for the verification run */
+  int sens_errcon;         /* sensitivities in CVODES' error test while iterating */
+  int threads;             /* segment integrations in parallel; 0: one per core */
+  char solver[32];         /* "ipopt", or "nlopt:ALG" */
+  rr_SolverOptions ipopt;  /* passed to Ipopt as given */
+  rr_NloptOptions nlopt;
+} rr_PlanOptions;
+
+/* Defaults (documented in README.md): T = 10 s, S = 10, constant gait,
+ * effort, equality terminal, A in [0, 1] rad, omega in [0.5, 12] rad/s,
+ * beta in [-pi, pi], gamma in [-0.5, 0.5] rad, q_max 1.2 rad, no torque
+ * limit, 1 start, rtol 1e-7 / atol 1e-9 while iterating, verification at
+ * 1e-10 / 1e-12, Ipopt. */
+rr_PlanOptions rr_default_plan_options(void);
+rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 rad */
+/* Check options, and the target unless t is NULL. */
+rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
+                                int errlen);
+
+typedef enum rr_PlanStatus {
+  RR_PLAN_REACHED = 0,     /* verified pose within the tolerance */
+  RR_PLAN_NOT_REACHED = 1, /* the solver stopped; the verified pose misses the target */
+  RR_PLAN_INFEASIBLE = 2,  /* the solver proved the constraints inconsistent, and it misses */
+  RR_PLAN_FAILED = 3       /* a numerical failure stopped the plan */
+} rr_PlanStatus;
+const char *rr_plan_status_str(rr_PlanStatus s); /* "reached", "not_reached", ... */
+
+/* What a plan found. Arrays are owned by the result. */
+typedef struct rr_PlanResult {
+  rr_PlanStatus status;
+  char solver[32];          /* "ipopt", "nlopt:cobyla", ... */
+  int solver_code;          /* the solver's own return code */
+  char solver_status[64];   /* and its name (Solve_Succeeded, XTOL_REACHED, ...) */
+  char message[512];        /* why, in a sentence */
+  rr_PlanMode mode;
+  int nnodes;               /* 1 (constant) or S + 1 */
+  rr_GaitParams *params;    /* (nnodes) */
+  double *times;            /* (nnodes) node times (s) */
+  double *phases;           /* (nnodes) psi at each node (rad) */
+  double phase0;
+  double horizon;           /* T (s) */
+  double reached[3];        /* the verified terminal x, y (of the target point), phi */
+  double head[3];           /* the verified terminal head pose */
+  double com[2];            /* the verified terminal centre of mass */
+  double err_position;      /* (m), free components excluded */
+  double err_heading;       /* (rad), wrapped to [0, pi]; 0 when free */
+  double objective;         /* the verified objective value */
+  double solver_objective;  /* the objective the solver reported */
+  int iterations;
+  double simulations;       /* forward-model integrations in horizon equivalents */
+  long rhs_evaluations;     /* every RHS evaluation, sensitivity and Jacobian directions included */
+  double wall_time;         /* s */
+  int start;                /* which initial guess gave this result (0-based) */
+  int starts;               /* how many were run */
+  double jacobian_check;    /* largest relative Jacobian error (derivative_check), else -1 */
+} rr_PlanResult;
+
+void rr_plan_result_free(rr_PlanResult *r); /* frees the arrays, not r */
+
+/* Progress reports while a solver works; return nonzero to stop. */
+typedef struct rr_PlanProgress {
+  int start, starts;        /* which initial guess, of how many */
+  int iteration;
+  double objective;
+  double infeasibility;     /* constraint violation (max norm, scaled) */
+  double elapsed;           /* s */
+} rr_PlanProgress;
+typedef int (*rr_PlanCallback)(const rr_PlanProgress *p, void *user);
+
+/* A planning problem: everything rr_plan needs besides the options. */
+typedef struct rr_PlanProblem {
+  const rr_Model *model;
+  rr_GaitParams gait;       /* the initial guess (and the constant gait of a warm start) */
+  double phase0;            /* psi(0) (rad), not optimized */
+  double head[3];           /* initial head pose */
+  rr_NominalRates nominal_rates;
+  rr_Target target;
+  const rr_GaitParams *warm_params; /* (warm_nnodes) a previous result, or NULL */
+  int warm_nnodes;
+  double warm_horizon;      /* 0: the options' horizon */
+} rr_PlanProblem;
+
+/* Plan. Fills *out (to free with rr_plan_result_free) unless it returns an
+ * input error; a numerical failure or a missed target is reported in
+ * out->status with RR_OK returned. interrupt (may be NULL) stops the work
+ * when nonzero. */
+rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
+                  void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                  char *err, int errlen);
+
+/* The gait a result describes (pointing into r). */
+rr_Gait rr_plan_result_gait(const rr_PlanResult *r);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,259 @@
+/* cmd_plan.c: `rootless plan PROBLEM.yaml [--target X,Y,PHI] [--out RESULT.json]
+ * [--trajectory FILE.csv] [--warm-start RESULT.json]`: find the gait that
+ * takes the head to a target pose, verify it, and report. */
+#include <getopt.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "rootless/result.h"
+
+static void usage(FILE *f) {
+  fprintf(f,
+          "usage: rootless plan PROBLEM.yaml [--set KEY=VALUE]... [--target X,Y,PHI]\n"
+          "                     [--out RESULT.json] [--trajectory FILE.csv]\n"
+          "                     [--warm-start RESULT.json] [--quiet]\n\n"
+          "Find serpenoid gait parameters that take the robot from its initial pose to the\n"
+          "target pose (target.pose in the problem, or --target) by direct multiple shooting\n"
+          "with CVODES sensitivities and Ipopt (plan.solver). The returned gait is then\n"
+          "simulated once more from the start at plan.verify_rtol, and only that verified\n"
+          "pose decides the status: reached, not_reached or infeasible.\n\n"
+          "options:\n"
+          "  --target X,Y,PHI        target pose (m, m, rad); a component may be `free`\n"
+          "  --out RESULT.json       the result (default: standard output)\n"
+          "  --trajectory FILE.csv   the verified motion, in `rootless simulate`'s columns\n"
+          "  --warm-start FILE.json  start from a previous result's gait\n"
+          "  --set KEY=VALUE         override a problem key (repeatable)\n"
+          "  --quiet                 no progress and no summary on standard error\n"
+          "  --help                  this text\n\n"
+          "exit codes: 0 reached, 2 bad input, 3 not reached / infeasible / numerical\n"
+          "failure, 130 interrupted\n");
+}
+
+typedef struct PlanArgs {
+  const char *out, *trajectory, *warm, *target;
+  char target_set[256];
+} PlanArgs;
+
+enum { OPT_OUT = 256, OPT_TRAJ, OPT_WARM, OPT_TARGET };
+
+static int on_opt(int val, const char *arg, void *user) {
+  PlanArgs *a = user;
+  switch (val) {
+    case OPT_OUT: a->out = arg; break;
+    case OPT_TRAJ: a->trajectory = arg; break;
+    case OPT_WARM: a->warm = arg; break;
+    case OPT_TARGET: a->target = arg; break;
+  }
+  return -1;
+}
+
+/* --target X,Y,PHI -> the override target.pose=[X,Y,PHI] */
+static int target_override(const char *spec, char *out, size_t len) {
+  char buf[200], *save = NULL;
+  double v;
+  if (strlen(spec) >= sizeof buf) return -1;
+  snprintf(buf, sizeof buf, "%s", spec);
+  int n = 0;
+  size_t at = (size_t)snprintf(out, len, "target.pose=[");
+  for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save), n++) {
+    while (*tok == ' ') tok++;
+    if (strcmp(tok, "free") != 0 && rr_cli_parse_double(tok, &v) != 0) return -1;
+    at += (size_t)snprintf(out + at, at < len ? len - at : 0, "%s%s", n ? "," : "", tok);
+  }
+  snprintf(out + at, at < len ? len - at : 0, "]");
+  return n == 3 ? 0 : -1;
+}
+
+static int progress(const rr_PlanProgress *p, void *user) {
+  const int *quiet = user;
+  if (!*quiet)
+    fprintf(stderr, "  start %d/%d  iter %3d  objective %12.6e  infeasibility %9.3e  %6.1f s\n",
+            p->start + 1, p->starts, p->iteration, p->objective, p->infeasibility, p->elapsed);
+  return 0;
+}
+
+static int write_result(const rr_PlanResult *r, const rr_Problem *p, int partial, const char *out) {
+  char err[512];
+  if (!out) return rr_result_write_json(r, p, partial, stdout) == RR_OK ? 0 : -1;
+  rr_AtomicFile af;
+  if (rr_atomic_open(&af, out, err, sizeof err) != 0) {
+    rr_cli_error("plan", "--out: %s", err);
+    return -1;
+  }
+  if (rr_result_write_json(r, p, partial, af.f) != RR_OK || rr_atomic_commit(&af, err, sizeof err) != 0) {
+    rr_cli_error("plan", "--out: %s", err);
+    rr_atomic_abort(&af);
+    return -1;
+  }
+  return 0;
+}
+
+typedef struct Rows {
+  FILE *f;
+  int nj;
+} Rows;
+
+static int row(const rr_Observation *o, const double *y, void *user) {
+  (void)y;
+  const Rows *w = user;
+  rr_csv_row(w->f, o, w->nj);
+  return 0;
+}
+
+/* the verified gait's motion in simulate's columns */
+static int write_trajectory(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r,
+                            const char *path) {
+  char err[512];
+  rr_AtomicFile af;
+  if (rr_atomic_open(&af, path, err, sizeof err) != 0) {
+    rr_cli_error("plan", "--trajectory: %s", err);
+    return -1;
+  }
+  rr_Problem q = *p;
+  q.sim.duration = r->horizon;
+  if (q.sim.output_step > r->horizon) q.sim.output_step = r->horizon;
+  q.sim.rtol = p->plan.verify_rtol;
+  q.sim.atol = p->plan.verify_atol;
+  q.sim.max_steps = 2000000;
+  rr_Gait g = rr_plan_result_gait(r);
+  Rows w = {af.f, rr_model_njoints(m)};
+  rr_csv_header(af.f, w.nj);
+  rr_RunResult res;
+  rr_cli_run(&q, m, &g, row, &w, NULL, &res);
+  if (res.status != RR_OK || rr_atomic_commit(&af, err, sizeof err) != 0) {
+    rr_cli_error("plan", "--trajectory: %s", res.status != RR_OK ? res.message : err);
+    rr_atomic_abort(&af);
+    return -1;
+  }
+  return 0;
+}
+
+static void component(char *buf, size_t len, double v) {
+  if (isnan(v)) snprintf(buf, len, "free");
+  else snprintf(buf, len, "%.6g", v);
+}
+
+static void summary(const rr_PlanResult *r, const rr_Problem *p) {
+  char c[3][32];
+  for (int i = 0; i < 3; i++) component(c[i], sizeof c[i], p->target.pose[i]);
+  fprintf(stderr,
+          "rootless plan: %s -> %s (%s)\n"
+          "  target        (%s, %s, %s) %s, tolerance %.3g m, %.3g rad\n"
+          "  reached       x = %.6f m, y = %.6f m, phi = %.6f rad (verified at rtol %.0e)\n"
+          "  error         %.3e m, %.3e rad\n",
+          p->source, rr_plan_status_str(r->status), r->message, c[0], c[1], c[2],
+          p->target.point == RR_TARGET_COM ? "of the centre of mass" : "of the head",
+          p->target.tol_position, p->target.tol_heading, r->reached[0], r->reached[1],
+          r->reached[2], p->plan.verify_rtol, r->err_position, r->err_heading);
+  if (r->nnodes == 1)
+    fprintf(stderr, "  gait          A = %.6f rad, omega = %.6f rad/s, beta = %.6f rad, gamma = %.6f rad\n",
+            r->params[0].amplitude, r->params[0].frequency, r->params[0].phase_lag,
+            r->params[0].offset);
+  else
+    fprintf(stderr, "  gait          a schedule of %d nodes over %.4g s\n", r->nnodes, r->horizon);
+  fprintf(stderr,
+          "  objective     %.6g (%s), horizon %.4g s\n"
+          "  solver        %s: %s after %d iterations (start %d of %d)\n"
+          "  work          %.1f simulations (horizon equivalents), %ld RHS evaluations, %.2f s\n",
+          r->objective, p->plan.objective == RR_OBJECTIVE_EFFORT   ? "effort, N^2 m^2 s"
+                        : p->plan.objective == RR_OBJECTIVE_ENERGY ? "positive work, J"
+                        : p->plan.objective == RR_OBJECTIVE_TIME   ? "time, s"
+                                                                   : "none",
+          r->horizon, r->solver, r->solver_status, r->iterations, r->start + 1, r->starts,
+          r->simulations, r->rhs_evaluations, r->wall_time);
+  if (r->jacobian_check >= 0)
+    fprintf(stderr, "  derivatives   largest relative Jacobian error vs central differences %.2e\n",
+            r->jacobian_check);
+}
+
+int rr_cmd_plan(int argc, char **argv) {
+  static const struct option extra[] = {{"out", required_argument, NULL, OPT_OUT},
+                                        {"trajectory", required_argument, NULL, OPT_TRAJ},
+                                        {"warm-start", required_argument, NULL, OPT_WARM},
+                                        {"target", required_argument, NULL, OPT_TARGET},
+                                        {NULL, 0, NULL, 0}};
+  PlanArgs pa;
+  memset(&pa, 0, sizeof pa);
+  rr_CommonArgs a;
+  int code = rr_cli_parse("plan", argc, argv, extra, on_opt, &pa, usage, &a);
+  if (code >= 0) {
+    rr_cli_args_free(&a);
+    return code;
+  }
+  if (pa.target) {
+    if (target_override(pa.target, pa.target_set, sizeof pa.target_set) != 0) {
+      rr_cli_error("plan", "--target: expected X,Y,PHI (three finite numbers or `free`), got '%s'",
+                   pa.target);
+      rr_cli_args_free(&a);
+      return RR_EXIT_INPUT;
+    }
+    a.sets[a.nsets++] = pa.target_set;
+  }
+  rr_Problem *p = rr_cli_load_problem("plan", &a, &code);
+  int quiet = a.quiet;
+  rr_cli_args_free(&a);
+  if (!p) return code;
+
+  char err[1024] = "";
+  rr_PlanResult warm, r;
+  memset(&warm, 0, sizeof warm);
+  memset(&r, 0, sizeof r);
+  rr_Model *m = rr_model_create(&p->model, err, sizeof err);
+  if (!m) {
+    rr_cli_error("plan", "%s: %s", p->source, err);
+    rr_problem_free(p);
+    return RR_EXIT_INPUT;
+  }
+  rr_PlanProblem prob = {m, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
+                         p->nominal_rates, p->target, NULL, 0, 0.0};
+  if (pa.warm) {
+    rr_Status st = rr_result_read_json(pa.warm, &warm, err, sizeof err);
+    if (st != RR_OK) {
+      rr_cli_error("plan", "--warm-start: %s", err);
+      code = rr_cli_exit_code(st);
+      goto done;
+    }
+    prob.warm_params = warm.params;
+    prob.warm_nnodes = warm.nnodes;
+    prob.warm_horizon = warm.horizon;
+  }
+  /* output paths are checked before the work: a run never ends unwritable */
+  for (int i = 0; i < 2; i++) {
+    const char *path = i ? pa.trajectory : pa.out;
+    rr_AtomicFile probe;
+    if (path && rr_atomic_open(&probe, path, err, sizeof err) != 0) {
+      rr_cli_error("plan", "%s: %s", i ? "--trajectory" : "--out", err);
+      code = RR_EXIT_INPUT;
+      goto done;
+    }
+    if (path) rr_atomic_abort(&probe);
+  }
+  if (!quiet)
+    fprintf(stderr, "rootless plan: %s, %s mode, %d segments, %s, %d start%s\n", p->source,
+            p->plan.mode == RR_PLAN_SCHEDULE ? "schedule" : "constant", p->plan.segments,
+            p->plan.solver, p->plan.starts, p->plan.starts > 1 ? "s" : "");
+  rr_Status st = rr_plan(&prob, &p->plan, progress, &quiet, &rr_cli_interrupted, &r, err, sizeof err);
+  if (st == RR_ERR_INTERRUPTED) {
+    rr_cli_error("plan", "interrupted; no result written");
+    code = RR_EXIT_INTERRUPTED;
+    goto done;
+  }
+  if (st != RR_OK) {
+    rr_cli_error("plan", "%s: %s", p->source, err);
+    code = rr_cli_exit_code(st);
+    goto done;
+  }
+  if (!quiet) summary(&r, p);
+  code = r.status == RR_PLAN_REACHED ? RR_EXIT_OK : RR_EXIT_NUMERIC;
+  if (write_result(&r, p, 0, pa.out) != 0) code = RR_EXIT_INPUT;
+  if (pa.trajectory && r.status != RR_PLAN_FAILED && write_trajectory(p, m, &r, pa.trajectory) != 0)
+    code = code ? code : RR_EXIT_NUMERIC;
+done:
+  rr_plan_result_free(&r);
+  rr_plan_result_free(&warm);
+  rr_model_destroy(m);
+  rr_problem_free(p);
+  return code;
+}

@@ -1,0 +1,483 @@
+/* plan.c: planning end to end: initial guesses, the solver, and the honest
+ * verification of what it returns. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "plan_impl.h"
+#include "rootless/dynamics.h"
+#include "rr_math.h"
+#include "shooting.h"
+#include "solve_ipopt.h"
+
+rr_PlanOptions rr_default_plan_options(void) {
+  rr_PlanOptions o;
+  memset(&o, 0, sizeof o);
+  o.horizon = 10.0;
+  o.horizon_bounds[0] = 1.0;
+  o.horizon_bounds[1] = 30.0;
+  o.segments = 10;
+  o.mode = RR_PLAN_CONSTANT;
+  o.objective = RR_OBJECTIVE_EFFORT;
+  o.terminal = RR_TERMINAL_EQUALITY;
+  const double b[4][2] = {{0.0, 1.0}, {0.5, 12.0}, {-RR_PI, RR_PI}, {-0.5, 0.5}};
+  memcpy(o.bounds, b, sizeof b);
+  o.joint_limit = 1.2;
+  o.torque_limit = 0.0;
+  o.starts = 1;
+  o.derivative_check = 0;
+  o.rtol = 1e-7;
+  o.atol = 1e-9;
+  o.verify_rtol = 1e-10;
+  o.verify_atol = 1e-12;
+  o.sens_errcon = 0;
+  o.threads = 0;
+  snprintf(o.solver, sizeof o.solver, "ipopt");
+  o.nlopt.maxeval = 2000;
+  o.nlopt.xtol_rel = 1e-8;
+  o.nlopt.ftol_abs = 1e-12;
+  o.nlopt.maxtime = 0.0;
+  o.nlopt.weight_heading = 0.01;
+  o.nlopt.weight_objective = 0.0;
+  o.nlopt.seed = 1;
+  return o;
+}
+
+rr_Target rr_default_target(void) {
+  rr_Target t;
+  t.pose[0] = t.pose[1] = t.pose[2] = NAN;
+  t.point = RR_TARGET_HEAD;
+  t.tol_position = 1e-3;
+  t.tol_heading = 1e-2;
+  return t;
+}
+
+#define FAIL(...)                                              \
+  do {                                                         \
+    if (err && errlen > 0) snprintf(err, (size_t)errlen, __VA_ARGS__); \
+    return RR_ERR_INPUT;                                       \
+  } while (0)
+
+rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
+                                int errlen) {
+  static const char *names[4] = {"amplitude", "frequency", "phase_lag", "offset"};
+  static const char *comp[3] = {"x", "y", "phi"};
+  if (!(o->horizon > 0) || !isfinite(o->horizon)) FAIL("plan.horizon: must be a finite time > 0 s");
+  if (o->segments < 1 || o->segments > 1000) FAIL("plan.segments: must be in [1, 1000]");
+  for (int k = 0; k < 4; k++)
+    if (!(o->bounds[k][0] <= o->bounds[k][1]) || !isfinite(o->bounds[k][0]) ||
+        !isfinite(o->bounds[k][1]))
+      FAIL("plan.bounds.%s: need finite lo <= hi, got [%g, %g]", names[k], o->bounds[k][0],
+           o->bounds[k][1]);
+  if (o->bounds[0][0] < 0)
+    FAIL("plan.bounds.amplitude: must be >= 0 (a negative amplitude is a phase shift of pi), "
+         "got %g", o->bounds[0][0]);
+  if (!(o->joint_limit > 0)) FAIL("plan.joint_limit: must be > 0 rad");
+  if (o->objective == RR_OBJECTIVE_TIME) {
+    if (o->mode != RR_PLAN_CONSTANT) FAIL("plan.objective: time needs plan.mode constant");
+    if (!(o->horizon_bounds[0] > 0) || !(o->horizon_bounds[0] <= o->horizon_bounds[1]))
+      FAIL("plan.horizon_bounds: need 0 < lo <= hi, got [%g, %g]", o->horizon_bounds[0],
+           o->horizon_bounds[1]);
+  }
+  if (o->starts < 1 || o->starts > 256) FAIL("plan.starts: must be in [1, 256]");
+  if (!(o->rtol > 0) || !(o->verify_rtol > 0) || !(o->atol > 0) || !(o->verify_atol > 0))
+    FAIL("plan: integrator tolerances must be > 0");
+  if (strcmp(o->solver, "ipopt") != 0 && strncmp(o->solver, "nlopt:", 6) != 0)
+    FAIL("plan.solver: unknown solver '%s' (ipopt, or nlopt:ALG)", o->solver);
+  if (!t) return RR_OK;
+  int constrained = 0;
+  for (int a = 0; a < 3; a++) {
+    if (isnan(t->pose[a])) continue;
+    constrained++;
+    if (!isfinite(t->pose[a])) FAIL("target.pose: %s is not a finite number", comp[a]);
+  }
+  if (!constrained)
+    FAIL("target.pose: no target (every component free); give target.pose in the problem "
+         "or --target X,Y,PHI");
+  if (!(t->tol_position > 0) || !(t->tol_heading > 0))
+    FAIL("target.tolerance: position and heading must be > 0");
+  return RR_OK;
+}
+
+const char *rr_plan_status_str(rr_PlanStatus s) {
+  switch (s) {
+    case RR_PLAN_REACHED: return "reached";
+    case RR_PLAN_NOT_REACHED: return "not_reached";
+    case RR_PLAN_INFEASIBLE: return "infeasible";
+    case RR_PLAN_FAILED: return "failed";
+  }
+  return "unknown";
+}
+
+void rr_plan_result_free(rr_PlanResult *r) {
+  if (!r) return;
+  free(r->params);
+  free(r->times);
+  free(r->phases);
+  r->params = NULL;
+  r->times = r->phases = NULL;
+}
+
+rr_Gait rr_plan_result_gait(const rr_PlanResult *r) {
+  rr_Gait g = {r->nnodes, r->times, r->params, r->phase0, NULL, 0};
+  if (r->nnodes == 1) g = rr_gait_constant(&r->params[0], r->phase0);
+  return g;
+}
+
+static double wall(void) {
+  struct timespec ts;
+  timespec_get(&ts, TIME_UTC);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int rr__plan_threads(const rr_PlanOptions *o) {
+  if (o->threads > 0) return o->threads;
+#ifdef _OPENMP
+  return omp_get_num_procs();
+#else
+  return 1;
+#endif
+}
+
+/* --- verification ----------------------------------------------------------------- */
+
+static double wrap(double a) { return fabs(remainder(a, 2.0 * RR_PI)); }
+
+void rr__plan_errors(const rr_Target *t, const double reached[3], double *pos, double *head) {
+  double dx = isnan(t->pose[0]) ? 0 : reached[0] - t->pose[0];
+  double dy = isnan(t->pose[1]) ? 0 : reached[1] - t->pose[1];
+  *pos = hypot(dx, dy);
+  *head = isnan(t->pose[2]) ? 0 : wrap(reached[2] - t->pose[2]);
+}
+
+rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                          rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
+                          int errlen) {
+  const rr_Model *m = prob->model;
+  rr_SimOptions so = rr_default_sim_options();
+  so.rtol = opt->verify_rtol;
+  so.atol = opt->verify_atol;
+  so.max_steps = 2000000;
+  rr_Sim *sim = rr_sim_create(m, &so, err, errlen);
+  rr_Data *d = rr_data_create(m);
+  const int nx = rr_model_nstates(m), nj = rr_model_njoints(m);
+  double *y = malloc((size_t)(nx + 3 + nj) * sizeof(double)), *th = y ? y + nx : NULL;
+  rr_Status st = (sim && d && y) ? RR_OK : RR_ERR_MEMORY;
+  rr_Gait g = rr_plan_result_gait(r);
+  if (st == RR_OK)
+    st = rr_initial_state(m, &g, 0.0, prob->head, prob->nominal_rates, y, err, errlen);
+  if (st == RR_OK) {
+    rr_sim_set_interrupt(sim, interrupt);
+    st = rr_sim_reset(sim, 0.0, y, &g);
+  }
+  if (st == RR_OK) st = rr_sim_advance(sim, r->horizon, y);
+  if (st != RR_OK && sim && err && err[0] == '\0') snprintf(err, (size_t)errlen, "%s", rr_sim_error(sim));
+  if (st == RR_OK) {
+    memcpy(th, y, 3 * sizeof(double));
+    if (rr_model_drive(m) == RR_DRIVE_COMPLIANT) memcpy(th + 3, y + 3, (size_t)nj * sizeof(double));
+    else rr_gait_reference(&g, r->horizon, nj, th + 3, NULL, NULL);
+    rr_head_pose(m, th, r->head);
+    st = rr_center_of_mass(m, d, th, r->com);
+  }
+  if (st == RR_OK) {
+    double q[RR_NQUAD];
+    rr_sim_quadratures(sim, q, NULL);
+    r->objective = opt->objective == RR_OBJECTIVE_EFFORT   ? q[RR_QUAD_EFFORT]
+                   : opt->objective == RR_OBJECTIVE_ENERGY ? q[RR_QUAD_ENERGY]
+                   : opt->objective == RR_OBJECTIVE_TIME   ? r->horizon
+                                                           : 0.0;
+    int com = prob->target.point == RR_TARGET_COM;
+    r->reached[0] = com ? r->com[0] : r->head[0];
+    r->reached[1] = com ? r->com[1] : r->head[1];
+    r->reached[2] = r->head[2];
+    rr__plan_errors(&prob->target, r->reached, &r->err_position, &r->err_heading);
+    rr_SimStats ss;
+    rr_sim_stats(sim, &ss);
+    r->simulations += 1.0;
+    r->rhs_evaluations += ss.rhs_evals + ss.tangent_evals;
+  }
+  free(y);
+  rr_data_destroy(d);
+  rr_sim_destroy(sim);
+  return st;
+}
+
+int rr__plan_within(const rr_PlanProblem *prob, const rr_PlanResult *r) {
+  return r->err_position <= prob->target.tol_position && r->err_heading <= prob->target.tol_heading;
+}
+
+/* --- initial guesses -------------------------------------------------------------------- */
+
+static double halton(int k, int base) {
+  double f = 1, r = 0;
+  for (int i = k; i > 0; i /= base) {
+    f /= base;
+    r += f * (i % base);
+  }
+  return r;
+}
+
+/* start k: the problem's gait (or the warm start) for k = 0, then a Halton
+ * sequence over the bounds, each kept within |A| + |gamma| <= q_max */
+void rr__plan_guess(const rr_PlanProblem *prob, const rr_PlanOptions *o, int k,
+                    rr_GaitParams *out) {
+  double p[4] = {prob->gait.amplitude, prob->gait.frequency, prob->gait.phase_lag, prob->gait.offset};
+  static const int bases[4] = {2, 3, 5, 7};
+  if (k > 0)
+    for (int d = 0; d < 4; d++)
+      p[d] = o->bounds[d][0] + (o->bounds[d][1] - o->bounds[d][0]) * halton(k, bases[d]);
+  for (int d = 0; d < 4; d++) p[d] = fmin(fmax(p[d], o->bounds[d][0]), o->bounds[d][1]);
+  double room = o->joint_limit - fabs(p[3]);
+  if (p[0] > room) p[0] = fmax(room, o->bounds[0][0]);
+  out->amplitude = p[0];
+  out->frequency = p[1];
+  out->phase_lag = p[2];
+  out->offset = p[3];
+}
+
+static int result_alloc(rr_PlanResult *r, int nnodes) {
+  r->params = calloc((size_t)nnodes, sizeof(rr_GaitParams));
+  r->times = calloc((size_t)nnodes, sizeof(double));
+  r->phases = calloc((size_t)nnodes, sizeof(double));
+  r->nnodes = nnodes;
+  return r->params && r->times && r->phases;
+}
+
+/* is a better than b? reached first, then the objective, then the error */
+int rr__plan_better(const rr_PlanResult *a, const rr_PlanResult *b) {
+  int ra = a->status == RR_PLAN_REACHED, rb = b->status == RR_PLAN_REACHED;
+  if (ra != rb) return ra;
+  if (ra) return a->objective < b->objective;
+  if ((a->status == RR_PLAN_FAILED) != (b->status == RR_PLAN_FAILED)) return b->status == RR_PLAN_FAILED;
+  return a->err_position + a->err_heading < b->err_position + b->err_heading;
+}
+
+/* --- the derivative check ---------------------------------------------------------------- */
+
+static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst, char *err,
+                                int errlen) {
+  const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh), nnz = rr_shooting_nnz(sh);
+  int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
+  double *J = malloc((size_t)nnz * sizeof(double)), *z = malloc((size_t)n * sizeof(double));
+  double *gp = malloc((size_t)(2 * m) * sizeof(double)), *gm = gp ? gp + m : NULL;
+  double *dense = calloc((size_t)n * (size_t)m, sizeof(double));
+  rr_Status st = (row && J && z && gp && dense) ? RR_OK : RR_ERR_MEMORY;
+  *worst = 0;
+  if (st == RR_OK) {
+    rr_shooting_jacobian_structure(sh, row, col);
+    st = rr_shooting_jacobian(sh, z0, J);
+  }
+  for (int k = 0; k < nnz && st == RR_OK; k++) dense[(size_t)row[k] * n + col[k]] += J[k];
+  double *rowmax = calloc((size_t)m, sizeof(double));
+  double *fd = calloc((size_t)n * (size_t)m, sizeof(double));
+  if (!rowmax || !fd) st = RR_ERR_MEMORY;
+  for (int j = 0; j < n && st == RR_OK; j++) {
+    memcpy(z, z0, (size_t)n * sizeof(double));
+    double h = 1e-5 * fmax(1.0, fabs(z0[j]));
+    z[j] = z0[j] + h;
+    st = rr_shooting_constraints(sh, z, gp);
+    z[j] = z0[j] - h;
+    if (st == RR_OK) st = rr_shooting_constraints(sh, z, gm);
+    for (int i = 0; i < m && st == RR_OK; i++) {
+      double v = (gp[i] - gm[i]) / (2 * h);
+      fd[(size_t)i * n + j] = v;
+      rowmax[i] = fmax(rowmax[i], fmax(fabs(v), fabs(dense[(size_t)i * n + j])));
+    }
+  }
+  /* the objective's gradient, as one more row */
+  double *grad = malloc((size_t)n * sizeof(double)), gmax = 0, fp = 0, fm = 0;
+  if (!grad) st = RR_ERR_MEMORY;
+  if (st == RR_OK) st = rr_shooting_gradient(sh, z0, grad);
+  for (int j = 0; j < n && st == RR_OK; j++) gmax = fmax(gmax, fabs(grad[j]));
+  for (int j = 0; j < n && st == RR_OK; j++) {
+    memcpy(z, z0, (size_t)n * sizeof(double));
+    double h = 1e-7 * fmax(1.0, fabs(z0[j]));
+    z[j] = z0[j] + h;
+    st = rr_shooting_objective(sh, z, &fp);
+    z[j] = z0[j] - h;
+    if (st == RR_OK) st = rr_shooting_objective(sh, z, &fm);
+    double e = fabs((fp - fm) / (2 * h) - grad[j]) / (gmax + 1e-12);
+    if (e > *worst) *worst = e;
+    if (getenv("RR_DEBUG_JAC") && e > 1e-4)
+      fprintf(stderr, "gradient col %d: analytic %.10g differences %.10g\n", j, grad[j],
+              (fp - fm) / (2 * h));
+  }
+  free(grad);
+  for (int i = 0; i < m && st == RR_OK; i++)
+    for (int j = 0; j < n; j++) {
+      double e = fabs(fd[(size_t)i * n + j] - dense[(size_t)i * n + j]) / (rowmax[i] + 1e-12);
+      if (e > *worst) *worst = e;
+      if (getenv("RR_DEBUG_JAC") && e > 1e-4)
+        fprintf(stderr, "jac row %d col %d: analytic %.10g differences %.10g (row max %.3g)\n", i, j,
+                dense[(size_t)i * n + j], fd[(size_t)i * n + j], rowmax[i]);
+    }
+  if (st != RR_OK) snprintf(err, (size_t)errlen, "derivative check: %s", rr_shooting_error(sh));
+  free(row);
+  free(J);
+  free(z);
+  free(gp);
+  free(dense);
+  free(rowmax);
+  free(fd);
+  return st;
+}
+
+/* --- one start with Ipopt ---------------------------------------------------------------------- */
+
+static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
+                             const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
+                             char *err, int errlen) {
+  const int n = rr_shooting_nvar(sh), S = opt->segments;
+  double *z = malloc((size_t)n * sizeof(double));
+  rr_GaitParams guess;
+  const rr_GaitParams *params = &guess;
+  int nnodes = 1;
+  double T = opt->horizon;
+  if (!z || !result_alloc(r, opt->mode == RR_PLAN_SCHEDULE ? S + 1 : 1)) {
+    free(z);
+    return RR_ERR_MEMORY;
+  }
+  if (k == 0 && prob->warm_params) {
+    params = prob->warm_params;
+    nnodes = prob->warm_nnodes;
+    if (prob->warm_horizon > 0 && opt->objective == RR_OBJECTIVE_TIME) T = prob->warm_horizon;
+  } else {
+    rr__plan_guess(prob, opt, k, &guess);
+  }
+  rr_Status st = rr_shooting_guess(sh, params, nnodes, T, z);
+  r->start = k;
+  if (st != RR_OK) {
+    r->status = RR_PLAN_FAILED;
+    snprintf(r->message, sizeof r->message, "start %d: %s", k, rr_shooting_error(sh));
+    free(z);
+    return st == RR_ERR_INTERRUPTED ? st : RR_OK;
+  }
+  if (opt->derivative_check && k == 0) {
+    /* differences of adaptive integrations carry their global error over 2h:
+     * at rtol 1e-12 (errors ~1e-11) and h = 1e-5 that noise is ~1e-6, while
+     * the truncation error (h^2/6 times the third derivative) stays ~1e-10 */
+    st = rr_shooting_set_accuracy(sh, 1e-12, 1e-14, 1);
+    if (st == RR_OK) st = jacobian_check(sh, z, &r->jacobian_check, err, errlen);
+    if (st == RR_OK) st = rr_shooting_set_accuracy(sh, opt->rtol, opt->atol, opt->sens_errcon);
+    if (st != RR_OK) {
+      free(z);
+      return st;
+    }
+  }
+  /* the constraints to a tenth of the target's tolerance, or 1e-4 */
+  double viol = 0.1 * prob->target.tol_position;
+  if (!isnan(prob->target.pose[2])) viol = fmin(viol, 0.1 * prob->target.tol_heading);
+  rr_IpoptOutcome out;
+  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, cb, user, k, opt->starts, interrupt, &out,
+                      err, errlen);
+  if (st != RR_OK) {
+    free(z);
+    return st;
+  }
+  snprintf(r->solver, sizeof r->solver, "ipopt");
+  r->solver_code = out.code;
+  snprintf(r->solver_status, sizeof r->solver_status, "%s", out.status);
+  r->iterations = out.iterations;
+  r->solver_objective = out.objective;
+  r->mode = opt->mode;
+  r->phase0 = prob->phase0;
+  int nn;
+  rr_shooting_decode(sh, z, r->params, r->times, r->phases, &nn, &r->horizon);
+  free(z);
+  if (out.interrupted) return RR_ERR_INTERRUPTED;
+
+  char verr[512] = "";
+  st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
+  if (st == RR_ERR_INTERRUPTED) return st;
+  if (st != RR_OK) {
+    r->status = RR_PLAN_FAILED;
+    snprintf(r->message, sizeof r->message, "the verification run of the returned gait failed: %.400s", verr);
+    return RR_OK;
+  }
+  if (rr__plan_within(prob, r)) {
+    r->status = RR_PLAN_REACHED;
+    snprintf(r->message, sizeof r->message, "verified within the tolerance (Ipopt: %s)", out.status);
+  } else {
+    r->status = out.code == 2 /* Infeasible_Problem_Detected */ ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
+    snprintf(r->message, sizeof r->message,
+             "the verified pose misses the target by %.3g m and %.3g rad (Ipopt: %s%s%.300s)",
+             r->err_position, r->err_heading, out.status, out.eval_error[0] ? "; last failed evaluation: " : "",
+             out.eval_error);
+  }
+  return RR_OK;
+}
+
+/* --- rr_plan ---------------------------------------------------------------------------------- */
+
+static void take(rr_PlanResult *dst, rr_PlanResult *src) {
+  rr_plan_result_free(dst);
+  *dst = *src;
+  memset(src, 0, sizeof *src);
+}
+
+rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
+                  void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                  char *err, int errlen) {
+  double t0 = wall();
+  memset(out, 0, sizeof *out);
+  out->jacobian_check = -1;
+  if (err && errlen > 0) err[0] = '\0';
+  rr_Status st = rr_plan_options_check(opt, &prob->target, err, errlen);
+  if (st != RR_OK) return st;
+  if (strcmp(opt->solver, "ipopt") != 0) {
+    snprintf(err, (size_t)errlen, "plan.solver: '%s' is not available in this build", opt->solver);
+    return RR_ERR_INPUT;
+  }
+  if (opt->torque_limit > 0 && rr_model_drive(prob->model) != RR_DRIVE_COMPLIANT) {
+    snprintf(err, (size_t)errlen, "plan.torque_limit: supported with drive.type compliant only");
+    return RR_ERR_INPUT;
+  }
+  rr_Shooting *sh = rr_shooting_create(prob, opt, rr__plan_threads(opt), err, errlen);
+  if (!sh) return RR_ERR_MEMORY;
+  rr_shooting_set_interrupt(sh, interrupt);
+  rr_PlanResult best, cur;
+  memset(&best, 0, sizeof best);
+  best.status = RR_PLAN_FAILED;
+  best.jacobian_check = -1;
+  int have = 0;
+  double sims = 0;
+  long rhs = 0;
+  for (int k = 0; k < opt->starts; k++) {
+    memset(&cur, 0, sizeof cur);
+    cur.jacobian_check = -1;
+    st = ipopt_start(prob, opt, sh, k, cb, user, interrupt, &cur, err, errlen);
+    sims += cur.simulations;
+    rhs += cur.rhs_evaluations;
+    if (st != RR_OK) {
+      rr_plan_result_free(&cur);
+      break;
+    }
+    if (!have || rr__plan_better(&cur, &best)) {
+      double jc = best.jacobian_check > cur.jacobian_check ? best.jacobian_check : cur.jacobian_check;
+      take(&best, &cur);
+      best.jacobian_check = jc;
+      have = 1;
+    } else {
+      rr_plan_result_free(&cur);
+    }
+  }
+  rr_ShootingWork w;
+  rr_shooting_work(sh, &w);
+  rr_shooting_destroy(sh);
+  if (st != RR_OK && !have) {
+    rr_plan_result_free(&best);
+    return st;
+  }
+  *out = best;
+  out->starts = opt->starts;
+  out->simulations = sims + w.simulations;
+  out->rhs_evaluations = rhs + w.rhs_evaluations;
+  out->wall_time = wall() - t0;
+  return st;
+}

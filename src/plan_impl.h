@@ -1,0 +1,23 @@
+/* plan_impl.h: what the planner's files share (internal). */
+#ifndef ROOTLESS_PLAN_IMPL_H
+#define ROOTLESS_PLAN_IMPL_H
+
+#include "rootless/plan.h"
+
+/* threads to use: plan.threads, or one per core */
+int rr__plan_threads(const rr_PlanOptions *o);
+/* start k's gait: the problem's for k = 0, then spread over the bounds */
+void rr__plan_guess(const rr_PlanProblem *prob, const rr_PlanOptions *o, int k,
+                    rr_GaitParams *out);
+/* Simulate r's gait over r->horizon at the verification tolerance; fill
+ * r->head, com, reached, errors and the objective, and count the work. */
+rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                          rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
+                          int errlen);
+/* position and heading errors of a reached pose (free components ignored) */
+void rr__plan_errors(const rr_Target *t, const double reached[3], double *pos, double *head);
+int rr__plan_within(const rr_PlanProblem *prob, const rr_PlanResult *r);
+/* is a a better result than b? */
+int rr__plan_better(const rr_PlanResult *a, const rr_PlanResult *b);
+
+#endif

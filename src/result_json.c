@@ -1,0 +1,258 @@
+/* result_json.c: plan results written and read as JSON with cJSON. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "rootless/result.h"
+
+static const char *objective_name(rr_Objective o) {
+  switch (o) {
+    case RR_OBJECTIVE_EFFORT: return "effort";
+    case RR_OBJECTIVE_ENERGY: return "energy";
+    case RR_OBJECTIVE_TIME: return "time";
+    case RR_OBJECTIVE_NONE: return "none";
+  }
+  return "?";
+}
+
+/* cJSON writes non-finite numbers as null: free target components read back as NaN */
+static cJSON *vec(const double *v, int n) {
+  cJSON *a = cJSON_CreateArray();
+  for (int i = 0; a && i < n; i++)
+    cJSON_AddItemToArray(a, isfinite(v[i]) ? cJSON_CreateNumber(v[i]) : cJSON_CreateNull());
+  return a;
+}
+
+static void add_gait_params(cJSON *o, const rr_GaitParams *g) {
+  cJSON_AddNumberToObject(o, "amplitude", g->amplitude);
+  cJSON_AddNumberToObject(o, "frequency", g->frequency);
+  cJSON_AddNumberToObject(o, "phase_lag", g->phase_lag);
+  cJSON_AddNumberToObject(o, "offset", g->offset);
+}
+
+static cJSON *gait_json(const rr_PlanResult *r) {
+  cJSON *g = cJSON_CreateObject();
+  if (!g) return NULL;
+  cJSON_AddStringToObject(g, "mode", r->nnodes > 1 ? "schedule" : "constant");
+  cJSON_AddNumberToObject(g, "phase0", r->phase0);
+  if (r->nnodes == 1) {
+    add_gait_params(g, &r->params[0]);
+    return g;
+  }
+  cJSON *nodes = cJSON_AddArrayToObject(g, "nodes");
+  for (int i = 0; nodes && i < r->nnodes; i++) {
+    cJSON *nd = cJSON_CreateObject();
+    if (!nd) break;
+    cJSON_AddNumberToObject(nd, "t", r->times[i]);
+    add_gait_params(nd, &r->params[i]);
+    cJSON_AddNumberToObject(nd, "phase", r->phases[i]);
+    cJSON_AddItemToArray(nodes, nd);
+  }
+  return g;
+}
+
+rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int partial, FILE *f) {
+  cJSON *o = cJSON_CreateObject();
+  if (!o) return RR_ERR_MEMORY;
+  cJSON_AddStringToObject(o, "status", partial ? "interrupted" : rr_plan_status_str(r->status));
+  cJSON_AddBoolToObject(o, "partial", partial);
+  cJSON_AddStringToObject(o, "message", r->message);
+  cJSON *s = cJSON_AddObjectToObject(o, "solver");
+  cJSON_AddStringToObject(s, "name", r->solver);
+  cJSON_AddStringToObject(s, "status", r->solver_status);
+  cJSON_AddNumberToObject(s, "code", r->solver_code);
+  if (p) {
+    cJSON *t = cJSON_AddObjectToObject(o, "target");
+    cJSON_AddStringToObject(t, "point", p->target.point == RR_TARGET_COM ? "com" : "head");
+    cJSON_AddItemToObject(t, "pose", vec(p->target.pose, 3));
+    cJSON *tol = cJSON_AddObjectToObject(t, "tolerance");
+    cJSON_AddNumberToObject(tol, "position", p->target.tol_position);
+    cJSON_AddNumberToObject(tol, "heading", p->target.tol_heading);
+  }
+  cJSON *rc = cJSON_AddObjectToObject(o, "reached");
+  cJSON_AddItemToObject(rc, "pose", vec(r->reached, 3));
+  cJSON_AddItemToObject(rc, "head", vec(r->head, 3));
+  cJSON_AddItemToObject(rc, "com", vec(r->com, 2));
+  cJSON *e = cJSON_AddObjectToObject(o, "error");
+  cJSON_AddNumberToObject(e, "position", r->err_position);
+  cJSON_AddNumberToObject(e, "heading", r->err_heading);
+  if (r->params) cJSON_AddItemToObject(o, "gait", gait_json(r));
+  cJSON_AddNumberToObject(o, "horizon", r->horizon);
+  cJSON *ob = cJSON_AddObjectToObject(o, "objective");
+  cJSON_AddStringToObject(ob, "kind", p ? objective_name(p->plan.objective) : "?");
+  cJSON_AddNumberToObject(ob, "value", r->objective);
+  cJSON_AddNumberToObject(ob, "solver_value", r->solver_objective);
+  cJSON_AddNumberToObject(o, "iterations", r->iterations);
+  cJSON_AddNumberToObject(o, "simulations", r->simulations);
+  cJSON_AddNumberToObject(o, "rhs_evaluations", (double)r->rhs_evaluations);
+  cJSON_AddNumberToObject(o, "wall_time_s", r->wall_time);
+  cJSON *st = cJSON_AddObjectToObject(o, "starts");
+  cJSON_AddNumberToObject(st, "run", r->starts);
+  cJSON_AddNumberToObject(st, "best", r->start);
+  if (r->jacobian_check >= 0) cJSON_AddNumberToObject(o, "derivative_check", r->jacobian_check);
+  if (p) {
+    char *pj = rr_problem_to_json(p);
+    cJSON *pp = pj ? cJSON_Parse(pj) : NULL;
+    free(pj);
+    if (pp) cJSON_AddItemToObject(o, "problem", pp);
+  }
+  char *text = cJSON_Print(o);
+  cJSON_Delete(o);
+  if (!text) return RR_ERR_MEMORY;
+  int ok = fputs(text, f) >= 0 && fputc('\n', f) != EOF;
+  free(text);
+  return ok ? RR_OK : RR_ERR_IO;
+}
+
+/* --- reading --------------------------------------------------------------------- */
+
+typedef struct Reader {
+  const char *name;
+  char *err;
+  int errlen;
+} Reader;
+
+static rr_Status fail(const Reader *R, const char *field, const char *what) {
+  if (R->err) snprintf(R->err, (size_t)R->errlen, "%s: %s: %s", R->name, field, what);
+  return RR_ERR_INPUT;
+}
+
+static rr_Status number(const Reader *R, const cJSON *o, const char *key, const char *field,
+                        double *out) {
+  const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
+  if (!v) return fail(R, field, "missing");
+  if (!cJSON_IsNumber(v)) return fail(R, field, "expected a number");
+  if (!isfinite(v->valuedouble)) return fail(R, field, "not a finite number");
+  *out = v->valuedouble;
+  return RR_OK;
+}
+
+static rr_Status params(const Reader *R, const cJSON *o, const char *at, rr_GaitParams *g) {
+  static const char *keys[4] = {"amplitude", "frequency", "phase_lag", "offset"};
+  double *dst[4] = {&g->amplitude, &g->frequency, &g->phase_lag, &g->offset};
+  char field[96];
+  for (int k = 0; k < 4; k++) {
+    snprintf(field, sizeof field, "%s.%s", at, keys[k]);
+    rr_Status st = number(R, o, keys[k], field, dst[k]);
+    if (st) return st;
+  }
+  return RR_OK;
+}
+
+static rr_Status read_gait(const Reader *R, const cJSON *g, rr_PlanResult *r) {
+  const cJSON *mode = cJSON_GetObjectItemCaseSensitive(g, "mode");
+  if (!cJSON_IsString(mode)) return fail(R, "gait.mode", "expected \"constant\" or \"schedule\"");
+  rr_Status st = number(R, g, "phase0", "gait.phase0", &r->phase0);
+  if (st) return st;
+  int schedule = strcmp(mode->valuestring, "schedule") == 0;
+  if (!schedule && strcmp(mode->valuestring, "constant") != 0)
+    return fail(R, "gait.mode", "expected \"constant\" or \"schedule\"");
+  const cJSON *nodes = schedule ? cJSON_GetObjectItemCaseSensitive(g, "nodes") : NULL;
+  if (schedule && !cJSON_IsArray(nodes)) return fail(R, "gait.nodes", "expected a list of nodes");
+  int nn = schedule ? cJSON_GetArraySize(nodes) : 1;
+  if (nn < 1 || nn > 10001) return fail(R, "gait.nodes", "expected 2 to 10001 nodes");
+  if (schedule && nn < 2) return fail(R, "gait.nodes", "a schedule needs at least 2 nodes");
+  r->params = calloc((size_t)nn, sizeof(rr_GaitParams));
+  r->times = calloc((size_t)nn, sizeof(double));
+  r->phases = calloc((size_t)nn, sizeof(double));
+  if (!r->params || !r->times || !r->phases) return RR_ERR_MEMORY;
+  r->nnodes = nn;
+  r->mode = schedule ? RR_PLAN_SCHEDULE : RR_PLAN_CONSTANT;
+  if (!schedule) {
+    r->phases[0] = r->phase0;
+    return params(R, g, "gait", &r->params[0]);
+  }
+  char at[64];
+  for (int i = 0; i < nn; i++) {
+    const cJSON *nd = cJSON_GetArrayItem(nodes, i);
+    snprintf(at, sizeof at, "gait.nodes[%d]", i);
+    if (!cJSON_IsObject(nd)) return fail(R, at, "expected an object");
+    char field[96];
+    snprintf(field, sizeof field, "%s.t", at);
+    if ((st = number(R, nd, "t", field, &r->times[i]))) return st;
+    if (i > 0 && !(r->times[i] > r->times[i - 1])) return fail(R, field, "node times must increase");
+    snprintf(field, sizeof field, "%s.phase", at);
+    if ((st = number(R, nd, "phase", field, &r->phases[i]))) return st;
+    if ((st = params(R, nd, at, &r->params[i]))) return st;
+  }
+  return RR_OK;
+}
+
+rr_Status rr_result_parse_json(const char *text, const char *name, rr_PlanResult *r, char *err,
+                               int errlen) {
+  Reader R = {name ? name : "result", err, errlen};
+  memset(r, 0, sizeof *r);
+  r->jacobian_check = -1;
+  cJSON *o = cJSON_Parse(text);
+  if (!o) return fail(&R, "JSON", "not valid JSON");
+  rr_Status st = RR_OK;
+  if (!cJSON_IsObject(o)) st = fail(&R, "JSON", "expected an object");
+  const cJSON *g = st ? NULL : cJSON_GetObjectItemCaseSensitive(o, "gait");
+  if (!st && !cJSON_IsObject(g)) st = fail(&R, "gait", "missing (not a plan result?)");
+  if (!st) st = read_gait(&R, g, r);
+  if (!st) st = number(&R, o, "horizon", "horizon", &r->horizon);
+  if (!st && !(r->horizon > 0)) st = fail(&R, "horizon", "must be > 0");
+  if (!st && r->nnodes > 1 && fabs(r->times[r->nnodes - 1] - r->horizon) > 1e-9 * r->horizon)
+    st = fail(&R, "gait.nodes", "the last node time must equal the horizon");
+  const cJSON *s = st ? NULL : cJSON_GetObjectItemCaseSensitive(o, "status");
+  if (!st && cJSON_IsString(s)) {
+    static const rr_PlanStatus all[] = {RR_PLAN_REACHED, RR_PLAN_NOT_REACHED, RR_PLAN_INFEASIBLE,
+                                        RR_PLAN_FAILED};
+    r->status = RR_PLAN_FAILED;
+    for (int i = 0; i < 4; i++)
+      if (strcmp(s->valuestring, rr_plan_status_str(all[i])) == 0) r->status = all[i];
+  }
+  const cJSON *e = st ? NULL : cJSON_GetObjectItemCaseSensitive(o, "error");
+  if (!st && cJSON_IsObject(e)) {
+    double v;
+    if (number(&R, e, "position", "error.position", &v) == RR_OK) r->err_position = v;
+    if (number(&R, e, "heading", "error.heading", &v) == RR_OK) r->err_heading = v;
+    if (err && errlen > 0) err[0] = '\0';
+  }
+  cJSON_Delete(o);
+  if (st) rr_plan_result_free(r);
+  return st;
+}
+
+rr_Status rr_result_read_json(const char *path, rr_PlanResult *r, char *err, int errlen) {
+  memset(r, 0, sizeof *r);
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    if (err) snprintf(err, (size_t)errlen, "%s: cannot open: %s", path, strerror(errno));
+    return RR_ERR_IO;
+  }
+  size_t cap = 1 << 16, len = 0;
+  char *text = malloc(cap);
+  while (text) {
+    size_t n = fread(text + len, 1, cap - len - 1, f);
+    len += n;
+    if (n == 0) break;
+    if (len + 1 == cap) {
+      if (cap > (64u << 20)) {
+        free(text);
+        fclose(f);
+        if (err) snprintf(err, (size_t)errlen, "%s: larger than 64 MiB, not a plan result", path);
+        return RR_ERR_INPUT;
+      }
+      char *t = realloc(text, cap *= 2);
+      if (!t) free(text);
+      text = t;
+    }
+  }
+  int bad = ferror(f);
+  fclose(f);
+  if (!text) return RR_ERR_MEMORY;
+  if (bad) {
+    free(text);
+    if (err) snprintf(err, (size_t)errlen, "%s: read error", path);
+    return RR_ERR_IO;
+  }
+  text[len] = '\0';
+  rr_Status st = rr_result_parse_json(text, path, r, err, errlen);
+  free(text);
+  return st;
+}

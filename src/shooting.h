@@ -1,0 +1,76 @@
+/* shooting.h: the direct multiple-shooting transcription of a plan (internal).
+ *
+ * Variables z = [gait (ngp) | T (if free) | s_1 .. s_{S-1} (nx each)]:
+ *   constant gait: (A, omega, beta, gamma);
+ *   schedule:      (A, omega, beta, gamma) at nodes 0..S, then psi_1..psi_S
+ *                  (the phase at each node; psi_0 is the problem's phase0).
+ * The initial state s_0 = x0(gait) and the end state are not variables: with
+ * S = 1 this is single shooting over the gait alone.
+ * Constraints g(z), in this order:
+ *   continuity   Phi_i(s_i, gait) - s_{i+1} = 0        i = 0..S-2
+ *   terminal     the target's constrained pose components at the end state
+ *   phase        psi_{i+1} - psi_i - h (omega_i + omega_{i+1}) / 2 = 0 (schedule)
+ *   amplitude    A + gamma <= q_max, A - gamma <= q_max at every node
+ *   joint limit  |q_j| <= q_max at the end state (compliant; the interior
+ *                nodes' joints are bounded as variables)
+ *   torque       |tau_j| <= tau_max at nodes 1..S (compliant, when limited)
+ * Segment i integrates the local gait of its two nodes (a schedule) or the
+ * constant gait from t_i = i T / S; its forward sensitivities give the
+ * Jacobian blocks, and rows on the end state use the last segment's
+ * sensitivities by the chain rule. Segments are independent and run on
+ * several threads. */
+#ifndef ROOTLESS_SHOOTING_H
+#define ROOTLESS_SHOOTING_H
+
+#include <signal.h>
+
+#include "rootless/plan.h"
+
+typedef struct rr_Shooting rr_Shooting;
+
+/* Counters of the work done (accumulated over every evaluation). */
+typedef struct rr_ShootingWork {
+  double simulations;   /* horizon equivalents */
+  long rhs_evaluations; /* RHS calls plus analytic tangent directions */
+  long evaluations;     /* transcription evaluations (values or sensitivities) */
+} rr_ShootingWork;
+
+rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                int threads, char *err, int errlen);
+void rr_shooting_destroy(rr_Shooting *sh);
+void rr_shooting_set_interrupt(rr_Shooting *sh, const volatile sig_atomic_t *flag);
+/* Integrator tolerances, and error control of the sensitivities and the
+ * quadratures, from now on. */
+rr_Status rr_shooting_set_accuracy(rr_Shooting *sh, double rtol, double atol, int errcon);
+
+int rr_shooting_nvar(const rr_Shooting *sh);
+int rr_shooting_ncon(const rr_Shooting *sh);
+int rr_shooting_nnz(const rr_Shooting *sh);   /* constraint Jacobian nonzeros */
+int rr_shooting_ngait(const rr_Shooting *sh); /* gait variables (and T) at the front of z */
+
+/* Variable and constraint bounds (+-1e19 for none). */
+void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *gl, double *gu);
+
+/* An initial guess: gait from nnodes parameter vectors (1: the same at every
+ * node) and horizon T, node states from one simulation of that gait. */
+rr_Status rr_shooting_guess(rr_Shooting *sh, const rr_GaitParams *params, int nnodes, double T,
+                            double *z);
+
+/* Values at z: objective, constraints. Sensitivities are computed only for
+ * the derivative functions. Each returns RR_OK or the integration failure
+ * (message in rr_shooting_error). */
+rr_Status rr_shooting_objective(rr_Shooting *sh, const double *z, double *f);
+rr_Status rr_shooting_gradient(rr_Shooting *sh, const double *z, double *grad);
+rr_Status rr_shooting_constraints(rr_Shooting *sh, const double *z, double *g);
+void rr_shooting_jacobian_structure(rr_Shooting *sh, int *row, int *col);
+rr_Status rr_shooting_jacobian(rr_Shooting *sh, const double *z, double *values);
+
+/* The schedule z describes: nnodes = 1 or S + 1 entries of params, times and
+ * phases (caller's storage, S + 1 each), and its horizon. */
+void rr_shooting_decode(const rr_Shooting *sh, const double *z, rr_GaitParams *params,
+                        double *times, double *phases, int *nnodes, double *T);
+
+void rr_shooting_work(const rr_Shooting *sh, rr_ShootingWork *w);
+const char *rr_shooting_error(const rr_Shooting *sh);
+
+#endif

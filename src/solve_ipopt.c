@@ -1,0 +1,234 @@
+/* solve_ipopt.c: the shooting NLP solved by Ipopt through its C interface.
+ *
+ * Every Ipopt call is in this file (3.14 changes Bool and the option
+ * keywords' constness: a port is this one file). The Hessian is Ipopt's
+ * limited-memory quasi-Newton; eval_h exists only because 3.11 insists. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <IpStdCInterface.h>
+
+#include "solve_ipopt.h"
+
+typedef struct Ctx {
+  rr_Shooting *sh;
+  rr_PlanCallback cb;
+  void *user;
+  int start, starts;
+  const volatile sig_atomic_t *interrupt;
+  int iterations;
+  int stopped;          /* the callback or an interrupt asked to stop */
+  rr_Status eval_status;/* the last failed evaluation */
+  char eval_err[512];
+  double t0;
+} Ctx;
+
+static double now(void) {
+  struct timespec ts;
+  timespec_get(&ts, TIME_UTC);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static Bool failed(Ctx *c, rr_Status st) {
+  c->eval_status = st;
+  snprintf(c->eval_err, sizeof c->eval_err, "%s", rr_shooting_error(c->sh));
+  return FALSE;
+}
+
+static Bool eval_f(Index n, Number *x, Bool new_x, Number *f, UserDataPtr u) {
+  (void)n;
+  (void)new_x;
+  Ctx *c = u;
+  rr_Status st = rr_shooting_objective(c->sh, x, f);
+  return st == RR_OK ? TRUE : failed(c, st);
+}
+
+static Bool eval_grad_f(Index n, Number *x, Bool new_x, Number *grad, UserDataPtr u) {
+  (void)n;
+  (void)new_x;
+  Ctx *c = u;
+  rr_Status st = rr_shooting_gradient(c->sh, x, grad);
+  return st == RR_OK ? TRUE : failed(c, st);
+}
+
+static Bool eval_g(Index n, Number *x, Bool new_x, Index m, Number *g, UserDataPtr u) {
+  (void)n;
+  (void)new_x;
+  (void)m;
+  Ctx *c = u;
+  rr_Status st = rr_shooting_constraints(c->sh, x, g);
+  return st == RR_OK ? TRUE : failed(c, st);
+}
+
+static Bool eval_jac_g(Index n, Number *x, Bool new_x, Index m, Index nele, Index *iRow,
+                       Index *jCol, Number *values, UserDataPtr u) {
+  (void)n;
+  (void)new_x;
+  (void)m;
+  (void)nele;
+  Ctx *c = u;
+  if (!values) {
+    rr_shooting_jacobian_structure(c->sh, iRow, jCol);
+    return TRUE;
+  }
+  rr_Status st = rr_shooting_jacobian(c->sh, x, values);
+  return st == RR_OK ? TRUE : failed(c, st);
+}
+
+/* never called with a limited-memory Hessian, but 3.11 needs the pointer */
+static Bool eval_h(Index n, Number *x, Bool new_x, Number obj_factor, Index m, Number *lambda,
+                   Bool new_lambda, Index nele, Index *iRow, Index *jCol, Number *values,
+                   UserDataPtr u) {
+  (void)n, (void)x, (void)new_x, (void)obj_factor, (void)m, (void)lambda, (void)new_lambda;
+  (void)nele, (void)iRow, (void)jCol, (void)values, (void)u;
+  return FALSE;
+}
+
+static Bool intermediate(Index alg_mod, Index iter, Number obj, Number inf_pr, Number inf_du,
+                         Number mu, Number d_norm, Number reg, Number alpha_du, Number alpha_pr,
+                         Index ls_trials, UserDataPtr u) {
+  (void)alg_mod, (void)inf_du, (void)mu, (void)d_norm, (void)reg, (void)alpha_du;
+  (void)alpha_pr, (void)ls_trials;
+  Ctx *c = u;
+  c->iterations = iter;
+  if (c->interrupt && *c->interrupt) {
+    c->stopped = 1;
+    return FALSE;
+  }
+  if (c->cb) {
+    rr_PlanProgress p = {c->start, c->starts, iter, obj, inf_pr, now() - c->t0};
+    if (c->cb(&p, c->user)) {
+      c->stopped = 1;
+      return FALSE;
+    }
+  }
+  return TRUE;
+}
+
+static const char *status_name(int code) {
+  switch (code) {
+    case Solve_Succeeded: return "Solve_Succeeded";
+    case Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Diverging_Iterates: return "Diverging_Iterates";
+    case User_Requested_Stop: return "User_Requested_Stop";
+    case Feasible_Point_Found: return "Feasible_Point_Found";
+    case Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Restoration_Failed: return "Restoration_Failed";
+    case Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Invalid_Option: return "Invalid_Option";
+    case Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Insufficient_Memory: return "Insufficient_Memory";
+    case Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status";
+}
+
+/* option keywords are char * in 3.11: copy them into writable buffers */
+static int set_num(IpoptProblem p, const char *key, double v) {
+  char k[64];
+  snprintf(k, sizeof k, "%s", key);
+  return AddIpoptNumOption(p, k, v);
+}
+static int set_int(IpoptProblem p, const char *key, long v) {
+  char k[64];
+  snprintf(k, sizeof k, "%s", key);
+  return AddIpoptIntOption(p, k, (Int)v);
+}
+static int set_str(IpoptProblem p, const char *key, const char *v) {
+  char k[64], s[64];
+  snprintf(k, sizeof k, "%s", key);
+  snprintf(s, sizeof s, "%s", v);
+  return AddIpoptStrOption(p, k, s);
+}
+
+static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, char *err,
+                         int errlen) {
+  /* our defaults first, the problem file's plan.ipopt over them */
+  set_str(p, "option_file_name", ""); /* never read an ipopt.opt from the working directory */
+  set_str(p, "sb", "yes");
+  set_int(p, "print_level", 0);
+  set_str(p, "hessian_approximation", "limited-memory");
+  /* measured on the shipped problems (results/BENCHMARKS.md): the monotone
+   * barrier update is steadier than the adaptive one on these nonconvex
+   * gait problems, and a tolerance near the integration noise (rtol 1e-7
+   * while iterating) stops where further digits are noise; the terminal
+   * constraint itself is held to a tenth of the target tolerance */
+  set_str(p, "mu_strategy", "monotone");
+  set_num(p, "tol", 1e-4);
+  set_num(p, "acceptable_tol", 1e-3);
+  set_num(p, "constr_viol_tol", viol);
+  set_int(p, "max_iter", 200);
+  for (int i = 0; i < o->ipopt.n; i++) {
+    const rr_SolverOption *s = &o->ipopt.items[i];
+    int ok = s->type == RR_OPT_NUMBER    ? set_num(p, s->name, s->number)
+             : s->type == RR_OPT_INTEGER ? (set_int(p, s->name, s->integer) ||
+                                            set_num(p, s->name, (double)s->integer))
+                                         : set_str(p, s->name, s->string);
+    if (!ok) {
+      snprintf(err, (size_t)errlen,
+               "plan.ipopt.%s: Ipopt does not accept this option or value (see Ipopt's "
+               "options reference)",
+               s->name);
+      return 0;
+    }
+  }
+  return 1;
+}
+
+rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol, double *z,
+                         rr_PlanCallback cb, void *user, int start, int starts,
+                         const volatile sig_atomic_t *interrupt, rr_IpoptOutcome *out,
+                         char *err, int errlen) {
+  const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh);
+  memset(out, 0, sizeof *out);
+  double *buf = malloc((size_t)(4 * n + 4 * m) * sizeof(double));
+  if (!buf) {
+    snprintf(err, (size_t)errlen, "out of memory");
+    return RR_ERR_MEMORY;
+  }
+  double *zl = buf, *zu = zl + n, *gl = zu + n, *gu = gl + m, *g = gu + m, *mult_g = g + m;
+  double *mult_zl = mult_g + m, *mult_zu = mult_zl + n;
+  rr_shooting_bounds(sh, zl, zu, gl, gu);
+  /* the guess inside the bounds */
+  for (int v = 0; v < n; v++) z[v] = fmin(fmax(z[v], zl[v]), zu[v]);
+  IpoptProblem p = CreateIpoptProblem(n, zl, zu, m, gl, gu, rr_shooting_nnz(sh), 0, 0, eval_f,
+                                      eval_g, eval_grad_f, eval_jac_g, eval_h);
+  if (!p) {
+    free(buf);
+    snprintf(err, (size_t)errlen, "Ipopt could not create the problem");
+    return RR_ERR_SOLVER;
+  }
+  if (!apply_options(p, opt, viol, err, errlen)) {
+    FreeIpoptProblem(p);
+    free(buf);
+    return RR_ERR_INPUT;
+  }
+  Ctx c = {sh, cb, user, start, starts, interrupt, 0, 0, RR_OK, "", now()};
+  SetIntermediateCallback(p, intermediate);
+  double obj = 0;
+  enum ApplicationReturnStatus code = IpoptSolve(p, z, g, &obj, mult_g, mult_zl, mult_zu, &c);
+  FreeIpoptProblem(p);
+  free(buf);
+  out->code = (int)code;
+  snprintf(out->status, sizeof out->status, "%s", status_name((int)code));
+  out->iterations = c.iterations;
+  out->objective = obj;
+  out->interrupted = c.stopped && interrupt && *interrupt;
+  out->eval_status = c.eval_status;
+  snprintf(out->eval_error, sizeof out->eval_error, "%s", c.eval_err);
+  if (code == Invalid_Option) {
+    snprintf(err, (size_t)errlen, "Ipopt rejected an option (plan.ipopt)");
+    return RR_ERR_INPUT;
+  }
+  return RR_OK;
+}
