@@ -107,6 +107,14 @@ static int check_columns(rr_Trajectory *tr, char *err, int errlen) {
   return 0;
 }
 
+/* the RPR columns may be empty: undefined at the base point (README) */
+static int undefinable(const char *name) {
+  static const char *rpr[] = {"th1", "d2", "th3", "dth1", "dd2", "dth3", "ddth1", "ddd2", "ddth3"};
+  for (size_t i = 0; i < sizeof rpr / sizeof rpr[0]; i++)
+    if (strcmp(name, rpr[i]) == 0) return 1;
+  return 0;
+}
+
 /* parse one data row into the next slot */
 static int parse_row(rr_Trajectory *tr, char *line, long lineno, char *err, int errlen) {
   double *row = tr->v + (size_t)tr->nrows * (size_t)tr->ncols;
@@ -117,6 +125,14 @@ static int parse_row(rr_Trajectory *tr, char *line, long lineno, char *err, int 
     errno = 0;
     double v = strtod(s, &end);
     while (*end == ' ' || *end == '\r') end++;
+    if (end == s && (*s == ',' || *s == '\0' || *s == '\r') && k < tr->ncols && undefinable(tr->names[k])) {
+      /* an RPR coordinate left empty where the head sits on the base point */
+      row[k] = NAN;
+      k++;
+      if (*end == '\0' || *end == '\r') break;
+      s = end + 1;
+      continue;
+    }
     if (end == s || (*end != ',' && *end != '\0')) {
       char *e = strchr(s, ',');
       int len = e ? (int)(e - s) : (int)strlen(s);
