@@ -69,6 +69,9 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
   static const char *comp[3] = {"x", "y", "phi"};
   if (!(o->horizon > 0) || !isfinite(o->horizon)) FAIL("plan.horizon: must be a finite time > 0 s");
   if (o->segments < 1 || o->segments > 1000) FAIL("plan.segments: must be in [1, 1000]");
+  if (o->nodes != 0 && (o->mode != RR_PLAN_SCHEDULE || o->segments != 1) && o->nodes != o->segments + 1)
+    FAIL("plan.nodes: a schedule has plan.segments + 1 nodes unless plan.segments is 1");
+  if (o->nodes < 0 || o->nodes == 1 || o->nodes > 1000) FAIL("plan.nodes: must be 0 (automatic) or in [2, 1000]");
   for (int k = 0; k < 4; k++)
     if (!(o->bounds[k][0] <= o->bounds[k][1]) || !isfinite(o->bounds[k][0]) ||
         !isfinite(o->bounds[k][1]))
@@ -339,7 +342,8 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   const rr_GaitParams *params = &guess;
   int nnodes = 1;
   double T = opt->horizon;
-  if (!z || !result_alloc(r, opt->mode == RR_PLAN_SCHEDULE ? S + 1 : 1)) {
+  int K = opt->mode != RR_PLAN_SCHEDULE ? 1 : S == 1 ? (opt->nodes >= 2 ? opt->nodes : 2) : S + 1;
+  if (!z || !result_alloc(r, K)) {
     free(z);
     return RR_ERR_MEMORY;
   }

@@ -252,6 +252,7 @@ static const Key SCHEMA[] = {
     {KEY("plan.horizon_bounds", K_REALS, plan.horizon_bounds), .count = 2, GT(0),
      .check = check_horizon_bounds},
     {KEY("plan.segments", K_INT, plan.segments), GE(1), LE(1000)},
+    {KEY("plan.nodes", K_INT, plan.nodes), GE(0), LE(1000)},
     {KEY("plan.mode", K_ENUM, plan.mode), .names = MODE_NAMES},
     {KEY("plan.objective", K_ENUM, plan.objective), .names = OBJECTIVE_NAMES,
      .check = check_objective},

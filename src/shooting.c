@@ -15,13 +15,12 @@
 #include "shooting.h"
 
 #define BIG 1e19      /* Ipopt's infinity */
-#define MAXLOCAL 9    /* local gait parameters of a segment: two nodes and a phase */
 
 typedef struct Segment {
   int npl;                 /* local gait parameters */
-  int map[MAXLOCAL];       /* local parameter -> index in z (-1: not a variable) */
-  rr_GaitParams gp[2];     /* the local gait's nodes */
-  double gt[2];            /* and their times */
+  int *map;                /* (maxl) local parameter -> index in z (-1: not a variable) */
+  rr_GaitParams *gp;       /* (2, or K for a single-shooting schedule) the local gait's nodes */
+  double *gt;              /* and their times */
   rr_Gait gait;
   double t0, t1;
   double *ystart, *yend;   /* (nx) */
@@ -45,6 +44,9 @@ struct rr_Shooting {
   rr_PlanOptions opt;
   int S, nx, n, nj;
   int schedule, time_free, compliant;
+  int single;              /* a schedule in one segment: K nodes, no phase variables */
+  int K;                   /* schedule nodes (1 for a constant gait) */
+  int maxl;                /* the most local gait parameters of any segment */
   int ngp;                 /* gait variables */
   int iT;                  /* index of T in z, or -1 */
   int is0;                 /* index of s_1 in z */
@@ -75,7 +77,7 @@ static int node_var(const rr_Shooting *sh, int node, int k) {
   return sh->schedule ? 4 * node + k : k;
 }
 
-static int phase_var(const rr_Shooting *sh, int node) { /* node >= 1 */
+static int phase_var(const rr_Shooting *sh, int node) { /* node >= 1, multiple shooting */
   return 4 * (sh->S + 1) + node - 1;
 }
 
@@ -85,9 +87,9 @@ static int state_var(const rr_Shooting *sh, int node) { /* node >= 1 */
 
 static void seg_layout(rr_Shooting *sh, int i) {
   Segment *g = &sh->seg[i];
-  if (!sh->schedule) {
-    g->npl = 4;
-    for (int k = 0; k < 4; k++) g->map[k] = k;
+  if (!sh->schedule || sh->single) {
+    g->npl = 4 * sh->K;
+    for (int k = 0; k < g->npl; k++) g->map[k] = k;
     return;
   }
   g->npl = i == 0 ? 8 : 9;
@@ -107,6 +109,14 @@ static void seg_gait(rr_Shooting *sh, int i, const double *z) {
   if (!sh->schedule) {
     memcpy(&g->gp[0], z, sizeof(rr_GaitParams));
     g->gait = rr_gait_constant(&g->gp[0], sh->prob.phase0);
+    return;
+  }
+  if (sh->single) {
+    /* the whole schedule, its phases the integrals of omega */
+    memcpy(g->gp, z, (size_t)sh->K * sizeof(rr_GaitParams));
+    for (int k = 0; k < sh->K; k++) g->gt[k] = k + 1 == sh->K ? T : k * T / (sh->K - 1);
+    rr_Gait full = {sh->K, g->gt, g->gp, sh->prob.phase0, NULL, 0};
+    g->gait = full;
     return;
   }
   memcpy(&g->gp[0], z + node_var(sh, i, 0), sizeof(rr_GaitParams));
@@ -338,18 +348,21 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->n = rr_model_ncoords(sh->m);
   sh->nj = rr_model_njoints(sh->m);
   sh->schedule = opt->mode == RR_PLAN_SCHEDULE;
+  sh->single = sh->schedule && sh->S == 1;
+  sh->K = !sh->schedule ? 1 : sh->single ? (opt->nodes >= 2 ? opt->nodes : 2) : sh->S + 1;
+  sh->maxl = !sh->schedule || sh->single ? 4 * sh->K : 9;
   sh->time_free = opt->objective == RR_OBJECTIVE_TIME;
   sh->compliant = rr_model_drive(sh->m) == RR_DRIVE_COMPLIANT;
-  sh->ngp = sh->schedule ? 4 * (sh->S + 1) + sh->S : 4;
+  sh->ngp = !sh->schedule ? 4 : sh->single ? 4 * sh->K : 4 * (sh->S + 1) + sh->S;
   sh->iT = sh->time_free ? sh->ngp : -1;
   sh->is0 = sh->ngp + (sh->time_free ? 1 : 0);
   sh->nvar = sh->is0 + (sh->S - 1) * sh->nx; /* the end state is not a variable */
   for (int a = 0; a < 3; a++)
     if (!isnan(prob->target.pose[a])) sh->term[sh->nterm++] = a;
-  sh->nnodes_amp = sh->schedule ? sh->S + 1 : 1;
+  sh->nnodes_amp = sh->K;
   sh->r_term = (sh->S - 1) * sh->nx;
   sh->r_phase = sh->r_term + sh->nterm;
-  sh->r_amp = sh->r_phase + (sh->schedule ? sh->S : 0);
+  sh->r_amp = sh->r_phase + (sh->schedule && !sh->single ? sh->S : 0);
   sh->r_qend = sh->r_amp + 2 * sh->nnodes_amp;
   sh->r_torque = sh->r_qend + (sh->compliant ? sh->nj : 0);
   int ntorque = (sh->compliant && opt->torque_limit > 0) ? sh->S * sh->nj : 0;
@@ -361,14 +374,18 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->th = calloc((size_t)sh->nthreads, sizeof(Thread));
   sh->d = rr_data_create(sh->m);
   sh->zc = calloc((size_t)sh->nvar, sizeof(double));
-  sh->x0dp = calloc((size_t)(MAXLOCAL * sh->nx), sizeof(double));
+  sh->x0dp = calloc((size_t)(sh->maxl * sh->nx), sizeof(double));
   if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp) goto oom;
-  const size_t nx = (size_t)sh->nx, nd = nx + MAXLOCAL;
+  const size_t nx = (size_t)sh->nx, ml = (size_t)sh->maxl, nd = nx + ml;
+  const size_t ng = (size_t)(sh->K > 2 ? sh->K : 2);
   for (int i = 0; i < sh->S; i++) {
     Segment *g = &sh->seg[i];
-    seg_layout(sh, i);
+    g->map = calloc(ml, sizeof(int));
+    g->gp = calloc(ng, sizeof(rr_GaitParams));
+    g->gt = calloc(ng, sizeof(double));
     g->ystart = calloc(4 * nx + nd * nx + nd * RR_NQUAD, sizeof(double));
-    if (!g->ystart) goto oom;
+    if (!g->map || !g->gp || !g->gt || !g->ystart) goto oom;
+    seg_layout(sh, i);
     g->yend = g->ystart + nx;
     g->fstart = g->yend + nx;
     g->fend = g->fstart + nx;
@@ -387,7 +404,7 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
       rr_shooting_destroy(sh);
       return NULL;
     }
-    th->S0 = calloc(nd * nx + nd * MAXLOCAL, sizeof(double));
+    th->S0 = calloc(nd * nx + nd * ml, sizeof(double));
     if (!th->S0) goto oom;
     th->dp = th->S0 + nd * nx;
   }
@@ -401,7 +418,12 @@ oom:
 
 void rr_shooting_destroy(rr_Shooting *sh) {
   if (!sh) return;
-  for (int i = 0; sh->seg && i < sh->S; i++) free(sh->seg[i].ystart);
+  for (int i = 0; sh->seg && i < sh->S; i++) {
+    free(sh->seg[i].ystart);
+    free(sh->seg[i].map);
+    free(sh->seg[i].gp);
+    free(sh->seg[i].gt);
+  }
   for (int t = 0; sh->th && t < sh->nthreads; t++) {
     rr_sim_destroy(sh->th[t].sim);
     free(sh->th[t].S0);
@@ -446,7 +468,7 @@ void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *g
     zl[v] = -BIG;
     zu[v] = BIG;
   }
-  for (int node = 0; node < (sh->schedule ? sh->S + 1 : 1); node++)
+  for (int node = 0; node < sh->K; node++)
     for (int k = 0; k < 4; k++) {
       zl[node_var(sh, node, k)] = o->bounds[k][0];
       zu[node_var(sh, node, k)] = o->bounds[k][1];
@@ -560,7 +582,7 @@ rr_Status rr_shooting_constraints(rr_Shooting *sh, const double *z, double *g) {
   if ((st = terminal_pose(sh, z, yend, pose, NULL, NULL)) != RR_OK) return st;
   for (int a = 0; a < sh->nterm; a++) g[sh->r_term + a] = pose[sh->term[a]];
   double h = horizon(sh, z) / S;
-  for (int i = 0; sh->schedule && i < S; i++) {
+  for (int i = 0; sh->schedule && !sh->single && i < S; i++) {
     double psi0 = i == 0 ? sh->prob.phase0 : z[phase_var(sh, i)];
     g[sh->r_phase + i] = z[phase_var(sh, i + 1)] - psi0 -
                          0.5 * h * (z[node_var(sh, i, 1)] + z[node_var(sh, i + 1, 1)]);
@@ -641,11 +663,12 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   double T = values ? horizon(sh, z) : sh->opt.horizon;
   const Segment *last = &sh->seg[S - 1];
   /* scratch: c (nx), cp (npl), the terminal Jacobians, the reference at T */
-  double *c = malloc((size_t)(2 * nx + 2 * MAXLOCAL + 3 * nx + 3 * MAXLOCAL + 2 * nj * MAXLOCAL + 3 * nj) *
+  const int ml = sh->maxl;
+  double *c = malloc((size_t)(2 * nx + 2 * ml + 3 * nx + 3 * ml + 2 * nj * ml + 3 * nj) *
                      sizeof(double));
   if (!c) return RR_ERR_MEMORY;
-  double *cp = c + nx, *J = cp + 2 * MAXLOCAL, *Jp = J + 3 * nx, *dref = Jp + 3 * MAXLOCAL;
-  double *ref = dref + 2 * nj * MAXLOCAL;
+  double *cp = c + nx, *J = cp + 2 * ml, *Jp = J + 3 * nx, *dref = Jp + 3 * ml;
+  double *ref = dref + 2 * nj * ml;
   (void)n;
 
   /* continuity: d y_end / d (gait, s_i), -I on s_{i+1}, d / dT */
@@ -665,7 +688,7 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   /* the terminal pose of the end state */
   double pose[3];
   memset(J, 0, (size_t)(3 * nx) * sizeof(double));
-  memset(Jp, 0, (size_t)(3 * MAXLOCAL) * sizeof(double));
+  memset(Jp, 0, (size_t)(3 * ml) * sizeof(double));
   if (values) st = terminal_pose(sh, z, last->yend, pose, J, Jp);
   int prescribed_com = !sh->compliant && sh->prob.target.point == RR_TARGET_COM;
   for (int a = 0; a < sh->nterm; a++)
@@ -673,7 +696,7 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
                  prescribed_com ? Jp + sh->term[a] * last->npl : NULL, 0.0);
   /* phase continuity of a schedule */
   double h = T / S;
-  for (int i = 0; sh->schedule && i < S; i++) {
+  for (int i = 0; sh->schedule && !sh->single && i < S; i++) {
     int r = sh->r_phase + i;
     emit(e, r, phase_var(sh, i + 1), 1.0);
     if (i > 0) emit(e, r, phase_var(sh, i), -1.0);
@@ -759,39 +782,44 @@ void rr_shooting_decode(const rr_Shooting *sh, const double *z, rr_GaitParams *p
     phases[0] = sh->prob.phase0;
     return;
   }
-  *nnodes = sh->S + 1;
-  for (int i = 0; i <= sh->S; i++) {
+  const int K = sh->K;
+  *nnodes = K;
+  for (int i = 0; i < K; i++) {
     memcpy(&params[i], z + node_var(sh, i, 0), sizeof(rr_GaitParams));
-    times[i] = i == sh->S ? Tz : i * Tz / sh->S;
+    times[i] = i + 1 == K ? Tz : i * Tz / (K - 1);
   }
   /* the phases as the schedule defines them: integrals of omega */
-  rr_Gait g = {sh->S + 1, times, params, sh->prob.phase0, NULL, 0};
+  rr_Gait g = {K, times, params, sh->prob.phase0, NULL, 0};
   rr_gait_node_phases(&g, phases);
 }
 
 rr_Status rr_shooting_guess(rr_Shooting *sh, const rr_GaitParams *params, int nnodes, double T,
                             double *z) {
-  const int S = sh->S, nx = sh->nx;
+  const int S = sh->S, nx = sh->nx, K = sh->K;
   memset(z, 0, (size_t)sh->nvar * sizeof(double));
   if (sh->iT >= 0) z[sh->iT] = T;
-  rr_GaitParams *nodes = calloc((size_t)(S + 1), sizeof(rr_GaitParams));
-  double *times = malloc((size_t)(2 * (S + 1)) * sizeof(double)), *phases = times ? times + S + 1 : NULL;
+  rr_GaitParams *nodes = calloc((size_t)K, sizeof(rr_GaitParams));
+  double *times = malloc((size_t)(2 * K + S + 1) * sizeof(double));
+  double *phases = times ? times + K : NULL, *seg_t = times ? phases + K : NULL;
   if (!nodes || !times) {
     free(nodes);
     free(times);
     return RR_ERR_MEMORY;
   }
-  for (int i = 0; i <= S; i++) {
-    nodes[i] = params[nnodes == 1 ? 0 : (i < nnodes ? i : nnodes - 1)];
-    times[i] = i == S ? T : i * T / S;
+  /* a guess of another node count maps by time: the nearest of its nodes */
+  for (int i = 0; i < K; i++) {
+    int src = nnodes == 1 || K == 1 ? 0 : (int)lround((double)i * (nnodes - 1) / (K - 1));
+    nodes[i] = params[src];
+    times[i] = K == 1 ? 0.0 : i + 1 == K ? T : i * T / (K - 1);
   }
+  for (int i = 0; i <= S; i++) seg_t[i] = i == S ? T : i * T / S;
   rr_Gait g = rr_gait_constant(&nodes[0], sh->prob.phase0);
   if (sh->schedule) {
-    rr_Gait gs = {S + 1, times, nodes, sh->prob.phase0, NULL, 0};
+    rr_Gait gs = {K, times, nodes, sh->prob.phase0, NULL, 0};
     g = gs;
     rr_gait_node_phases(&g, phases);
-    for (int i = 0; i <= S; i++) memcpy(z + node_var(sh, i, 0), &nodes[i], sizeof(rr_GaitParams));
-    for (int i = 1; i <= S; i++) z[phase_var(sh, i)] = phases[i];
+    for (int i = 0; i < K; i++) memcpy(z + node_var(sh, i, 0), &nodes[i], sizeof(rr_GaitParams));
+    for (int i = 1; !sh->single && i <= S; i++) z[phase_var(sh, i)] = phases[i];
   } else {
     memcpy(z, &nodes[0], sizeof(rr_GaitParams));
   }
@@ -802,7 +830,7 @@ rr_Status rr_shooting_guess(rr_Shooting *sh, const rr_GaitParams *params, int nn
   if (st == RR_OK) st = rr_sim_set_sensitivities(sim, 0, NULL, NULL, 0, 0);
   if (st == RR_OK) st = rr_sim_reset(sim, 0.0, y, &g);
   for (int i = 1; i < S && st == RR_OK; i++) {
-    st = rr_sim_advance(sim, times[i], y);
+    st = rr_sim_advance(sim, seg_t[i], y);
     if (st == RR_OK) memcpy(z + state_var(sh, i), y, (size_t)nx * sizeof(double));
   }
   if (st != RR_OK && sh->err[0] == '\0')

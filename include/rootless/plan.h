@@ -79,7 +79,8 @@ typedef struct rr_NloptOptions {
 typedef struct rr_PlanOptions {
   double horizon;          /* T (s) */
   double horizon_bounds[2];/* [T_min, T_max] (s) with RR_OBJECTIVE_TIME */
-  int segments;            /* S >= 1 */
+  int segments;            /* S >= 1; 1 is single shooting */
+  int nodes;               /* schedule nodes with one segment (>= 2); else S + 1 (0) */
   rr_PlanMode mode;
   rr_Objective objective;
   rr_Terminal terminal;
