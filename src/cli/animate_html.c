@@ -105,7 +105,7 @@ static const char *const page_script[] = {
     "    if (D.target) {\n",
     "      var r = Math.max(D.target.position, 0), a = targetArrow();\n",
     "      grow(D.target.x - r, D.target.y - r); grow(D.target.x + r, D.target.y + r);\n",
-    "      grow(D.target.x + a * Math.cos(D.target.phi), D.target.y + a * Math.sin(D.target.phi));\n",
+    "      if (D.target.phi !== null) grow(D.target.x + a * Math.cos(D.target.phi), D.target.y + a * Math.sin(D.target.phi));\n",
     "    }\n",
     "  })();\n",
     "  function targetArrow() {\n",
@@ -143,6 +143,7 @@ static const char *const page_script[] = {
     "    var tg = D.target, a = targetArrow(), x = px(tg.x), y = py(tg.y), r = tg.position * view.scale;\n",
     "    ctx.strokeStyle = C.target; ctx.fillStyle = C.target; ctx.lineWidth = 3;\n",
     "    ctx.beginPath(); ctx.arc(x, y, Math.max(r, 4), 0, 2 * Math.PI); ctx.stroke();\n",
+    "    if (tg.phi === null) return; /* any heading: the position alone */\n",
     "    var ex = px(tg.x + a * Math.cos(tg.phi)), ey = py(tg.y + a * Math.sin(tg.phi));\n",
     "    ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(ex, ey); ctx.stroke();\n",
     "    var hd = Math.atan2(ey - y, ex - x);\n",
@@ -261,7 +262,10 @@ int rr_animate_write(FILE *f, const rr_Trajectory *tr, const double *length,
   fprintf(f, ", \"nj\": %d,\n\"length\": [", tr->nj);
   for (int i = 0; i <= tr->nj; i++) fprintf(f, "%s%.10g", i ? ", " : "", length[i]);
   fputs("],\n\"target\": ", f);
-  if (target && target->set)
+  if (target && target->set && isnan(target->pose[2]))
+    fprintf(f, "{\"x\": %.10g, \"y\": %.10g, \"phi\": null, \"position\": %.10g, \"heading\": 0}",
+            target->pose[0], target->pose[1], target->position_tol);
+  else if (target && target->set)
     fprintf(f, "{\"x\": %.10g, \"y\": %.10g, \"phi\": %.10g, \"position\": %.10g, \"heading\": %.10g}",
             target->pose[0], target->pose[1], target->pose[2], target->position_tol,
             target->heading_tol);

@@ -13,7 +13,7 @@ static void usage(FILE *f) {
   fprintf(f,
           "usage: rootless plan PROBLEM.yaml [--set KEY=VALUE]... [--target X,Y,PHI]\n"
           "                     [--out RESULT.json] [--trajectory FILE.csv]\n"
-          "                     [--warm-start RESULT.json] [--quiet]\n\n"
+          "                     [--animate FILE.html] [--warm-start RESULT.json] [--quiet]\n\n"
           "Find serpenoid gait parameters that take the robot from its initial pose to the\n"
           "target pose (target.pose in the problem, or --target) by direct multiple shooting\n"
           "with CVODES sensitivities and Ipopt (plan.solver). The returned gait is then\n"
@@ -23,6 +23,7 @@ static void usage(FILE *f) {
           "  --target X,Y,PHI        target pose (m, m, rad); a component may be `free`\n"
           "  --out RESULT.json       the result (default: standard output)\n"
           "  --trajectory FILE.csv   the verified motion, in `rootless simulate`'s columns\n"
+          "  --animate FILE.html     the verified motion as a self-contained animation\n"
           "  --warm-start FILE.json  start from a previous result's gait\n"
           "  --set KEY=VALUE         override a problem key (repeatable)\n"
           "  --quiet                 no progress and no summary on standard error\n"
@@ -32,11 +33,11 @@ static void usage(FILE *f) {
 }
 
 typedef struct PlanArgs {
-  const char *out, *trajectory, *warm, *target;
+  const char *out, *trajectory, *warm, *target, *animate;
   char target_set[256];
 } PlanArgs;
 
-enum { OPT_OUT = 256, OPT_TRAJ, OPT_WARM, OPT_TARGET };
+enum { OPT_OUT = 256, OPT_TRAJ, OPT_WARM, OPT_TARGET, OPT_ANIMATE };
 
 static int on_opt(int val, const char *arg, void *user) {
   PlanArgs *a = user;
@@ -45,6 +46,7 @@ static int on_opt(int val, const char *arg, void *user) {
     case OPT_TRAJ: a->trajectory = arg; break;
     case OPT_WARM: a->warm = arg; break;
     case OPT_TARGET: a->target = arg; break;
+    case OPT_ANIMATE: a->animate = arg; break;
   }
   return -1;
 }
@@ -91,26 +93,40 @@ static int write_result(const rr_PlanResult *r, const rr_Problem *p, int partial
 }
 
 typedef struct Rows {
-  FILE *f;
+  FILE *f;               /* the CSV, or NULL */
+  rr_Trajectory *tr;     /* the samples for an animation, or NULL */
   int nj;
+  int failed;
 } Rows;
 
 static int row(const rr_Observation *o, const double *y, void *user) {
   (void)y;
-  const Rows *w = user;
-  rr_csv_row(w->f, o, w->nj);
-  return 0;
+  Rows *w = user;
+  if (w->f) rr_csv_row(w->f, o, w->nj);
+  if (w->tr && rr_trajectory_append(w->tr, o) != 0) w->failed = 1;
+  return w->failed;
 }
 
-/* the verified gait's motion in simulate's columns */
-static int write_trajectory(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r,
-                            const char *path) {
+/* The verified gait's motion, simulated once more at the verification
+ * tolerance: as a trajectory CSV in simulate's columns and/or an animation. */
+static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r,
+                  const char *csv, const char *html) {
   char err[512];
-  rr_AtomicFile af;
-  if (rr_atomic_open(&af, path, err, sizeof err) != 0) {
+  rr_AtomicFile af = {0}, ah = {0};
+  rr_Trajectory tr;
+  int have_tr = 0, code = 0;
+  if (csv && rr_atomic_open(&af, csv, err, sizeof err) != 0) {
     rr_cli_error("plan", "--trajectory: %s", err);
     return -1;
   }
+  if (html && (rr_atomic_open(&ah, html, err, sizeof err) != 0 ||
+               rr_trajectory_init(&tr, p->name[0] ? p->name : p->source, rr_model_njoints(m)) != 0)) {
+    rr_cli_error("plan", "--animate: %s", err);
+    if (csv) rr_atomic_abort(&af);
+    if (ah.f) rr_atomic_abort(&ah);
+    return -1;
+  }
+  have_tr = html != NULL;
   rr_Problem q = *p;
   q.sim.duration = r->horizon;
   if (q.sim.output_step > r->horizon) q.sim.output_step = r->horizon;
@@ -118,16 +134,33 @@ static int write_trajectory(const rr_Problem *p, const rr_Model *m, const rr_Pla
   q.sim.atol = p->plan.verify_atol;
   q.sim.max_steps = 2000000;
   rr_Gait g = rr_plan_result_gait(r);
-  Rows w = {af.f, rr_model_njoints(m)};
-  rr_csv_header(af.f, w.nj);
+  Rows w = {csv ? af.f : NULL, have_tr ? &tr : NULL, rr_model_njoints(m), 0};
+  if (csv) rr_csv_header(af.f, w.nj);
   rr_RunResult res;
   rr_cli_run(&q, m, &g, row, &w, NULL, &res);
-  if (res.status != RR_OK || rr_atomic_commit(&af, err, sizeof err) != 0) {
-    rr_cli_error("plan", "--trajectory: %s", res.status != RR_OK ? res.message : err);
-    rr_atomic_abort(&af);
-    return -1;
+  if (res.status != RR_OK || w.failed) {
+    rr_cli_error("plan", "replaying the gait: %s", w.failed ? "out of memory" : res.message);
+    code = -1;
   }
-  return 0;
+  if (!code && csv && rr_atomic_commit(&af, err, sizeof err) != 0) {
+    rr_cli_error("plan", "--trajectory: %s", err);
+    code = -1;
+  }
+  if (!code && html) {
+    /* the target as the plan saw it; a free position component shows no target */
+    rr_FigureTarget t = {!isnan(p->target.pose[0]) && !isnan(p->target.pose[1]),
+                         {p->target.pose[0], p->target.pose[1], p->target.pose[2]},
+                         p->target.tol_position, p->target.tol_heading};
+    if (rr_animate_write(ah.f, &tr, p->length, &t, p->name[0] ? p->name : p->source) != 0 ||
+        rr_atomic_commit(&ah, err, sizeof err) != 0) {
+      rr_cli_error("plan", "--animate: %s", err);
+      code = -1;
+    }
+  }
+  if (csv && code) rr_atomic_abort(&af);
+  if (html && code) rr_atomic_abort(&ah);
+  if (have_tr) rr_trajectory_free(&tr);
+  return code;
 }
 
 static void component(char *buf, size_t len, double v) {
@@ -173,6 +206,7 @@ int rr_cmd_plan(int argc, char **argv) {
                                         {"trajectory", required_argument, NULL, OPT_TRAJ},
                                         {"warm-start", required_argument, NULL, OPT_WARM},
                                         {"target", required_argument, NULL, OPT_TARGET},
+                                        {"animate", required_argument, NULL, OPT_ANIMATE},
                                         {NULL, 0, NULL, 0}};
   PlanArgs pa;
   memset(&pa, 0, sizeof pa);
@@ -220,11 +254,13 @@ int rr_cmd_plan(int argc, char **argv) {
     prob.warm_horizon = warm.horizon;
   }
   /* output paths are checked before the work: a run never ends unwritable */
-  for (int i = 0; i < 2; i++) {
-    const char *path = i ? pa.trajectory : pa.out;
+  const char *paths[3] = {pa.out, pa.trajectory, pa.animate};
+  const char *flags[3] = {"--out", "--trajectory", "--animate"};
+  for (int i = 0; i < 3; i++) {
+    const char *path = paths[i];
     rr_AtomicFile probe;
     if (path && rr_atomic_open(&probe, path, err, sizeof err) != 0) {
-      rr_cli_error("plan", "%s: %s", i ? "--trajectory" : "--out", err);
+      rr_cli_error("plan", "%s: %s", flags[i], err);
       code = RR_EXIT_INPUT;
       goto done;
     }
@@ -248,7 +284,8 @@ int rr_cmd_plan(int argc, char **argv) {
   if (!quiet) summary(&r, p);
   code = r.status == RR_PLAN_REACHED ? RR_EXIT_OK : RR_EXIT_NUMERIC;
   if (write_result(&r, p, 0, pa.out) != 0) code = RR_EXIT_INPUT;
-  if (pa.trajectory && r.status != RR_PLAN_FAILED && write_trajectory(p, m, &r, pa.trajectory) != 0)
+  if ((pa.trajectory || pa.animate) && r.status != RR_PLAN_FAILED &&
+      replay(p, m, &r, pa.trajectory, pa.animate) != 0)
     code = code ? code : RR_EXIT_NUMERIC;
 done:
   rr_plan_result_free(&r);

@@ -245,11 +245,12 @@ static void script_target(FILE *f, const Plot *p, double scale) {
     fprintf(f, "%.10g %.10g\n", x, y);
   fputs("EOD\n$TH << EOD\n", f);
   for (int s = -1; s <= 1; s += 2) {
-    if (t->heading_tol <= 0) break;
+    if (t->heading_tol <= 0 || isnan(phi)) break;
     fprintf(f, "%.10g %.10g\n%.10g %.10g\n\n", x, y, x + len * cos(phi + s * t->heading_tol),
             y + len * sin(phi + s * t->heading_tol));
   }
-  if (t->heading_tol <= 0) fprintf(f, "%.10g %.10g\n", x, y);
+  if (t->heading_tol <= 0 || isnan(phi)) fprintf(f, "%.10g %.10g\n", x, y);
+  if (isnan(phi)) return; /* a free heading: no arrow */
   fprintf(f, "EOD\n$TA << EOD\n%.10g %.10g %.10g %.10g\nEOD\n", x, y, len * cos(phi),
           len * sin(phi));
 }
@@ -326,12 +327,13 @@ static int script_path(FILE *f, const Plot *p) {
       snprintf(label, sizeof label, "target ±%.3g m", p->target.position_tol);
     else
       snprintf(label, sizeof label, "target");
-    fprintf(f,
-            ", $TC using 1:2 with %s lw 2 lc rgb '#1a9e3a' title '%s'"
-            ", $TA using 1:2:3:4 with vectors head filled size screen 0.015,20 lw 2.5 "
-            "lc rgb '#1a9e3a' title 'target heading'",
-            p->target.position_tol > 0 ? "lines" : "points pt 2 ps 2", label);
-    if (p->target.heading_tol > 0)
+    fprintf(f, ", $TC using 1:2 with %s lw 2 lc rgb '#1a9e3a' title '%s%s'",
+            p->target.position_tol > 0 ? "lines" : "points pt 2 ps 2", label,
+            isnan(p->target.pose[2]) ? " (any heading)" : "");
+    if (!isnan(p->target.pose[2]))
+      fprintf(f, ", $TA using 1:2:3:4 with vectors head filled size screen 0.015,20 lw 2.5 "
+                 "lc rgb '#1a9e3a' title 'target heading'");
+    if (p->target.heading_tol > 0 && !isnan(p->target.pose[2]))
       fprintf(f, ", $TH using 1:2 with lines dt 2 lw 1.5 lc rgb '#1a9e3a' title 'heading ±%.3g rad'",
               p->target.heading_tol);
   }

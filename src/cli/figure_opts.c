@@ -100,7 +100,13 @@ static int read_plan(const char *cmd, const char *path, rr_FigureTarget *t) {
   static const char *const pose[3] = {"/target/pose/0", "/target/pose/1", "/target/pose/2"};
   for (int i = 0; i < 3; i++)
     if (json_number(doc, pose[i], &t->pose[i]) != 0) {
-      rr_cli_error(cmd, "--plan %s: no numeric target.pose [x, y, phi]", path);
+      /* a free heading (null) draws the position alone; x and y must be given */
+      struct fy_node *n = fy_node_by_path(fy_document_root(doc), pose[i], (size_t)-1, FYNWF_DONT_FOLLOW);
+      if (i == 2 && n && fy_node_is_scalar(n) && !strcmp(fy_node_get_scalar0(n), "null")) {
+        t->pose[2] = NAN;
+        continue;
+      }
+      rr_cli_error(cmd, "--plan %s: no numeric target.pose [x, y, phi] (phi may be free)", path);
       fy_document_destroy(doc);
       return RR_EXIT_INPUT;
     }
