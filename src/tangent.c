@@ -97,13 +97,12 @@ void rr__id_tangent(const rr_Model *m, rr_Data *d, const double *dth, const doub
   }
 
   /* tail to head: tangent of rr__chain_transpose */
-  double fx = 0, fy = 0, T = 0, dfx = 0, dfy = 0, dT = 0;
+  double fx = 0, fy = 0, dfx = 0, dfy = 0, dT = 0;
   for (int k = N - 1; k >= 0; k--) {
     const double *w = d->W + 3 * k, *dw = d->dW + 3 * k;
     double l = m->l[k], ex = d->e[2 * k], ey = d->e[2 * k + 1], ph = d->dphi[k];
     double Xx = fx + 0.5 * w[0], Xy = fy + 0.5 * w[1];
     double dXx = dfx + 0.5 * dw[0], dXy = dfy + 0.5 * dw[1];
-    T += -l * cross2(ex, ey, Xx, Xy) + w[2];
     dT += -l * (cross2(-ey * ph, ex * ph, Xx, Xy) + cross2(ex, ey, dXx, dXy)) + dw[2];
     fx += w[0];
     fy += w[1];

@@ -524,7 +524,7 @@ static int parse(int argc, char **argv, Opts *o) {
   o->tol = 1e-6;
   o->parts = 7;
   o->problem = ROOTLESS_SOURCE_DIR "/problems/paper-8r.yaml";
-  for (int i = 1; i < argc; i++) {
+  for (int i = 1; i < argc; i += 2) { /* --option VALUE pairs */
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (!v) return -1;
     if (!strcmp(a, "--reps")) o->reps = atoi(v);
@@ -538,7 +538,6 @@ static int parse(int argc, char **argv, Opts *o) {
         if (*c >= '1' && *c <= '3') o->parts |= 1 << (*c - '1');
     } else
       return -1;
-    i++;
   }
   return o->reps >= 1 && o->eval_reps >= 1 && o->min_batch > 0 && o->tol > 0 ? 0 : -1;
 }
