@@ -36,6 +36,7 @@ rr_PlanOptions rr_default_plan_options(void) {
   o.verify_rtol = 1e-10;
   o.verify_atol = 1e-12;
   o.sens_errcon = 0;
+  o.energy_smoothing = 1e-2;
   o.threads = 0;
   snprintf(o.solver, sizeof o.solver, "ipopt");
   o.nlopt.maxeval = 2000;
@@ -81,6 +82,8 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
     FAIL("plan.bounds.amplitude: must be >= 0 (a negative amplitude is a phase shift of pi), "
          "got %g", o->bounds[0][0]);
   if (!(o->joint_limit > 0)) FAIL("plan.joint_limit: must be > 0 rad");
+  if (!(o->energy_smoothing > 0) || !isfinite(o->energy_smoothing))
+    FAIL("plan.energy_smoothing: must be a finite power > 0 W");
   if (o->objective == RR_OBJECTIVE_TIME) {
     if (o->mode != RR_PLAN_CONSTANT) FAIL("plan.objective: time needs plan.mode constant");
     if (!(o->horizon_bounds[0] > 0) || !(o->horizon_bounds[0] <= o->horizon_bounds[1]))
@@ -176,8 +179,9 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
     st = rr_initial_state(m, &g, 0.0, prob->head, prob->nominal_rates, y, err, errlen);
   if (st == RR_OK) {
     rr_sim_set_interrupt(sim, interrupt);
-    st = rr_sim_reset(sim, 0.0, y, &g);
+    st = rr_sim_set_energy_smoothing(sim, opt->energy_smoothing);
   }
+  if (st == RR_OK) st = rr_sim_reset(sim, 0.0, y, &g);
   if (st == RR_OK) st = rr_sim_advance(sim, r->horizon, y);
   if (st != RR_OK && sim && err && err[0] == '\0') snprintf(err, (size_t)errlen, "%s", rr_sim_error(sim));
   if (st == RR_OK) {
@@ -262,71 +266,76 @@ int rr__plan_better(const rr_PlanResult *a, const rr_PlanResult *b) {
 
 /* --- the derivative check ---------------------------------------------------------------- */
 
+/* Values of the constraints (rows 0..m-1) and the objective (row m) at z. */
+static rr_Status all_values(rr_Shooting *sh, const double *z, double *out) {
+  rr_Status st = rr_shooting_constraints(sh, z, out);
+  if (st == RR_OK) st = rr_shooting_objective(sh, z, out + rr_shooting_ncon(sh));
+  return st;
+}
+
+/* Column j of the derivative of all_values by Richardson-extrapolated central
+ * differences, (4 D_h - D_2h) / 3: truncation O(h^4), so h = 1e-5 can be
+ * large against the integration noise (about 1e-11 / h at rtol 1e-12). */
+static rr_Status fd_column(rr_Shooting *sh, const double *z0, int j, double *z, double *a,
+                           double *b, double *col) {
+  const int n = rr_shooting_nvar(sh), m1 = rr_shooting_ncon(sh) + 1;
+  const double h = 1e-5 * fmax(1.0, fabs(z0[j]));
+  rr_Status st = RR_OK;
+  for (int level = 1; level <= 2 && st == RR_OK; level++) {
+    memcpy(z, z0, (size_t)n * sizeof(double));
+    z[j] = z0[j] + level * h;
+    st = all_values(sh, z, a);
+    z[j] = z0[j] - level * h;
+    if (st == RR_OK) st = all_values(sh, z, b);
+    for (int i = 0; i < m1 && st == RR_OK; i++) {
+      double d = (a[i] - b[i]) / (2 * level * h);
+      col[i] = level == 1 ? d : (4 * col[i] - d) / 3;
+    }
+  }
+  return st;
+}
+
+/* The largest error of the analytic constraint Jacobian and objective
+ * gradient against differences, relative to the largest entry of its row. */
 static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst, char *err,
                                 int errlen) {
   const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh), nnz = rr_shooting_nnz(sh);
+  const int m1 = m + 1;
   int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
   double *J = malloc((size_t)nnz * sizeof(double)), *z = malloc((size_t)n * sizeof(double));
-  double *gp = malloc((size_t)(2 * m) * sizeof(double)), *gm = gp ? gp + m : NULL;
-  double *dense = calloc((size_t)n * (size_t)m, sizeof(double));
-  rr_Status st = (row && J && z && gp && dense) ? RR_OK : RR_ERR_MEMORY;
+  double *work = malloc((size_t)(3 * m1) * sizeof(double));
+  double *dense = calloc((size_t)n * (size_t)m1, sizeof(double));
+  double *fd = calloc((size_t)n * (size_t)m1, sizeof(double));
+  double *rowmax = calloc((size_t)m1, sizeof(double));
+  rr_Status st = (row && J && z && work && dense && fd && rowmax) ? RR_OK : RR_ERR_MEMORY;
   *worst = 0;
   if (st == RR_OK) {
     rr_shooting_jacobian_structure(sh, row, col);
     st = rr_shooting_jacobian(sh, z0, J);
   }
   for (int k = 0; k < nnz && st == RR_OK; k++) dense[(size_t)row[k] * n + col[k]] += J[k];
-  double *rowmax = calloc((size_t)m, sizeof(double));
-  double *fd = calloc((size_t)n * (size_t)m, sizeof(double));
-  if (!rowmax || !fd) st = RR_ERR_MEMORY;
+  if (st == RR_OK) st = rr_shooting_gradient(sh, z0, dense + (size_t)m * n);
   for (int j = 0; j < n && st == RR_OK; j++) {
-    memcpy(z, z0, (size_t)n * sizeof(double));
-    double h = 1e-5 * fmax(1.0, fabs(z0[j]));
-    z[j] = z0[j] + h;
-    st = rr_shooting_constraints(sh, z, gp);
-    z[j] = z0[j] - h;
-    if (st == RR_OK) st = rr_shooting_constraints(sh, z, gm);
-    for (int i = 0; i < m && st == RR_OK; i++) {
-      double v = (gp[i] - gm[i]) / (2 * h);
+    st = fd_column(sh, z0, j, z, work, work + m1, work + 2 * m1);
+    for (int i = 0; i < m1 && st == RR_OK; i++) {
+      double v = work[2 * m1 + i];
       fd[(size_t)i * n + j] = v;
       rowmax[i] = fmax(rowmax[i], fmax(fabs(v), fabs(dense[(size_t)i * n + j])));
     }
   }
-  /* the objective's gradient, as one more row */
-  double *grad = malloc((size_t)n * sizeof(double)), gmax = 0, fp = 0, fm = 0;
-  if (!grad) st = RR_ERR_MEMORY;
-  if (st == RR_OK) st = rr_shooting_gradient(sh, z0, grad);
-  for (int j = 0; j < n && st == RR_OK; j++) gmax = fmax(gmax, fabs(grad[j]));
-  for (int j = 0; j < n && st == RR_OK; j++) {
-    memcpy(z, z0, (size_t)n * sizeof(double));
-    double h = 1e-7 * fmax(1.0, fabs(z0[j]));
-    z[j] = z0[j] + h;
-    st = rr_shooting_objective(sh, z, &fp);
-    z[j] = z0[j] - h;
-    if (st == RR_OK) st = rr_shooting_objective(sh, z, &fm);
-    double e = fabs((fp - fm) / (2 * h) - grad[j]) / (gmax + 1e-12);
-    if (e > *worst) *worst = e;
-    if (getenv("RR_DEBUG_JAC") && e > 1e-4)
-      fprintf(stderr, "gradient col %d: analytic %.10g differences %.10g\n", j, grad[j],
-              (fp - fm) / (2 * h));
-  }
-  free(grad);
-  for (int i = 0; i < m && st == RR_OK; i++)
+  for (int i = 0; i < m1 && st == RR_OK; i++)
     for (int j = 0; j < n; j++) {
       double e = fabs(fd[(size_t)i * n + j] - dense[(size_t)i * n + j]) / (rowmax[i] + 1e-12);
       if (e > *worst) *worst = e;
-      if (getenv("RR_DEBUG_JAC") && e > 1e-4)
-        fprintf(stderr, "jac row %d col %d: analytic %.10g differences %.10g (row max %.3g)\n", i, j,
-                dense[(size_t)i * n + j], fd[(size_t)i * n + j], rowmax[i]);
     }
   if (st != RR_OK) snprintf(err, (size_t)errlen, "derivative check: %s", rr_shooting_error(sh));
   free(row);
   free(J);
   free(z);
-  free(gp);
+  free(work);
   free(dense);
-  free(rowmax);
   free(fd);
+  free(rowmax);
   return st;
 }
 

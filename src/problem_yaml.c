@@ -114,6 +114,7 @@ _Static_assert(sizeof(rr_PlanMode) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Objective) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Terminal) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Expect) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_Derivatives) == sizeof(int), "enum size");
 
 static const Name NOMINAL_NAMES[] = {{"RPR", RR_NOMINAL_RPR}, {"PPR", RR_NOMINAL_PPR}, {NULL, 0}};
 static const Name FRICTION_NAMES[] = {{"viscous", RR_FRICTION_VISCOUS},
@@ -143,6 +144,9 @@ static const Name OBJECTIVE_NAMES[] = {{"effort", RR_OBJECTIVE_EFFORT},
 static const Name TERMINAL_NAMES[] = {{"equality", RR_TERMINAL_EQUALITY},
                                       {"box", RR_TERMINAL_BOX},
                                       {NULL, 0}};
+static const Name DERIV_NAMES[] = {{"sensitivities", RR_DERIVATIVES_SENSITIVITIES},
+                                   {"differences", RR_DERIVATIVES_DIFFERENCES},
+                                   {NULL, 0}};
 static const Name EXPECT_NAMES[] = {{"reachable", RR_EXPECT_REACHABLE},
                                     {"unreachable", RR_EXPECT_UNREACHABLE},
                                     {NULL, 0}};
@@ -167,6 +171,13 @@ static int check_phase_lag(const rr_Problem *p, char *msg, size_t len) {
 static int check_offset(const rr_Problem *p, char *msg, size_t len) {
   return check_bounds(p->plan.bounds[3], "[lo, hi]", msg, len);
 }
+static int check_solver(const rr_Problem *p, char *msg, size_t len) {
+  const char *s = p->solver ? p->solver : "";
+  if (!s[0] || strcmp(s, "ipopt") == 0 || (strncmp(s, "nlopt:", 6) == 0 && strlen(s) < 32)) return 0;
+  snprintf(msg, len, "unknown solver '%.40s' (ipopt, or nlopt:ALG)", s);
+  return 1;
+}
+
 static int check_objective(const rr_Problem *p, char *msg, size_t len) {
   if (p->plan.objective != RR_OBJECTIVE_TIME || p->plan.mode == RR_PLAN_CONSTANT) return 0;
   snprintf(msg, len, "time needs plan.mode constant (a schedule's node times move with T)");
@@ -272,8 +283,10 @@ static const Key SCHEMA[] = {
     {KEY("plan.verify_rtol", K_REAL, plan.verify_rtol), GE(1e-15), LT(1)},
     {KEY("plan.verify_atol", K_REAL, plan.verify_atol), GT(0)},
     {KEY("plan.sens_errcon", K_BOOL, plan.sens_errcon)},
+    {KEY("plan.derivatives", K_ENUM, plan.derivatives), .names = DERIV_NAMES},
+    {KEY("plan.energy_smoothing", K_REAL, plan.energy_smoothing), GT(0)},
     {KEY("plan.threads", K_INT, plan.threads), GE(0), LE(256)},
-    {KEY("plan.solver", K_STRING, solver)},
+    {KEY("plan.solver", K_STRING, solver), .check = check_solver},
     {KEY("plan.ipopt", K_OPTIONS, plan.ipopt)},
     SECTION("plan.nlopt"),
     {KEY("plan.nlopt.maxeval", K_LONG, plan.nlopt.maxeval), GE(1)},
@@ -976,7 +989,7 @@ static rr_Status library_checks(Loader *L) {
   if (rr_sim_options_check(&L->p->sim, msg, (int)sizeof msg) != RR_OK)
     return report(L, RR_ERR_INPUT, NOWHERE, "", "%s", msg);
   if (rr_plan_options_check(&L->p->plan, NULL, msg, (int)sizeof msg) != RR_OK)
-    return report(L, RR_ERR_INPUT, locate_key(L, (size_t)find_key("plan")), "plan", "%s", msg);
+    return report(L, RR_ERR_INPUT, NOWHERE, "plan", "%s", msg);
   rr_Gait g;
   rr_problem_gait(L->p, &g);
   if (rr_gait_check(&g, msg, (int)sizeof msg) != RR_OK)

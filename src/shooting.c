@@ -47,6 +47,8 @@ struct rr_Shooting {
   int single;              /* a schedule in one segment: K nodes, no phase variables */
   int K;                   /* schedule nodes (1 for a constant gait) */
   int maxl;                /* the most local gait parameters of any segment */
+  int differences;         /* derivatives by central differences, not sensitivities */
+  double *zd, *gd;         /* (nvar), (2 ncon) difference scratch */
   int ngp;                 /* gait variables */
   int iT;                  /* index of T in z, or -1 */
   int is0;                 /* index of s_1 in z */
@@ -374,8 +376,10 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->th = calloc((size_t)sh->nthreads, sizeof(Thread));
   sh->d = rr_data_create(sh->m);
   sh->zc = calloc((size_t)sh->nvar, sizeof(double));
+  sh->differences = opt->derivatives == RR_DERIVATIVES_DIFFERENCES;
+  sh->zd = calloc((size_t)sh->nvar, sizeof(double));
   sh->x0dp = calloc((size_t)(sh->maxl * sh->nx), sizeof(double));
-  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp) goto oom;
+  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd) goto oom;
   const size_t nx = (size_t)sh->nx, ml = (size_t)sh->maxl, nd = nx + ml;
   const size_t ng = (size_t)(sh->K > 2 ? sh->K : 2);
   for (int i = 0; i < sh->S; i++) {
@@ -404,6 +408,7 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
       rr_shooting_destroy(sh);
       return NULL;
     }
+    rr_sim_set_energy_smoothing(th->sim, opt->energy_smoothing);
     th->S0 = calloc(nd * nx + nd * ml, sizeof(double));
     if (!th->S0) goto oom;
     th->dp = th->S0 + nd * nx;
@@ -432,6 +437,8 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->th);
   rr_data_destroy(sh->d);
   free(sh->zc);
+  free(sh->zd);
+  free(sh->gd);
   free(sh->x0dp);
   free(sh);
 }
@@ -536,6 +543,30 @@ rr_Status rr_shooting_objective(rr_Shooting *sh, const double *z, double *f) {
   return RR_OK;
 }
 
+/* --- the finite-difference baseline ------------------------------------------------
+ * Central differences of plain integrations, h = rtol^(1/3) max(1, |z_j|):
+ * the step that balances the truncation error (h^2) against the
+ * integration noise (rtol / h). For comparison with the sensitivities. */
+
+static double fd_step(const rr_Shooting *sh, double zj) {
+  return cbrt(sh->opt.rtol) * fmax(1.0, fabs(zj));
+}
+
+static rr_Status gradient_differences(rr_Shooting *sh, const double *z, double *grad) {
+  memcpy(sh->zd, z, (size_t)sh->nvar * sizeof(double));
+  for (int j = 0; j < sh->nvar; j++) {
+    double h = fd_step(sh, z[j]), fp, fm;
+    sh->zd[j] = z[j] + h;
+    rr_Status st = rr_shooting_objective(sh, sh->zd, &fp);
+    sh->zd[j] = z[j] - h;
+    if (st == RR_OK) st = rr_shooting_objective(sh, sh->zd, &fm);
+    sh->zd[j] = z[j];
+    if (st != RR_OK) return st;
+    grad[j] = (fp - fm) / (2 * h);
+  }
+  return RR_OK;
+}
+
 rr_Status rr_shooting_gradient(rr_Shooting *sh, const double *z, double *grad) {
   memset(grad, 0, (size_t)sh->nvar * sizeof(double));
   if (sh->opt.objective == RR_OBJECTIVE_TIME) {
@@ -543,6 +574,7 @@ rr_Status rr_shooting_gradient(rr_Shooting *sh, const double *z, double *grad) {
     return RR_OK;
   }
   if (sh->opt.objective == RR_OBJECTIVE_NONE) return RR_OK;
+  if (sh->differences) return gradient_differences(sh, z, grad);
   rr_Status st = evaluate(sh, z, 2);
   if (st != RR_OK) return st;
   int k = sh->opt.objective == RR_OBJECTIVE_EFFORT ? RR_QUAD_EFFORT : RR_QUAD_ENERGY;
@@ -762,7 +794,40 @@ void rr_shooting_jacobian_structure(rr_Shooting *sh, int *row, int *col) {
   jacobian_walk(sh, NULL, &e);
 }
 
+static rr_Status jacobian_differences(rr_Shooting *sh, const double *z, double *values) {
+  const int n = sh->nvar, m = sh->ncon, nnz = sh->nnz;
+  int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
+  if (!sh->gd) sh->gd = malloc((size_t)(2 * m) * sizeof(double));
+  if (!row || !sh->gd) {
+    free(row);
+    return RR_ERR_MEMORY;
+  }
+  rr_shooting_jacobian_structure(sh, row, col);
+  double *gp = sh->gd, *gm = gp + m;
+  memcpy(sh->zd, z, (size_t)n * sizeof(double));
+  memset(values, 0, (size_t)nnz * sizeof(double));
+  rr_Status st = RR_OK;
+  for (int j = 0; j < n && st == RR_OK; j++) {
+    double h = fd_step(sh, z[j]);
+    sh->zd[j] = z[j] + h;
+    st = rr_shooting_constraints(sh, sh->zd, gp);
+    sh->zd[j] = z[j] - h;
+    if (st == RR_OK) st = rr_shooting_constraints(sh, sh->zd, gm);
+    sh->zd[j] = z[j];
+    /* each (row, col) once: duplicates in the structure hold 0 beyond the first */
+    for (int k = 0; k < nnz && st == RR_OK; k++)
+      if (col[k] == j) {
+        int first = 1;
+        for (int q = 0; q < k && first; q++) first = !(row[q] == row[k] && col[q] == j);
+        if (first) values[k] = (gp[row[k]] - gm[row[k]]) / (2 * h);
+      }
+  }
+  free(row);
+  return st;
+}
+
 rr_Status rr_shooting_jacobian(rr_Shooting *sh, const double *z, double *values) {
+  if (sh->differences) return jacobian_differences(sh, z, values);
   rr_Status st = evaluate(sh, z, 2);
   if (st != RR_OK) return st;
   Emit e = {NULL, NULL, values, 0};

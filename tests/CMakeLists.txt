@@ -19,6 +19,7 @@ rr_add_test(test_gait test_gait.c)
 rr_add_test(test_problem test_problem.c)
 rr_add_test(test_sim test_sim.c)
 rr_add_test(test_decompose test_decompose.c)
+rr_add_test(test_plan test_plan.c)
 
 # CLI tests: shell scripts that run the built binary
 function(rr_add_cli_test name)
@@ -27,6 +28,7 @@ function(rr_add_cli_test name)
     ENVIRONMENT "ROOTLESS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROOTLESS_BIN=$<TARGET_FILE:rootless_cli>")
 endfunction()
 rr_add_cli_test(test_simulate_cli)
+rr_add_cli_test(test_plan_cli)
 
 # Figures and animations: plot needs gnuplot, animate's browser check needs
 # chromium and png_probe (libpng); each test is skipped (exit 77) without them.

@@ -76,6 +76,11 @@ typedef struct rr_NloptOptions {
   int seed;           /* for the global algorithms */
 } rr_NloptOptions;
 
+typedef enum rr_Derivatives {
+  RR_DERIVATIVES_SENSITIVITIES = 0, /* CVODES forward sensitivities (exact to integration) */
+  RR_DERIVATIVES_DIFFERENCES = 1    /* central differences of plain runs: a baseline */
+} rr_Derivatives;
+
 typedef struct rr_PlanOptions {
   double horizon;          /* T (s) */
   double horizon_bounds[2];/* [T_min, T_max] (s) with RR_OBJECTIVE_TIME */
@@ -92,6 +97,8 @@ typedef struct rr_PlanOptions {
   double rtol, atol;       /* integrator tolerances while iterating */
   double verify_rtol, verify_atol; /* for the verification run */
   int sens_errcon;         /* sensitivities in CVODES' error test while iterating */
+  rr_Derivatives derivatives;
+  double energy_smoothing; /* width of the smoothed max(P, 0) in the energy objective (W) */
   int threads;             /* segment integrations in parallel; 0: one per core */
   char solver[32];         /* "ipopt", or "nlopt:ALG" */
   rr_SolverOptions ipopt;  /* passed to Ipopt as given */
@@ -102,7 +109,7 @@ typedef struct rr_PlanOptions {
  * effort, equality terminal, A in [0, 1] rad, omega in [0.5, 12] rad/s,
  * beta in [-pi, pi], gamma in [-0.5, 0.5] rad, q_max 1.2 rad, no torque
  * limit, 1 start, rtol 1e-7 / atol 1e-9 while iterating, verification at
- * 1e-10 / 1e-12, Ipopt. */
+ * 1e-10 / 1e-12, energy smoothing 1e-2 W, Ipopt. */
 rr_PlanOptions rr_default_plan_options(void);
 rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 rad */
 /* Check options, and the target unless t is NULL. */

@@ -29,3 +29,10 @@ if(ROOTLESS_MUJOCO)
   endif()
 endif()
 message(STATUS "rootless benchmarks: MuJoCo ${ROOTLESS_HAVE_MUJOCO}")
+
+# The planner's speed on the shipped problems (issue 3): sensitivities
+# against finite differences, and single against multiple shooting.
+add_executable(bench_plan bench_plan.c)
+target_compile_options(bench_plan PRIVATE ${ROOTLESS_WARNINGS})
+target_compile_definitions(bench_plan PRIVATE ROOTLESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_plan PRIVATE rootless m)

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# rootless plan through the real binary: a plan that reaches its target and
+# whose gait, re-simulated by `rootless simulate` from the same problem,
+# lands within the tolerance; an unreachable target (exit 3, a clear reason,
+# the result still written); bad targets (exit 2); warm starts; outputs.
+. "$(dirname "$0")/lib.sh"
+
+P="$SRC/problems/turn.yaml"
+R="$WORK/turn.json"
+
+json() { # json FILE EXPR: a value from a result, with the C locale's awk
+  awk -v key="$2" '
+    BEGIN { RS = "\0" }
+    { if (match($0, "\"" key "\":[ \t]*[^,}\n]+")) { v = substr($0, RSTART, RLENGTH); sub(/^[^:]*:[ \t]*/, "", v); gsub(/"/, "", v); print v } }' "$1"
+}
+
+# --- help and bad targets ---
+run 0 -- plan --help; stdout_has "usage: rootless plan"; stdout_has "--target"
+run 2 -- plan "$P" --target 1,2 --out "$R"; stderr_has "--target: expected X,Y,PHI"; no_file "$R"
+run 2 -- plan "$P" --target nan,0,0 --out "$R"; stderr_has "--target"; no_file "$R"
+run 2 -- plan "$P" --target inf,0,0 --out "$R"; stderr_has "--target"; no_file "$R"
+run 2 -- plan "$P" --target a,b,c --out "$R"; stderr_has "--target"; no_file "$R"
+run 2 -- plan "$P" --target free,free,free --out "$R"; stderr_has "no target"; no_file "$R"
+run 2 -- plan "$P" --set target.pose=[0,.nan,0] --out "$R"; stderr_has "target.pose"; no_file "$R"
+run 2 -- plan "$P" --set plan.ipopt.no_such_option=3 --out "$R"; stderr_has "plan.ipopt.no_such_option"; no_file "$R"
+run 2 -- plan "$P" --set plan.solver=magic --out "$R"; stderr_has "plan.solver"; no_file "$R"
+run 2 -- plan "$P" --out "$WORK/missing/dir/r.json"; stderr_has "missing/dir"
+run 2 -- plan "$P" --warm-start "$WORK/none.json" --out "$R"; stderr_has "none.json"; no_file "$R"
+
+# --- a plan that reaches its target ---
+run 0 -- plan "$P" --out "$R" --trajectory "$WORK/turn.csv" --animate "$WORK/turn.html"
+stderr_has "reached"; stderr_has "iter"
+[ "$(json "$R" status)" = reached ] || fail "status $(json "$R" status)"
+for key in solver target reached error gait horizon objective iterations simulations \
+           rhs_evaluations wall_time_s problem; do
+  grep -q "\"$key\":" "$R" || fail "result lacks \"$key\""
+done
+grep -qi 'nan' "$R" && fail "NaN in the result"
+[ -s "$WORK/turn.csv" ] || fail "no trajectory"
+grep -q '<canvas' "$WORK/turn.html" || fail "no animation"
+
+# the reported gait, re-simulated by simulate with the same problem, lands there
+A=$(json "$R" amplitude); W=$(json "$R" frequency); B=$(json "$R" phase_lag); G=$(json "$R" offset)
+T=$(json "$R" horizon)
+run 0 -- simulate "$P" --set gait.amplitude="$A" --set gait.frequency="$W" --set gait.phase_lag="$B" \
+  --set gait.offset="$G" --set simulation.duration="$T" --set simulation.rtol=1e-10 \
+  --set simulation.atol=1e-12 --out "$WORK/replay.csv"
+tail -1 "$WORK/replay.csv" | awk -F, '{
+  dx = $2 - (-0.35); dy = $3 - 0.40; dphi = $4 - 1.5707963267948966;
+  if (sqrt(dx * dx + dy * dy) > 1e-3 || (dphi < 0 ? -dphi : dphi) > 1e-2) { print "missed: " $2 " " $3 " " $4; exit 1 } }' \
+  || fail "re-simulating the planned gait misses the target"
+
+# a warm start from that result reaches it again, in fewer iterations
+run 0 -- plan "$P" --warm-start "$R" --out "$WORK/warm.json"
+[ "$(json "$WORK/warm.json" status)" = reached ] || fail "warm start: $(json "$WORK/warm.json" status)"
+[ "$(json "$WORK/warm.json" iterations)" -le "$(json "$R" iterations)" ] \
+  || fail "warm start took more iterations than the cold start"
+
+# --- an unreachable target: exit 3, a reason, and the result still written ---
+run 3 -- plan "$P" --target 5,5,0 --set plan.ipopt.max_iter=40 --out "$WORK/far.json"
+stderr_has "misses the target"
+st=$(json "$WORK/far.json" status)
+case "$st" in not_reached|infeasible) ;; *) fail "unreachable target reported '$st'";; esac
+
+finish

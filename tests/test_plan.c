@@ -1,0 +1,265 @@
+/* test_plan.c: the planner: its whole constraint Jacobian and objective
+ * gradient against central differences (every transcription variant), a
+ * target it must reach (the end pose of a known gait, planned from another
+ * guess), a target it cannot reach, and the result file round trip. */
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "rootless/dynamics.h"
+#include "rootless/plan.h"
+#include "rootless/result.h"
+
+/* a small, quick robot: 5 uniform-rod links, damped joints, viscous ground */
+static rr_Model *small_robot(rr_DriveType drive) {
+  static const double l[5] = {0.1, 0.1, 0.1, 0.1, 0.1}, m[5] = {0.1, 0.1, 0.1, 0.1, 0.1};
+  static const double J[5] = {8.3e-5, 8.3e-5, 8.3e-5, 8.3e-5, 8.3e-5};
+  static const double K[4] = {50, 50, 50, 50}, D[4] = {0.05, 0.05, 0.05, 0.05};
+  rr_ModelDef def = rr_default_model_def();
+  def.nlinks = 5;
+  def.length = l;
+  def.mass = m;
+  def.inertia = J;
+  def.stiffness = K;
+  def.damping = D;
+  def.nominal = RR_NOMINAL_PPR;
+  def.drive = drive;
+  def.friction.ct = 0.1;
+  def.friction.cn = 1.0;
+  char err[256];
+  rr_Model *mod = rr_model_create(&def, err, sizeof err);
+  if (!mod) fail_msg("%s", err);
+  return mod;
+}
+
+static rr_PlanProblem problem(const rr_Model *m) {
+  rr_PlanProblem p;
+  memset(&p, 0, sizeof p);
+  p.model = m;
+  p.gait.amplitude = 0.5;
+  p.gait.frequency = 6.0;
+  p.gait.phase_lag = -1.0;
+  p.gait.offset = 0.05;
+  p.phase0 = 0.3;
+  p.target = rr_default_target();
+  return p;
+}
+
+static rr_PlanOptions quick_options(void) {
+  rr_PlanOptions o = rr_default_plan_options();
+  o.horizon = 1.5;
+  o.segments = 1;
+  return o;
+}
+
+/* the end head pose of the problem's own gait over the horizon */
+static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
+  rr_SimOptions so = rr_default_sim_options();
+  so.rtol = 1e-10;
+  so.atol = 1e-12;
+  char err[256];
+  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
+  rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
+  double y[14];
+  assert_int_equal(rr_initial_state(p->model, &g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
+  assert_int_equal(rr_sim_reset(sim, 0, y, &g), RR_OK);
+  assert_int_equal(rr_sim_advance(sim, T, y), RR_OK);
+  rr_head_pose(p->model, y, pose);
+  rr_sim_destroy(sim);
+}
+
+static void check_derivatives(rr_PlanProblem *p, rr_PlanOptions *o, const char *what) {
+  rr_PlanResult r;
+  char err[512];
+  o->derivative_check = 1;
+  rr_SolverOption one = {"max_iter", RR_OPT_INTEGER, 0, 0, ""};
+  o->ipopt.n = 1;
+  o->ipopt.items = &one; /* the check is at the guess: no need to solve */
+  assert_int_equal(rr_plan(p, o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  if (!(r.jacobian_check >= 0 && r.jacobian_check < 1e-4))
+    fail_msg("%s: Jacobian and gradient differ from central differences by %.3g", what,
+             r.jacobian_check);
+  rr_plan_result_free(&r);
+}
+
+static void test_derivatives(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  p.target.pose[0] = 0.2;
+  p.target.pose[1] = 0.05;
+  p.target.pose[2] = 0.3;
+  rr_PlanOptions o = quick_options();
+  check_derivatives(&p, &o, "constant, single shooting");
+  o = quick_options();
+  o.segments = 3;
+  o.torque_limit = 5.0;
+  check_derivatives(&p, &o, "constant, 3 segments, torque limits");
+  o = quick_options();
+  o.segments = 3;
+  o.mode = RR_PLAN_SCHEDULE;
+  o.objective = RR_OBJECTIVE_ENERGY;
+  /* this small robot's joint powers are ~1 W: a 1e-2 W smoothing of max(P, 0)
+   * is a near-kink that differences resolve only to ~5e-5 */
+  o.energy_smoothing = 1.0;
+  check_derivatives(&p, &o, "schedule, 3 segments, energy");
+  o = quick_options();
+  o.mode = RR_PLAN_SCHEDULE;
+  o.nodes = 3;
+  check_derivatives(&p, &o, "schedule in one segment, 3 nodes");
+  o = quick_options();
+  o.segments = 2;
+  o.objective = RR_OBJECTIVE_TIME;
+  o.horizon_bounds[0] = 0.5;
+  o.horizon_bounds[1] = 3.0;
+  check_derivatives(&p, &o, "free horizon, 2 segments");
+  p.target.point = RR_TARGET_COM;
+  o = quick_options();
+  o.segments = 2;
+  check_derivatives(&p, &o, "centre of mass target");
+  p.nominal_rates = RR_RATES_MOMENTUM_FREE;
+  check_derivatives(&p, &o, "momentum-free start");
+  rr_model_destroy(m);
+
+  m = small_robot(RR_DRIVE_PRESCRIBED);
+  p = problem(m);
+  p.target.pose[0] = 0.2;
+  p.target.pose[1] = 0.05;
+  p.target.point = RR_TARGET_COM;
+  o = quick_options();
+  o.segments = 2;
+  check_derivatives(&p, &o, "prescribed drive, centre of mass");
+  rr_model_destroy(m);
+}
+
+static void test_reaches_target(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  /* a target the problem's gait reaches, planned from a different guess */
+  end_pose(&p, o.horizon, p.target.pose);
+  p.gait.amplitude = 0.4;
+  p.gait.phase_lag = -0.8;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  if (r.status != RR_PLAN_REACHED)
+    fail_msg("status %s: %s", rr_plan_status_str(r.status), r.message);
+  assert_true(r.err_position <= p.target.tol_position);
+  assert_true(r.err_heading <= p.target.tol_heading);
+  /* the reported gait, simulated independently, lands where the result says */
+  rr_PlanProblem q = p;
+  q.gait = r.params[0];
+  double again[3];
+  end_pose(&q, r.horizon, again);
+  assert_true(hypot(again[0] - p.target.pose[0], again[1] - p.target.pose[1]) <= p.target.tol_position);
+  assert_true(fabs(again[0] - r.head[0]) < 1e-8 && fabs(again[1] - r.head[1]) < 1e-8);
+  assert_true(r.iterations > 0 && r.simulations > 0 && r.rhs_evaluations > 0);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+static void test_unreachable(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  /* 5 m in 1.5 s: far beyond anything a 0.5 m robot can crawl */
+  p.target.pose[0] = 5.0;
+  p.target.pose[1] = 0.0;
+  rr_SolverOption cap = {"max_iter", RR_OPT_INTEGER, 0, 60, ""};
+  o.ipopt.n = 1;
+  o.ipopt.items = &cap;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_not_equal(r.status, RR_PLAN_REACHED);
+  assert_true(r.err_position > 1.0);
+  assert_non_null(strstr(r.message, "misses the target"));
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+static void test_bad_options(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  rr_PlanResult r;
+  char err[512];
+  /* no target at all */
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_ERR_INPUT);
+  assert_non_null(strstr(err, "target.pose"));
+  p.target.pose[0] = INFINITY;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_ERR_INPUT);
+  p.target.pose[0] = 0.1;
+  o.bounds[1][0] = 5;
+  o.bounds[1][1] = 1;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_ERR_INPUT);
+  assert_non_null(strstr(err, "plan.bounds.frequency"));
+  o = quick_options();
+  rr_SolverOption bogus = {"no_such_option", RR_OPT_NUMBER, 1.0, 0, ""};
+  o.ipopt.n = 1;
+  o.ipopt.items = &bogus;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_ERR_INPUT);
+  assert_non_null(strstr(err, "plan.ipopt.no_such_option"));
+  rr_model_destroy(m);
+}
+
+static void test_result_round_trip(void **state) {
+  (void)state;
+  rr_PlanResult r;
+  memset(&r, 0, sizeof r);
+  rr_GaitParams nodes[3] = {{0.1, 2, -1, 0.0}, {0.2, 3, -1.1, 0.1}, {0.3, 4, -1.2, -0.1}};
+  double times[3] = {0, 1, 2}, phases[3] = {0.5, 3.0, 6.5};
+  r.params = nodes;
+  r.times = times;
+  r.phases = phases;
+  r.nnodes = 3;
+  r.phase0 = 0.5;
+  r.horizon = 2;
+  r.status = RR_PLAN_NOT_REACHED;
+  r.err_position = 0.25;
+  snprintf(r.solver, sizeof r.solver, "ipopt");
+  FILE *f = tmpfile();
+  assert_int_equal(rr_result_write_json(&r, NULL, 0, f), RR_OK);
+  long len = ftell(f);
+  rewind(f);
+  char *text = calloc((size_t)len + 1, 1);
+  assert_int_equal(fread(text, 1, (size_t)len, f), (size_t)len);
+  fclose(f);
+  rr_PlanResult back;
+  char err[256];
+  assert_int_equal(rr_result_parse_json(text, "mem", &back, err, sizeof err), RR_OK);
+  assert_int_equal(back.nnodes, 3);
+  assert_int_equal(back.status, RR_PLAN_NOT_REACHED);
+  for (int i = 0; i < 3; i++) {
+    assert_true(back.params[i].amplitude == nodes[i].amplitude);
+    assert_true(back.params[i].frequency == nodes[i].frequency);
+    assert_true(back.times[i] == times[i] && back.phases[i] == phases[i]);
+  }
+  assert_true(back.horizon == 2 && back.err_position == 0.25);
+  rr_plan_result_free(&back);
+  free(text);
+  /* and a malformed one says which field */
+  assert_int_equal(rr_result_parse_json("{\"gait\": {\"mode\": \"constant\", \"phase0\": 0, "
+                                        "\"amplitude\": \"big\"}}",
+                                        "mem", &back, err, sizeof err),
+                   RR_ERR_INPUT);
+  assert_non_null(strstr(err, "gait.amplitude"));
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_derivatives),      cmocka_unit_test(test_reaches_target),
+      cmocka_unit_test(test_unreachable),      cmocka_unit_test(test_bad_options),
+      cmocka_unit_test(test_result_round_trip),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
