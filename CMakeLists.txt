@@ -50,6 +50,7 @@ add_library(rootless
   src/shooting.c
   src/solve_ipopt.c
   src/plan.c
+  src/plan_starts.c
   src/result_json.c
 )
 add_library(rootless::rootless ALIAS rootless)

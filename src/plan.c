@@ -434,6 +434,36 @@ static void take(rr_PlanResult *dst, rr_PlanResult *src) {
   memset(src, 0, sizeof *src);
 }
 
+typedef struct StartCtx {
+  const rr_PlanProblem *prob;
+  const rr_PlanOptions *opt;
+  rr_PlanCallback cb;
+  void *user;
+  const volatile sig_atomic_t *interrupt;
+  int threads;
+} StartCtx;
+
+/* one start, with its own transcription: the unit a worker process runs */
+static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
+  const StartCtx *c = vctx;
+  char err[512] = "";
+  r->jacobian_check = -1;
+  rr_Shooting *sh = rr_shooting_create(c->prob, c->opt, c->threads, err, sizeof err);
+  if (!sh) {
+    snprintf(r->message, sizeof r->message, "%s", err[0] ? err : "out of memory");
+    return RR_ERR_MEMORY;
+  }
+  rr_shooting_set_interrupt(sh, c->interrupt);
+  rr_Status st = ipopt_start(c->prob, c->opt, sh, k, c->cb, c->user, c->interrupt, r, err, sizeof err);
+  if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
+  rr_ShootingWork w;
+  rr_shooting_work(sh, &w);
+  r->simulations += w.simulations;
+  r->rhs_evaluations += w.rhs_evaluations;
+  rr_shooting_destroy(sh);
+  return st;
+}
+
 rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                   void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
                   char *err, int errlen) {
@@ -451,46 +481,58 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
     snprintf(err, (size_t)errlen, "plan.torque_limit: supported with drive.type compliant only");
     return RR_ERR_INPUT;
   }
-  rr_Shooting *sh = rr_shooting_create(prob, opt, rr__plan_threads(opt), err, errlen);
-  if (!sh) return RR_ERR_MEMORY;
-  rr_shooting_set_interrupt(sh, interrupt);
-  rr_PlanResult best, cur;
-  memset(&best, 0, sizeof best);
-  best.status = RR_PLAN_FAILED;
-  best.jacobian_check = -1;
-  int have = 0;
-  double sims = 0;
+  /* the starts: in worker processes when there are several and the cores
+   * allow (MUMPS is not thread-safe), else one after another here */
+  int cores = rr__plan_threads(opt);
+  int workers = opt->starts > 1 && cores > 1 ? (opt->starts < cores ? opt->starts : cores) : 1;
+  StartCtx ctx = {prob, opt, cb, user, interrupt, workers > 1 ? 1 : cores};
+  rr_PlanResult *res = calloc((size_t)opt->starts, sizeof *res);
+  rr_Status *sts = calloc((size_t)opt->starts, sizeof *sts);
+  if (!res || !sts) {
+    free(res);
+    free(sts);
+    return RR_ERR_MEMORY;
+  }
+  int ran = opt->starts;
+  if (workers > 1) {
+    st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, res, sts);
+  } else {
+    for (int k = 0; k < opt->starts; k++) {
+      res[k].jacobian_check = -1;
+      sts[k] = run_start(&ctx, k, &res[k]);
+      if (sts[k] != RR_OK) {
+        ran = k + 1;
+        break;
+      }
+    }
+  }
+  /* the best verified result; the work of every start counts */
+  int best = -1;
+  double sims = 0, jc = -1;
   long rhs = 0;
-  for (int k = 0; k < opt->starts; k++) {
-    memset(&cur, 0, sizeof cur);
-    cur.jacobian_check = -1;
-    st = ipopt_start(prob, opt, sh, k, cb, user, interrupt, &cur, err, errlen);
-    sims += cur.simulations;
-    rhs += cur.rhs_evaluations;
-    if (st != RR_OK) {
-      rr_plan_result_free(&cur);
-      break;
+  for (int k = 0; k < ran; k++) {
+    sims += res[k].simulations;
+    rhs += res[k].rhs_evaluations;
+    if (res[k].jacobian_check > jc) jc = res[k].jacobian_check;
+    if (sts[k] != RR_OK) {
+      if (st == RR_OK) {
+        st = sts[k];
+        snprintf(err, (size_t)errlen, "%s", res[k].message);
+      }
+      continue;
     }
-    if (!have || rr__plan_better(&cur, &best)) {
-      double jc = best.jacobian_check > cur.jacobian_check ? best.jacobian_check : cur.jacobian_check;
-      take(&best, &cur);
-      best.jacobian_check = jc;
-      have = 1;
-    } else {
-      rr_plan_result_free(&cur);
-    }
+    if (best < 0 || rr__plan_better(&res[k], &res[best])) best = k;
   }
-  rr_ShootingWork w;
-  rr_shooting_work(sh, &w);
-  rr_shooting_destroy(sh);
-  if (st != RR_OK && !have) {
-    rr_plan_result_free(&best);
-    return st;
-  }
-  *out = best;
-  out->starts = opt->starts;
-  out->simulations = sims + w.simulations;
-  out->rhs_evaluations = rhs + w.rhs_evaluations;
+  if (best >= 0) take(out, &res[best]);
+  for (int k = 0; k < opt->starts; k++) rr_plan_result_free(&res[k]);
+  free(res);
+  free(sts);
+  if (best < 0) return st != RR_OK ? st : RR_ERR_SOLVER;
+  if (st == RR_ERR_INPUT) return st;
+  out->jacobian_check = jc;
+  out->starts = ran;
+  out->simulations = sims;
+  out->rhs_evaluations = rhs;
   out->wall_time = wall() - t0;
   return st;
 }
