@@ -12,6 +12,23 @@ option(ROOTLESS_WERROR "Treat warnings as errors" OFF)
 option(ROOTLESS_TESTS "Build the test suite" ON)
 option(ROOTLESS_BENCHMARKS "Build the benchmark programs" ON)
 option(ROOTLESS_MUJOCO "Time MuJoCo beside rootless in the benchmarks (libmujoco-dev)" ON)
+option(ROOTLESS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROOTLESS_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+
+# Sanitizers apply to every target (library, CLI, tests, fuzzers); UBSan
+# findings abort instead of printing and going on, so a test can fail on one.
+if(ROOTLESS_SANITIZE OR ROOTLESS_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ROOTLESS_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ROOTLESS_FUZZ needs clang (libFuzzer): configure with CC=clang")
+  endif()
+  # coverage feedback for libFuzzer in everything; tests/fuzz links the driver
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
@@ -116,4 +133,7 @@ if(ROOTLESS_TESTS)
 endif()
 if(ROOTLESS_BENCHMARKS)
   add_subdirectory(tests/bench)
+endif()
+if(ROOTLESS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

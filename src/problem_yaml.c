@@ -1024,6 +1024,60 @@ static rr_Status read_file(Loader *L) {
   return RR_OK;
 }
 
+/* One UTF-8 character at s (avail bytes): its length, or 0 when the bytes
+ * are not UTF-8 (overlong forms and surrogates included). */
+static size_t utf8_char(const unsigned char *s, size_t avail, unsigned long *cp) {
+  unsigned long v, min;
+  size_t n;
+  if (s[0] < 0x80) {
+    *cp = s[0];
+    return 1;
+  }
+  if (s[0] >= 0xC2 && s[0] <= 0xDF) n = 2, v = s[0] & 0x1Fu, min = 0x80;
+  else if (s[0] >= 0xE0 && s[0] <= 0xEF) n = 3, v = s[0] & 0x0Fu, min = 0x800;
+  else if (s[0] >= 0xF0 && s[0] <= 0xF4) n = 4, v = s[0] & 0x07u, min = 0x10000;
+  else return 0;
+  if (avail < n) return 0;
+  for (size_t k = 1; k < n; k++) {
+    if ((s[k] & 0xC0) != 0x80) return 0;
+    v = v << 6 | (s[k] & 0x3Fu);
+  }
+  if (v < min || v > 0x10FFFF || (v >= 0xD800 && v <= 0xDFFF)) return 0;
+  *cp = v;
+  return n;
+}
+
+/* YAML 1.2's c-printable: tab, line breaks, and no other control characters */
+static int printable(unsigned long c) {
+  return c == 0x09 || c == 0x0A || c == 0x0D || (c >= 0x20 && c <= 0x7E) || c == 0x85 ||
+         (c >= 0xA0 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) || c >= 0x10000;
+}
+
+/* A YAML stream is printable Unicode in UTF-8. Checked before libfyaml sees
+ * the text: it loops forever on some invalid UTF-8 (in a directive), and
+ * skips other bytes to report an empty document. 0, or the 1-based place
+ * of the first bad character in *line, *col and a reason in msg. */
+static int check_text(const char *text, size_t len, int *line, int *col, char *msg, size_t size) {
+  const unsigned char *s = (const unsigned char *)text;
+  *line = *col = 1;
+  for (size_t i = 0; i < len;) {
+    unsigned long c = 0;
+    size_t n = utf8_char(s + i, len - i, &c);
+    if (n == 0) {
+      snprintf(msg, size, "byte 0x%02x is not UTF-8 (not a text file?)", s[i]);
+      return 1;
+    }
+    if (!printable(c)) {
+      snprintf(msg, size, "control character U+%04lX is not allowed in YAML (not a text file?)", c);
+      return 1;
+    }
+    if (c == '\n') *line += 1, *col = 1;
+    else *col += 1;
+    i += n;
+  }
+  return 0;
+}
+
 static rr_Status syntax_error(Loader *L, struct fy_diag_error *e) {
   Where w = {NULL, e->line, e->column};
   return report(L, RR_ERR_INPUT, w, "", "YAML syntax error: %s", e->msg ? e->msg : "?");
@@ -1064,7 +1118,10 @@ static rr_Status duplicates(Loader *L, struct fy_node *n, const char *path) {
 
 /* Parse the file's one document, which must be a mapping. */
 static rr_Status parse_document(Loader *L) {
-  char got[96];
+  char got[96], bad[96];
+  Where at = {NULL, 1, 1};
+  if (check_text(L->text, L->len, &at.line, &at.column, bad, sizeof bad))
+    return report(L, RR_ERR_INPUT, at, "", "%s", bad);
   struct fy_parse_cfg cfg;
   memset(&cfg, 0, sizeof cfg);
   /* duplicates are let through, and anchors resolved only later, so that
@@ -1233,6 +1290,10 @@ static rr_Status apply_override(Loader *L, Origin *o) {
   if (st) return st;
   const char *val = eq + 1;
   if (!*val) return report(L, RR_ERR_INPUT, w, key, "empty value (write '' for an empty string)");
+  char bad[96];
+  int line, col;
+  if (check_text(val, strlen(val), &line, &col, bad, sizeof bad))
+    return report(L, RR_ERR_INPUT, w, key, "value is not valid YAML: %s", bad);
   int before = diag_count(L->diag);
   struct fy_node *n = fy_node_build_from_string(L->doc, val, strlen(val));
   if (!n) {

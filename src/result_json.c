@@ -1,5 +1,6 @@
 /* result_json.c: plan results written and read as JSON with cJSON. */
 #include <errno.h>
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,26 +20,48 @@ static const char *objective_name(rr_Objective o) {
   return "?";
 }
 
-/* cJSON writes non-finite numbers as null: free target components read back as NaN */
+/* A number that reads back to the same double. cJSON's own writer prints 15
+ * digits whenever they come within an epsilon of the value, so a gait read
+ * back from its file could differ in the last bit from the one verified;
+ * the shortest of 15, 16 or 17 digits that round-trips is written instead.
+ * Non-finite numbers become null (free target components read back as NaN). */
+static cJSON *number_item(double v) {
+  if (!isfinite(v)) return cJSON_CreateNull();
+  char buf[32];
+  for (int digits = 15; digits <= 17; digits++) {
+    snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (strtod(buf, NULL) == v) break;
+  }
+  /* the C locale's '.' whatever the locale (JSON has no other) */
+  const char *dp = localeconv()->decimal_point;
+  if (dp && dp[0] && dp[0] != '.' && !dp[1])
+    for (char *c = buf; *c; c++)
+      if (*c == dp[0]) *c = '.';
+  return cJSON_CreateRaw(buf);
+}
+
+static void add_number(cJSON *o, const char *key, double v) {
+  cJSON_AddItemToObject(o, key, number_item(v));
+}
+
 static cJSON *vec(const double *v, int n) {
   cJSON *a = cJSON_CreateArray();
-  for (int i = 0; a && i < n; i++)
-    cJSON_AddItemToArray(a, isfinite(v[i]) ? cJSON_CreateNumber(v[i]) : cJSON_CreateNull());
+  for (int i = 0; a && i < n; i++) cJSON_AddItemToArray(a, number_item(v[i]));
   return a;
 }
 
 static void add_gait_params(cJSON *o, const rr_GaitParams *g) {
-  cJSON_AddNumberToObject(o, "amplitude", g->amplitude);
-  cJSON_AddNumberToObject(o, "frequency", g->frequency);
-  cJSON_AddNumberToObject(o, "phase_lag", g->phase_lag);
-  cJSON_AddNumberToObject(o, "offset", g->offset);
+  add_number(o, "amplitude", g->amplitude);
+  add_number(o, "frequency", g->frequency);
+  add_number(o, "phase_lag", g->phase_lag);
+  add_number(o, "offset", g->offset);
 }
 
 static cJSON *gait_json(const rr_PlanResult *r) {
   cJSON *g = cJSON_CreateObject();
   if (!g) return NULL;
   cJSON_AddStringToObject(g, "mode", r->nnodes > 1 ? "schedule" : "constant");
-  cJSON_AddNumberToObject(g, "phase0", r->phase0);
+  add_number(g, "phase0", r->phase0);
   if (r->nnodes == 1) {
     add_gait_params(g, &r->params[0]);
     return g;
@@ -47,9 +70,9 @@ static cJSON *gait_json(const rr_PlanResult *r) {
   for (int i = 0; nodes && i < r->nnodes; i++) {
     cJSON *nd = cJSON_CreateObject();
     if (!nd) break;
-    cJSON_AddNumberToObject(nd, "t", r->times[i]);
+    add_number(nd, "t", r->times[i]);
     add_gait_params(nd, &r->params[i]);
-    cJSON_AddNumberToObject(nd, "phase", r->phases[i]);
+    add_number(nd, "phase", r->phases[i]);
     cJSON_AddItemToArray(nodes, nd);
   }
   return g;
@@ -64,36 +87,36 @@ rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int 
   cJSON *s = cJSON_AddObjectToObject(o, "solver");
   cJSON_AddStringToObject(s, "name", r->solver);
   cJSON_AddStringToObject(s, "status", r->solver_status);
-  cJSON_AddNumberToObject(s, "code", r->solver_code);
+  add_number(s, "code", r->solver_code);
   if (p) {
     cJSON *t = cJSON_AddObjectToObject(o, "target");
     cJSON_AddStringToObject(t, "point", p->target.point == RR_TARGET_COM ? "com" : "head");
     cJSON_AddItemToObject(t, "pose", vec(p->target.pose, 3));
     cJSON *tol = cJSON_AddObjectToObject(t, "tolerance");
-    cJSON_AddNumberToObject(tol, "position", p->target.tol_position);
-    cJSON_AddNumberToObject(tol, "heading", p->target.tol_heading);
+    add_number(tol, "position", p->target.tol_position);
+    add_number(tol, "heading", p->target.tol_heading);
   }
   cJSON *rc = cJSON_AddObjectToObject(o, "reached");
   cJSON_AddItemToObject(rc, "pose", vec(r->reached, 3));
   cJSON_AddItemToObject(rc, "head", vec(r->head, 3));
   cJSON_AddItemToObject(rc, "com", vec(r->com, 2));
   cJSON *e = cJSON_AddObjectToObject(o, "error");
-  cJSON_AddNumberToObject(e, "position", r->err_position);
-  cJSON_AddNumberToObject(e, "heading", r->err_heading);
+  add_number(e, "position", r->err_position);
+  add_number(e, "heading", r->err_heading);
   if (r->params) cJSON_AddItemToObject(o, "gait", gait_json(r));
-  cJSON_AddNumberToObject(o, "horizon", r->horizon);
+  add_number(o, "horizon", r->horizon);
   cJSON *ob = cJSON_AddObjectToObject(o, "objective");
   cJSON_AddStringToObject(ob, "kind", p ? objective_name(p->plan.objective) : "?");
-  cJSON_AddNumberToObject(ob, "value", r->objective);
-  cJSON_AddNumberToObject(ob, "solver_value", r->solver_objective);
-  cJSON_AddNumberToObject(o, "iterations", r->iterations);
-  cJSON_AddNumberToObject(o, "simulations", r->simulations);
-  cJSON_AddNumberToObject(o, "rhs_evaluations", (double)r->rhs_evaluations);
-  cJSON_AddNumberToObject(o, "wall_time_s", r->wall_time);
+  add_number(ob, "value", r->objective);
+  add_number(ob, "solver_value", r->solver_objective);
+  add_number(o, "iterations", r->iterations);
+  add_number(o, "simulations", r->simulations);
+  add_number(o, "rhs_evaluations", (double)r->rhs_evaluations);
+  add_number(o, "wall_time_s", r->wall_time);
   cJSON *st = cJSON_AddObjectToObject(o, "starts");
-  cJSON_AddNumberToObject(st, "run", r->starts);
-  cJSON_AddNumberToObject(st, "best", r->start);
-  if (r->jacobian_check >= 0) cJSON_AddNumberToObject(o, "derivative_check", r->jacobian_check);
+  add_number(st, "run", r->starts);
+  add_number(st, "best", r->start);
+  if (r->jacobian_check >= 0) add_number(o, "derivative_check", r->jacobian_check);
   if (p) {
     char *pj = rr_problem_to_json(p);
     cJSON *pp = pj ? cJSON_Parse(pj) : NULL;

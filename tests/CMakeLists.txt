@@ -20,6 +20,8 @@ rr_add_test(test_problem test_problem.c)
 rr_add_test(test_sim test_sim.c)
 rr_add_test(test_decompose test_decompose.c)
 rr_add_test(test_plan test_plan.c)
+rr_add_test(test_library test_library.c)
+target_link_libraries(test_library PRIVATE PkgConfig::SQLITE3) # to damage databases on purpose
 
 # CLI tests: shell scripts that run the built binary
 function(rr_add_cli_test name)
@@ -48,3 +50,20 @@ foreach(t test_plot_cli test_animate_cli)
     "ROOTLESS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/${t}")
   set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# Fuzz regressions: the fuzz targets' entry points (tests/fuzz/fuzz_*.c) run
+# by a plain driver on every input that ever crashed them
+# (tests/fuzz/regressions/<target>/) and on their seeds, in every build; in
+# the sanitizer build this is where a fixed bug would show again.
+foreach(t problem result)
+  add_executable(replay_${t} fuzz/fuzz_${t}.c fuzz/fuzz_replay.c)
+  target_compile_options(replay_${t} PRIVATE ${ROOTLESS_WARNINGS})
+  target_link_libraries(replay_${t} PRIVATE rootless)
+endforeach()
+add_test(NAME fuzz_regressions_problem COMMAND replay_problem
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/problem ${PROJECT_SOURCE_DIR}/problems
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/problems)
+add_test(NAME fuzz_regressions_result COMMAND replay_result
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/result ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/result)
+# an input that once made the loader loop forever must fail the test, not hang it
+set_tests_properties(fuzz_regressions_problem fuzz_regressions_result PROPERTIES TIMEOUT 120)
