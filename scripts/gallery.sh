@@ -21,15 +21,13 @@ rm -f "$OUT"/*.png "$OUT"/*.html
 # a top-level key's value in a problem file (one line, quotes stripped)
 key() { sed -n "s/^$2:[[:space:]]*//p" "$1" | head -1 | sed 's/^["'\'']\(.*\)["'\'']$/\1/'; }
 
-# plan_problem PROBLEM CSV JSON: plan toward the problem's target, writing the
-# trajectory CSV and the result JSON (target: {pose, tolerance}).
+# plan_problem PROBLEM CSV JSON HTML: plan toward the problem's target, writing
+# the verified trajectory CSV, the result JSON (target: {pose, tolerance}) and
+# the animation (`rootless plan --animate`, which draws the target).
 # Exit 0: reached; 3: not reached (the verified trajectory is still drawn, to
 # show how far it got) or a numerical failure.
-# TODO(planner): once `rootless plan --animate FILE.html` exists, the page can
-# come from the planner directly (rr_animate_write); until then it is made
-# from --trajectory with `rootless animate --plan RESULT.json`.
 plan_problem() {
-  "$BIN" plan "$1" --quiet --trajectory "$2" --out "$3"
+  "$BIN" plan "$1" --quiet --trajectory "$2" --out "$3" --animate "$4"
 }
 have_plan() { "$BIN" plan --help >/dev/null 2>&1; }
 
@@ -43,7 +41,8 @@ for p in problems/*.yaml; do
   if grep -q '^target:' "$p" && have_plan; then
     echo "gallery.sh: $name: planning"
     code=0
-    plan_problem "$p" "$csv" "$DATA/$name.json" 2>"$DATA/$name.err" || code=$?
+    rm -f "$OUT/$name.html"
+    plan_problem "$p" "$csv" "$DATA/$name.json" "$OUT/$name.html" 2>"$DATA/$name.err" || code=$?
     if [ "$code" != 0 ] && { [ ! -s "$csv" ] || [ ! -s "$DATA/$name.json" ]; }; then
       msg=$(head -c 300 "$DATA/$name.err" | tr '\n' ' ')
       echo "gallery.sh: $name: rootless plan failed (exit $code): $msg" >&2
@@ -68,7 +67,8 @@ for p in problems/*.yaml; do
   fi
   "$BIN" plot "$csv" --kind path --problem "$p" "${extra[@]}" --snapshots 6 \
     --title "$title: head path and body" --out "$OUT/$name-path.png"
-  "$BIN" animate "$csv" --problem "$p" "${extra[@]}" --title "$title" --out "$OUT/$name.html"
+  [ -s "$OUT/$name.html" ] && [ ${#extra[@]} -gt 0 ] ||
+    "$BIN" animate "$csv" --problem "$p" "${extra[@]}" --title "$title" --out "$OUT/$name.html"
   desc=$(key "$p" description)
   rows+=("## $title
 
