@@ -12,6 +12,9 @@ option(ROOTLESS_WERROR "Treat warnings as errors" OFF)
 option(ROOTLESS_TESTS "Build the test suite" ON)
 option(ROOTLESS_BENCHMARKS "Build the benchmark programs" ON)
 option(ROOTLESS_MUJOCO "Time MuJoCo beside rootless in the benchmarks (libmujoco-dev)" ON)
+set(ROOTLESS_MPI AUTO CACHE STRING
+  "MPI for `mpirun ... rootless library build`: AUTO (when found), ON (required) or OFF")
+set_property(CACHE ROOTLESS_MPI PROPERTY STRINGS AUTO ON OFF)
 option(ROOTLESS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROOTLESS_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
@@ -36,6 +39,7 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense sun
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 find_package(OpenMP REQUIRED COMPONENTS C)
 
 set(ROOTLESS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wmissing-prototypes
@@ -69,6 +73,9 @@ add_library(rootless
   src/plan.c
   src/plan_starts.c
   src/result_json.c
+  src/library_grid.c
+  src/library_eval.c
+  src/library_db.c
 )
 add_library(rootless::rootless ALIAS rootless)
 target_include_directories(rootless
@@ -81,6 +88,7 @@ target_link_libraries(rootless
   PUBLIC  SUNDIALS::cvodes_shared
   PRIVATE SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML PkgConfig::IPOPT PkgConfig::CJSON
+          PkgConfig::SQLITE3
           OpenMP::OpenMP_C m)
 set_target_properties(rootless PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
@@ -102,6 +110,9 @@ add_executable(rootless_cli
   src/cli/cmd_plot.c
   src/cli/animate_html.c
   src/cli/cmd_animate.c
+  src/cli/cmd_library.c
+  src/cli/library_build.c
+  src/cli/library_mpi.c
 )
 set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)
 target_include_directories(rootless_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -110,6 +121,21 @@ target_compile_options(rootless_cli PRIVATE ${ROOTLESS_WARNINGS})
 target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERSION}"
   _POSIX_C_SOURCE=200809L)
 target_link_libraries(rootless_cli PRIVATE rootless PkgConfig::FYAML m)
+# library build: worker threads, and MPI ranks when MPI is there (library_mpi.c)
+find_package(Threads REQUIRED)
+target_link_libraries(rootless_cli PRIVATE Threads::Threads)
+if(ROOTLESS_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS C)
+elseif(ROOTLESS_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS C)
+endif()
+if(MPI_C_FOUND AND NOT ROOTLESS_MPI STREQUAL "OFF")
+  target_compile_definitions(rootless_cli PRIVATE ROOTLESS_HAVE_MPI=1)
+  target_link_libraries(rootless_cli PRIVATE MPI::MPI_C)
+  message(STATUS "rootless library build: MPI ${MPI_C_VERSION} (mpirun: ${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "rootless library build: without MPI")
+endif()
 
 # ---- install ------------------------------------------------------------------
 install(TARGETS rootless rootless_cli EXPORT rootlessTargets

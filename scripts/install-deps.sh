@@ -13,6 +13,8 @@ PACKAGES="
   gnuplot-nox
   chromium
   libpng-dev
+  libsqlite3-dev
+  libopenmpi-dev openmpi-bin
 "
 if [ "$(id -u)" != 0 ]; then
   echo "install-deps.sh: run as root (sudo $0)" >&2

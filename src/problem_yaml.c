@@ -49,6 +49,7 @@
 
 #include <libfyaml.h>
 
+#include "rootless/library.h"
 #include "rootless/problem.h"
 
 #if defined(__GNUC__)
@@ -71,7 +72,8 @@ typedef enum Kind {
   K_OPTIONS  /* rr_SolverOptions: a free-form mapping of scalars (solver options), owned */
 } Kind;
 
-enum { REQ = 1u << 0, BCAST = 1u << 1 }; /* Key.flags */
+/* Key.flags; LIB: written only in a library spec (library.kind not none) */
+enum { REQ = 1u << 0, BCAST = 1u << 1, LIB = 1u << 2 };
 enum { PER_LINK = -1, PER_JOINT = -2 };  /* Key.count of owned arrays: N, N-1 */
 typedef enum Bound { B_NONE = 0, B_OPEN, B_CLOSED } Bound;
 
@@ -114,6 +116,7 @@ _Static_assert(sizeof(rr_PlanMode) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Objective) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Terminal) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Expect) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_LibraryKind) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Derivatives) == sizeof(int), "enum size");
 
 static const Name NOMINAL_NAMES[] = {{"RPR", RR_NOMINAL_RPR}, {"PPR", RR_NOMINAL_PPR}, {NULL, 0}};
@@ -150,6 +153,10 @@ static const Name DERIV_NAMES[] = {{"sensitivities", RR_DERIVATIVES_SENSITIVITIE
 static const Name EXPECT_NAMES[] = {{"reachable", RR_EXPECT_REACHABLE},
                                     {"unreachable", RR_EXPECT_UNREACHABLE},
                                     {NULL, 0}};
+static const Name LIBKIND_NAMES[] = {{"none", RR_LIBRARY_NONE},
+                                     {"motion", RR_LIBRARY_MOTION},
+                                     {"targets", RR_LIBRARY_TARGETS},
+                                     {NULL, 0}};
 
 static int check_bounds(const double *b, const char *what, char *msg, size_t len) {
   if (b[0] <= b[1]) return 0;
@@ -187,6 +194,46 @@ static int check_objective(const rr_Problem *p, char *msg, size_t len) {
 /* owned lists take their default entry from the library's default model */
 static double fill_stiffness(void) { return rr_default_model_def().stiffness[0]; }
 static double fill_damping(void) { return rr_default_model_def().damping[0]; }
+
+/* library.grid axes: an absent from/to stands for the problem's own value */
+static double axis_base(const rr_Problem *p, int a) {
+  const double g[4] = {p->gait.amplitude, p->gait.frequency, p->gait.phase_lag, p->gait.offset};
+  return a < RR_AXIS_X ? g[a] : p->target.pose[a - RR_AXIS_X];
+}
+static void axis_resolved(const rr_Problem *p, int a, double *from, double *to) {
+  const rr_LibraryAxis *x = &p->library.axis[a];
+  *from = isnan(x->from) ? axis_base(p, a) : x->from;
+  *to = isnan(x->to) ? *from : x->to;
+}
+static int check_axis(const rr_Problem *p, int a, char *msg, size_t len) {
+  const rr_LibraryAxis *x = &p->library.axis[a];
+  double from, to;
+  axis_resolved(p, a, &from, &to);
+  if (x->count > 0 && x->step > 0)
+    snprintf(msg, len, "give count or step, not both");
+  else if (isnan(from) != isnan(to) || (isnan(from) && (x->count > 1 || x->step > 0)))
+    snprintf(msg, len, "a free axis (from: free) has that one value: no to, count or step");
+  else if (x->step > 0 && to < from)
+    snprintf(msg, len, "with a step, to (%.15g) must be >= from (%.15g)", to, from);
+  else if (x->count == 1 && !isnan(from) && from != to)
+    snprintf(msg, len, "count 1 with from (%.15g) != to (%.15g)", from, to);
+  else if (x->count == 0 && x->step == 0 && !isnan(from) && from != to)
+    snprintf(msg, len, "a range from %.15g to %.15g needs count or step", from, to);
+  else
+    return 0;
+  return 1;
+}
+#define AXIS_CHECK(name, a) \
+  static int check_axis_##name(const rr_Problem *p, char *msg, size_t len) { \
+    return check_axis(p, a, msg, len);                                       \
+  }
+AXIS_CHECK(amplitude, RR_AXIS_AMPLITUDE)
+AXIS_CHECK(frequency, RR_AXIS_FREQUENCY)
+AXIS_CHECK(phase_lag, RR_AXIS_PHASE_LAG)
+AXIS_CHECK(offset, RR_AXIS_OFFSET)
+AXIS_CHECK(x, RR_AXIS_X)
+AXIS_CHECK(y, RR_AXIS_Y)
+AXIS_CHECK(phi, RR_AXIS_PHI)
 
 static int check_output_step(const rr_Problem *p, char *msg, size_t len) {
   if (p->sim.output_step <= p->sim.duration) return 0;
@@ -298,6 +345,31 @@ static const Key SCHEMA[] = {
     {KEY("plan.nlopt.seed", K_INT, plan.nlopt.seed), GE(0)},
 
     {KEY("expect", K_ENUM, expect), .names = EXPECT_NAMES},
+
+/* a grid axis: from, to (a number, or `free` where a target component may be),
+ * count or step; the check on .count sees the whole axis */
+#define AXIS(name, a, w)                                                                     \
+  {.path = "library.grid." #name, .kind = K_SECTION, .flags = LIB},                           \
+      {KEY("library.grid." #name ".from", K_REAL, library.axis[a].from), .flags = LIB,       \
+       .word = (w), .word_value = NAN},                                                     \
+      {KEY("library.grid." #name ".to", K_REAL, library.axis[a].to), .flags = LIB,           \
+       .word = (w), .word_value = NAN},                                                     \
+      {KEY("library.grid." #name ".count", K_INT, library.axis[a].count), .flags = LIB, GE(0), \
+       LE(1000000), .check = check_axis_##name},                                            \
+      {KEY("library.grid." #name ".step", K_REAL, library.axis[a].step), .flags = LIB, GE(0)}
+    {.path = "library", .kind = K_SECTION, .flags = LIB},
+    {KEY("library.kind", K_ENUM, library.kind), .flags = LIB, .names = LIBKIND_NAMES},
+    {KEY("library.transient", K_REAL, library.transient), .flags = LIB, GE(0), LE(1000)},
+    {KEY("library.cycles", K_INT, library.cycles), .flags = LIB, GE(1), LE(1000)},
+    {.path = "library.grid", .kind = K_SECTION, .flags = LIB},
+    AXIS(amplitude, RR_AXIS_AMPLITUDE, NULL),
+    AXIS(frequency, RR_AXIS_FREQUENCY, NULL),
+    AXIS(phase_lag, RR_AXIS_PHASE_LAG, NULL),
+    AXIS(offset, RR_AXIS_OFFSET, NULL),
+    AXIS(x, RR_AXIS_X, "free"),
+    AXIS(y, RR_AXIS_Y, "free"),
+    AXIS(phi, RR_AXIS_PHI, "free"),
+#undef AXIS
 };
 
 #define NKEYS (sizeof SCHEMA / sizeof SCHEMA[0])
@@ -319,6 +391,14 @@ static void problem_defaults(rr_Problem *p) {
   p->plan = rr_default_plan_options();
   p->plan.horizon = 0.0; /* absent: simulation.duration (resolved after reading) */
   p->expect = RR_EXPECT_REACHABLE;
+  p->library.kind = RR_LIBRARY_NONE;
+  p->library.transient = 2.0;
+  p->library.cycles = 3;
+  for (int a = 0; a < RR_NAXES; a++) {
+    p->library.axis[a].from = p->library.axis[a].to = NAN; /* absent: the problem's value */
+    p->library.axis[a].step = 0.0;
+    p->library.axis[a].count = 0;
+  }
 }
 
 /* ---- schema look-ups ------------------------------------------------------- */
@@ -978,6 +1058,8 @@ static void link_model(rr_Problem *p) {
   p->model.inertia = p->inertia;
   p->model.stiffness = p->stiffness;
   p->model.damping = p->damping;
+  for (int a = 0; a < RR_NAXES; a++)
+    axis_resolved(p, a, &p->library.axis[a].from, &p->library.axis[a].to);
 }
 
 /* The library's own checks, so that nothing the schema missed slips through. */
@@ -994,6 +1076,12 @@ static rr_Status library_checks(Loader *L) {
   rr_problem_gait(L->p, &g);
   if (rr_gait_check(&g, msg, (int)sizeof msg) != RR_OK)
     return report(L, RR_ERR_INPUT, NOWHERE, "", "%s", msg);
+  char key[64] = "library";
+  if (L->p->library.kind != RR_LIBRARY_NONE &&
+      rr_library_spec_check(L->p, key, sizeof key, msg, (int)sizeof msg) != RR_OK) {
+    int i = find_key(key);
+    return report(L, RR_ERR_INPUT, i >= 0 ? locate_key(L, (size_t)i) : NOWHERE, key, "%s", msg);
+  }
   return RR_OK;
 }
 
@@ -1336,6 +1424,41 @@ static void loader_free(Loader *L) {
   free(L->origin);
 }
 
+/* Load from L->text (read from the file unless given), then everything after. */
+static rr_Status load(Loader *L, const char *const *overrides, int noverrides, rr_Problem **out) {
+  rr_Status st = L->text ? RR_OK : read_file(L);
+  if (!st) st = parse_document(L);
+  if (!st) st = apply_overrides(L, overrides, noverrides);
+  if (!st) st = walk(L, L->root, "");
+  if (!st) st = new_problem(L);
+  if (!st) st = read_all(L);
+  if (!st) link_model(L->p);
+  if (!st) st = library_checks(L);
+  if (!st) {
+    *out = L->p;
+    L->p = NULL;
+  }
+  loader_free(L);
+  return st;
+}
+
+rr_Status rr_problem_parse(const char *text, size_t len, const char *name,
+                           const char *const *overrides, int noverrides, rr_Problem **out,
+                           rr_ProblemError *err) {
+  Loader L;
+  memset(&L, 0, sizeof L);
+  L.path = name ? name : "(string)";
+  L.err = err;
+  if (err) memset(err, 0, sizeof *err);
+  if (out) *out = NULL;
+  if (!text || !out || noverrides < 0 || (noverrides > 0 && !overrides))
+    return report(&L, RR_ERR_INPUT, NOWHERE, "", "invalid arguments to rr_problem_parse");
+  L.text = dup_text(text, len);
+  if (!L.text) return no_memory(&L);
+  L.len = len;
+  return load(&L, overrides, noverrides, out);
+}
+
 rr_Status rr_problem_load(const char *path, const char *const *overrides, int noverrides,
                           rr_Problem **out, rr_ProblemError *err) {
   Loader L;
@@ -1346,20 +1469,7 @@ rr_Status rr_problem_load(const char *path, const char *const *overrides, int no
   if (out) *out = NULL;
   if (!path || !out || noverrides < 0 || (noverrides > 0 && !overrides))
     return report(&L, RR_ERR_INPUT, NOWHERE, "", "invalid arguments to rr_problem_load");
-  rr_Status st = read_file(&L);
-  if (!st) st = parse_document(&L);
-  if (!st) st = apply_overrides(&L, overrides, noverrides);
-  if (!st) st = walk(&L, L.root, "");
-  if (!st) st = new_problem(&L);
-  if (!st) st = read_all(&L);
-  if (!st) link_model(L.p);
-  if (!st) st = library_checks(&L);
-  if (!st) {
-    *out = L.p;
-    L.p = NULL;
-  }
-  loader_free(&L);
-  return st;
+  return load(&L, overrides, noverrides, out);
 }
 
 void rr_problem_free(rr_Problem *p) {
@@ -1486,7 +1596,8 @@ static void write_key(FILE *f, const rr_Problem *p, const Key *k) {
 rr_Status rr_problem_write_yaml(const rr_Problem *p, FILE *f) {
   if (!p || !f) return RR_ERR_INPUT;
   fputs("# rootless problem, resolved: every key with its value\n", f);
-  for (size_t i = 0; i < NKEYS; i++) write_key(f, p, &SCHEMA[i]);
+  for (size_t i = 0; i < NKEYS; i++)
+    if (!(SCHEMA[i].flags & LIB) || p->library.kind != RR_LIBRARY_NONE) write_key(f, p, &SCHEMA[i]);
   return ferror(f) ? RR_ERR_IO : RR_OK;
 }
 

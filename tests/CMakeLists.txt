@@ -20,6 +20,8 @@ rr_add_test(test_problem test_problem.c)
 rr_add_test(test_sim test_sim.c)
 rr_add_test(test_decompose test_decompose.c)
 rr_add_test(test_plan test_plan.c)
+rr_add_test(test_library test_library.c)
+target_link_libraries(test_library PRIVATE PkgConfig::SQLITE3) # to damage databases on purpose
 
 # CLI tests: shell scripts that run the built binary
 function(rr_add_cli_test name)
@@ -28,6 +30,7 @@ function(rr_add_cli_test name)
     ENVIRONMENT "ROOTLESS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROOTLESS_BIN=$<TARGET_FILE:rootless_cli>")
 endfunction()
 rr_add_cli_test(test_simulate_cli)
+rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
 
 # Figures and animations: plot needs gnuplot, animate's browser check needs

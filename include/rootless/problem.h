@@ -32,6 +32,12 @@
  *   simulation.linear_solver                 structured | dense
  *   simulation.max_steps                     integer >= 1
  *   simulation.max_step                      >= 0 (0: no limit)
+ *   library.kind                             none | motion | targets (default none:
+ *                                            not a library spec; see rootless/library.h)
+ *   library.transient library.cycles         motion: cycles skipped (>= 0), measured (>= 1)
+ *   library.grid.AXIS.from .to .count .step  AXIS: amplitude frequency phase_lag offset
+ *                                            (motion) or x y phi (targets); absent: the
+ *                                            problem's gait / target.pose value
  * Defaults are those of rr_default_model_def(), rr_default_friction_def(),
  * rr_default_gait_params(), rr_default_gait_phase0() and
  * rr_default_sim_options(), except nominal.type (PPR). */
@@ -54,6 +60,35 @@ typedef enum rr_Expect {
   RR_EXPECT_REACHABLE = 0,  /* a gait within the bounds reaches the target */
   RR_EXPECT_UNREACHABLE = 1 /* none does: every solver must report it not reached */
 } rr_Expect;
+
+/* A gait library spec (the `library:` section; rootless/library.h). */
+typedef enum rr_LibraryKind {
+  RR_LIBRARY_NONE = 0,    /* not a library spec */
+  RR_LIBRARY_MOTION = 1,  /* the forward map: gait parameters -> motion per cycle */
+  RR_LIBRARY_TARGETS = 2  /* the inverse map: target poses -> planned gaits */
+} rr_LibraryKind;
+
+/* The grid axes, in grid order (the last varies fastest within each kind). */
+enum {
+  RR_AXIS_AMPLITUDE = 0, RR_AXIS_FREQUENCY = 1, RR_AXIS_PHASE_LAG = 2, RR_AXIS_OFFSET = 3,
+  RR_AXIS_X = 4, RR_AXIS_Y = 5, RR_AXIS_PHI = 6, RR_NAXES = 7
+};
+
+/* One grid axis: `count` values evenly from `from` to `to`, or from `from`
+ * by `step` up to `to`; one value when from == to. NaN in from/to: free
+ * (target axes only). After loading, from and to are always resolved. */
+typedef struct rr_LibraryAxis {
+  double from, to;
+  double step;   /* 0: none */
+  int count;     /* 0: automatic (from step, or 1 when from == to) */
+} rr_LibraryAxis;
+
+typedef struct rr_LibrarySpec {
+  rr_LibraryKind kind;
+  double transient;              /* motion: gait cycles simulated before measuring */
+  int cycles;                    /* motion: cycles measured */
+  rr_LibraryAxis axis[RR_NAXES];
+} rr_LibrarySpec;
 
 typedef struct rr_Problem {
   char *source;          /* file name the problem was read from (owned) */
@@ -87,6 +122,9 @@ typedef struct rr_Problem {
 
   /* benchmark problems: what a planner should find */
   rr_Expect expect;
+
+  /* gait library specs (library.kind RR_LIBRARY_NONE otherwise) */
+  rr_LibrarySpec library;
 } rr_Problem;
 
 /* Where a problem diagnostic points. */
@@ -106,10 +144,18 @@ typedef struct rr_ProblemError {
 rr_Status rr_problem_load(const char *path, const char *const *overrides,
                           int noverrides, rr_Problem **out, rr_ProblemError *err);
 
+/* The same from text in memory (len bytes, need not be NUL-terminated);
+ * name labels messages as the file name would. A fuzzing entry point, and
+ * how a library database's stored spec is read back. */
+rr_Status rr_problem_parse(const char *text, size_t len, const char *name,
+                           const char *const *overrides, int noverrides, rr_Problem **out,
+                           rr_ProblemError *err);
+
 void rr_problem_free(rr_Problem *p);
 
 /* Write the resolved problem as YAML that rr_problem_load reads back to the
- * same values (every key present, defaults filled in, doubles as %.17g).
+ * same values (every key present, defaults filled in, doubles as %.17g;
+ * the library: section only when library.kind is not none).
  * Returns RR_ERR_IO if writing fails. */
 rr_Status rr_problem_write_yaml(const rr_Problem *p, FILE *f);
 

@@ -24,6 +24,13 @@ typedef int (*rr_CommandFn)(int argc, char **argv);
 int rr_cmd_simulate(int argc, char **argv);
 int rr_cmd_analyze(int argc, char **argv);
 int rr_cmd_plan(int argc, char **argv);
+int rr_cmd_library(int argc, char **argv);
+
+/* `plan --library FILE.db` (cmd_library.c): the reached entry of a targets
+ * library nearest to p's target (moved into the library's frame), checked to
+ * be for p's robot. 0, or the exit code after printing why. */
+struct rr_LibraryEntry;
+int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct rr_LibraryEntry *out);
 
 /* --- shared option handling (args.c) ---------------------------------------- */
 

@@ -7,13 +7,15 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "rootless/library.h"
 #include "rootless/result.h"
 
 static void usage(FILE *f) {
   fprintf(f,
           "usage: rootless plan PROBLEM.yaml [--set KEY=VALUE]... [--target X,Y,PHI]\n"
           "                     [--out RESULT.json] [--trajectory FILE.csv]\n"
-          "                     [--animate FILE.html] [--warm-start RESULT.json] [--quiet]\n\n"
+          "                     [--animate FILE.html] [--warm-start RESULT.json | --library FILE.db]\n"
+          "                     [--quiet]\n\n"
           "Find serpenoid gait parameters that take the robot from its initial pose to the\n"
           "target pose (target.pose in the problem, or --target) by direct multiple shooting\n"
           "with CVODES sensitivities and Ipopt (plan.solver). The returned gait is then\n"
@@ -25,6 +27,8 @@ static void usage(FILE *f) {
           "  --trajectory FILE.csv   the verified motion, in `rootless simulate`'s columns\n"
           "  --animate FILE.html     the verified motion as a self-contained animation\n"
           "  --warm-start FILE.json  start from a previous result's gait\n"
+          "  --library FILE.db       start from the gait of the nearest reached entry of a\n"
+          "                          targets library (rootless library) of this robot\n"
           "  --set KEY=VALUE         override a problem key (repeatable)\n"
           "  --quiet                 no progress and no summary on standard error\n"
           "  --help                  this text\n\n"
@@ -33,11 +37,11 @@ static void usage(FILE *f) {
 }
 
 typedef struct PlanArgs {
-  const char *out, *trajectory, *warm, *target, *animate;
+  const char *out, *trajectory, *warm, *target, *animate, *library;
   char target_set[256];
 } PlanArgs;
 
-enum { OPT_OUT = 256, OPT_TRAJ, OPT_WARM, OPT_TARGET, OPT_ANIMATE };
+enum { OPT_OUT = 256, OPT_TRAJ, OPT_WARM, OPT_TARGET, OPT_ANIMATE, OPT_LIBRARY };
 
 static int on_opt(int val, const char *arg, void *user) {
   PlanArgs *a = user;
@@ -47,6 +51,7 @@ static int on_opt(int val, const char *arg, void *user) {
     case OPT_WARM: a->warm = arg; break;
     case OPT_TARGET: a->target = arg; break;
     case OPT_ANIMATE: a->animate = arg; break;
+    case OPT_LIBRARY: a->library = arg; break;
   }
   return -1;
 }
@@ -207,6 +212,7 @@ int rr_cmd_plan(int argc, char **argv) {
                                         {"warm-start", required_argument, NULL, OPT_WARM},
                                         {"target", required_argument, NULL, OPT_TARGET},
                                         {"animate", required_argument, NULL, OPT_ANIMATE},
+                                        {"library", required_argument, NULL, OPT_LIBRARY},
                                         {NULL, 0, NULL, 0}};
   PlanArgs pa;
   memset(&pa, 0, sizeof pa);
@@ -252,6 +258,15 @@ int rr_cmd_plan(int argc, char **argv) {
     prob.warm_params = warm.params;
     prob.warm_nnodes = warm.nnodes;
     prob.warm_horizon = warm.horizon;
+  }
+  rr_LibraryEntry lib_entry; /* --library: the nearest reached entry of a targets library */
+  if (pa.library) {
+    if (pa.warm) rr_cli_error("plan", "--warm-start and --library: give one of them");
+    code = pa.warm ? RR_EXIT_INPUT : rr_cli_library_warm(pa.library, p, quiet, &lib_entry);
+    if (code != 0) goto done;
+    prob.warm_params = lib_entry.plan.params;
+    prob.warm_nnodes = lib_entry.plan.nnodes;
+    prob.warm_horizon = lib_entry.plan.horizon;
   }
   /* output paths are checked before the work: a run never ends unwritable */
   const char *paths[3] = {pa.out, pa.trajectory, pa.animate};

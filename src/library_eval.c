@@ -1,0 +1,285 @@
+/* library_eval.c: computing one grid entry of a gait library: a motion
+ * entry (simulate, measure the motion per cycle in the body frame) or a
+ * targets entry (plan, then price the planned motion). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "library_impl.h"
+#include "rootless/dynamics.h"
+#include "rootless/sim.h"
+#include "rr_math.h"
+
+/* RR_QUAD_ENERGY's smoothing width (W): far below the milliwatts these
+ * robots draw, so the positive work is not inflated by the smoothing. */
+#define ENERGY_SMOOTHING 1e-9
+
+struct rr_LibraryWorker {
+  const rr_Problem *spec;
+  rr_Model *model;
+  rr_Sim *sim;       /* motion: the problem's simulation settings; targets: verify tolerances */
+  rr_Data *data;
+  double *y;         /* (nstates) */
+  double *theta;     /* (n) */
+  double *angle;     /* (N) */
+};
+
+static double now(void) {
+  struct timespec ts;
+  timespec_get(&ts, TIME_UTC);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void rr_library_worker_destroy(rr_LibraryWorker *w) {
+  if (!w) return;
+  rr_sim_destroy(w->sim);
+  rr_data_destroy(w->data);
+  rr_model_destroy(w->model);
+  free(w->y);
+  free(w->theta);
+  free(w->angle);
+  free(w);
+}
+
+rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, int errlen) {
+  if (!spec || spec->library.kind == RR_LIBRARY_NONE) {
+    if (err && errlen > 0) snprintf(err, (size_t)errlen, "not a library spec (library.kind is none)");
+    return NULL;
+  }
+  rr_LibraryWorker *w = calloc(1, sizeof *w);
+  if (!w) goto nomem;
+  w->spec = spec;
+  w->model = rr_model_create(&spec->model, err, errlen);
+  if (!w->model) goto fail;
+  rr_SimOptions so = spec->sim;
+  if (spec->library.kind == RR_LIBRARY_TARGETS) {
+    so.rtol = spec->plan.verify_rtol;
+    so.atol = spec->plan.verify_atol;
+    so.max_steps = 2000000;
+  }
+  w->sim = rr_sim_create(w->model, &so, err, errlen);
+  if (!w->sim) goto fail;
+  if (rr_sim_set_energy_smoothing(w->sim, ENERGY_SMOOTHING) != RR_OK) goto fail;
+  w->data = rr_data_create(w->model);
+  w->y = malloc((size_t)rr_model_nstates(w->model) * sizeof(double));
+  w->theta = malloc((size_t)rr_model_ncoords(w->model) * sizeof(double));
+  w->angle = malloc((size_t)rr_model_nlinks(w->model) * sizeof(double));
+  if (!w->data || !w->y || !w->theta || !w->angle) goto nomem;
+  return w;
+nomem:
+  if (err && errlen > 0) snprintf(err, (size_t)errlen, "out of memory");
+fail:
+  rr_library_worker_destroy(w);
+  return NULL;
+}
+
+/* theta (n) of state y at time t under gait g */
+static void coordinates(const rr_LibraryWorker *w, const rr_Gait *g, double t) {
+  const int nj = rr_model_njoints(w->model);
+  memcpy(w->theta, w->y, 3 * sizeof(double));
+  if (rr_model_drive(w->model) == RR_DRIVE_COMPLIANT)
+    memcpy(w->theta + 3, w->y + 3, (size_t)nj * sizeof(double));
+  else
+    rr_gait_reference(g, t, nj, w->theta + 3, NULL, NULL);
+}
+
+/* the body frame at the current state: centre of mass and mean link angle */
+static rr_Status body_frame(rr_LibraryWorker *w, const rr_Gait *g, double t, double frame[3]) {
+  coordinates(w, g, t);
+  rr_Status st = rr_center_of_mass(w->model, w->data, w->theta, frame);
+  if (st == RR_OK) st = rr_link_frames(w->model, w->data, w->theta, NULL, w->angle, NULL);
+  if (st != RR_OK) return st;
+  const int N = rr_model_nlinks(w->model);
+  double s = 0;
+  for (int i = 0; i < N; i++) s += w->angle[i];
+  frame[2] = s / N;
+  return RR_OK;
+}
+
+/* F_a^-1 F_b: the displacement of b in a's axes, and the turn */
+static void relative(const double a[3], const double b[3], double out[3]) {
+  double dx = b[0] - a[0], dy = b[1] - a[1], c = cos(a[2]), s = sin(a[2]);
+  out[0] = c * dx + s * dy;
+  out[1] = -s * dx + c * dy;
+  out[2] = b[2] - a[2];
+}
+
+static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
+                                const volatile sig_atomic_t *interrupt, char *err, int errlen) {
+  const rr_Problem *p = w->spec;
+  const int K = p->library.cycles;
+  rr_MotionResult *r = &e->motion;
+  rr_Gait g = rr_gait_constant(&e->gait, p->phase0);
+  r->period = 2.0 * RR_PI / e->gait.frequency;
+  double *frames = malloc((size_t)(K + 1) * 3 * sizeof(double));
+  if (!frames) {
+    snprintf(err, (size_t)errlen, "out of memory");
+    return RR_ERR_MEMORY;
+  }
+  char msg[512] = "";
+  double q0[RR_NQUAD] = {0}, q1[RR_NQUAD] = {0};
+  rr_Status st = rr_initial_state(w->model, &g, 0.0, p->head, p->nominal_rates, w->y, msg,
+                                  (int)sizeof msg);
+  if (st == RR_OK) {
+    rr_sim_set_interrupt(w->sim, interrupt);
+    st = rr_sim_reset(w->sim, 0.0, w->y, &g);
+  }
+  for (int k = 0; k <= K && st == RR_OK; k++) {
+    double t = (p->library.transient + k) * r->period;
+    if (t > rr_sim_time(w->sim)) st = rr_sim_advance(w->sim, t, w->y);
+    if (st == RR_OK) st = body_frame(w, &g, t, frames + 3 * k);
+    if (st == RR_OK) rr_sim_quadratures(w->sim, k == 0 ? q0 : q1, NULL);
+    if (st != RR_OK && !msg[0])
+      snprintf(msg, sizeof msg, "%s", rr_sim_error(w->sim)[0] ? rr_sim_error(w->sim) : rr_data_error(w->data));
+  }
+  if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) {
+    free(frames);
+    snprintf(err, (size_t)errlen, "%s", msg);
+    return st;
+  }
+  if (st != RR_OK) {
+    e->status = RR_MOTION_FAILED;
+    snprintf(e->message, sizeof e->message, "simulation failed: %.360s", msg);
+    free(frames);
+    return RR_OK;
+  }
+  /* the mean of the cycles' motions, and how far the cycles stray from it */
+  double mean[3] = {0, 0, 0}, d[3];
+  r->distance = 0;
+  for (int k = 0; k < K; k++) {
+    relative(frames + 3 * k, frames + 3 * (k + 1), d);
+    for (int c = 0; c < 3; c++) mean[c] += d[c] / K;
+    r->distance += hypot(frames[3 * k + 3] - frames[3 * k], frames[3 * k + 4] - frames[3 * k + 1]);
+  }
+  const double rho = rr_library_default_heading_scale(p);
+  r->spread = 0;
+  for (int k = 0; k < K; k++) {
+    relative(frames + 3 * k, frames + 3 * (k + 1), d);
+    double dev = sqrt(pow(d[0] - mean[0], 2) + pow(d[1] - mean[1], 2) + pow(rho * (d[2] - mean[2]), 2));
+    r->spread = fmax(r->spread, dev);
+  }
+  r->forward = mean[0];
+  r->lateral = mean[1];
+  r->turn = mean[2];
+  r->speed = r->distance / (K * r->period);
+  r->energy = q1[RR_QUAD_ENERGY] - q0[RR_QUAD_ENERGY];
+  r->drive_work = q1[RR_QUAD_DRIVE_WORK] - q0[RR_QUAD_DRIVE_WORK];
+  r->effort = q1[RR_QUAD_EFFORT] - q0[RR_QUAD_EFFORT];
+  double weight = rr_model_total_mass(w->model) * p->model.friction.g;
+  r->cot = r->distance > 0 && weight > 0 ? r->energy / (weight * r->distance) : NAN;
+  e->status = RR_MOTION_OK;
+  snprintf(e->message, sizeof e->message, "ok");
+  free(frames);
+  return RR_OK;
+}
+
+/* the positive work of a planned gait and its centre-of-mass displacement */
+static rr_Status price_plan(rr_LibraryWorker *w, const rr_PlanResult *pr, rr_TargetResult *r,
+                            const volatile sig_atomic_t *interrupt) {
+  const rr_Problem *p = w->spec;
+  rr_Gait g = rr_plan_result_gait(pr);
+  double c0[2], c1[2], q[RR_NQUAD];
+  rr_Status st = rr_initial_state(w->model, &g, 0.0, p->head, p->nominal_rates, w->y, NULL, 0);
+  if (st == RR_OK) {
+    coordinates(w, &g, 0.0);
+    st = rr_center_of_mass(w->model, w->data, w->theta, c0);
+  }
+  if (st == RR_OK) {
+    rr_sim_set_interrupt(w->sim, interrupt);
+    st = rr_sim_reset(w->sim, 0.0, w->y, &g);
+  }
+  if (st == RR_OK) st = rr_sim_advance(w->sim, pr->horizon, w->y);
+  if (st == RR_OK) {
+    coordinates(w, &g, pr->horizon);
+    st = rr_center_of_mass(w->model, w->data, w->theta, c1);
+  }
+  if (st != RR_OK) return st;
+  rr_sim_quadratures(w->sim, q, NULL);
+  r->energy = q[RR_QUAD_ENERGY];
+  double dist = hypot(c1[0] - c0[0], c1[1] - c0[1]);
+  double weight = rr_model_total_mass(w->model) * p->model.friction.g;
+  r->cot = dist > 0 && weight > 0 ? r->energy / (weight * dist) : NAN;
+  return RR_OK;
+}
+
+static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
+                                const volatile sig_atomic_t *interrupt, char *err, int errlen) {
+  const rr_Problem *p = w->spec;
+  rr_PlanProblem prob = {w->model, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
+                         p->nominal_rates, p->target, NULL, 0, 0.0};
+  memcpy(prob.target.pose, e->target, sizeof e->target);
+  rr_PlanOptions opt = p->plan;
+  opt.threads = 1; /* entries run in parallel instead */
+  rr_PlanResult pr;
+  char msg[512] = "";
+  memset(&pr, 0, sizeof pr);
+  rr_Status st = rr_plan(&prob, &opt, NULL, NULL, interrupt, &pr, msg, (int)sizeof msg);
+  if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY || st == RR_ERR_INPUT) {
+    rr_plan_result_free(&pr); /* rr_plan clears it first, so this is always safe */
+    snprintf(err, (size_t)errlen, "%s", msg[0] ? msg : rr_status_str(st));
+    return st;
+  }
+  rr_TargetResult *r = &e->plan;
+  r->energy = r->cot = NAN;
+  if (st != RR_OK) {
+    rr_plan_result_free(&pr);
+    e->status = RR_PLAN_FAILED;
+    snprintf(e->message, sizeof e->message, "the planner failed: %.360s", msg[0] ? msg : rr_status_str(st));
+    for (int c = 0; c < 3; c++) r->reached[c] = NAN;
+    r->err_position = r->err_heading = r->objective = r->horizon = NAN;
+    return RR_OK;
+  }
+  e->status = (int)pr.status;
+  snprintf(e->message, sizeof e->message, "%.380s", pr.message);
+  memcpy(r->reached, pr.reached, sizeof r->reached);
+  r->err_position = pr.err_position;
+  r->err_heading = pr.err_heading;
+  r->objective = pr.objective;
+  r->horizon = pr.horizon;
+  r->iterations = pr.iterations;
+  r->simulations = pr.simulations;
+  r->phase0 = pr.phase0;
+  snprintf(r->solver_status, sizeof r->solver_status, "%s", pr.solver_status);
+  r->nnodes = pr.nnodes < RR_LIBRARY_MAX_NODES ? pr.nnodes : RR_LIBRARY_MAX_NODES;
+  for (int i = 0; i < r->nnodes && pr.params; i++) {
+    r->params[i] = pr.params[i];
+    r->times[i] = pr.times ? pr.times[i] : 0.0;
+    r->phases[i] = pr.phases ? pr.phases[i] : 0.0;
+  }
+  if (r->nnodes > 0) e->gait = r->params[0];
+  /* the plan was verified; an entry whose pricing run fails keeps energy NaN */
+  if (pr.status != RR_PLAN_FAILED && r->nnodes > 0 &&
+      price_plan(w, &pr, r, interrupt) == RR_ERR_INTERRUPTED) {
+    rr_plan_result_free(&pr);
+    snprintf(err, (size_t)errlen, "interrupted");
+    return RR_ERR_INTERRUPTED;
+  }
+  rr_plan_result_free(&pr);
+  return RR_OK;
+}
+
+rr_Status rr_library_compute(rr_LibraryWorker *w, long idx, const volatile sig_atomic_t *interrupt,
+                             rr_LibraryEntry *out, char *err, int errlen) {
+  char dummy[8];
+  if (!err || errlen <= 0) {
+    err = dummy;
+    errlen = (int)sizeof dummy;
+  }
+  err[0] = '\0';
+  if (!w || !out) return RR_ERR_INPUT;
+  double t0 = now();
+  memset(out, 0, sizeof *out);
+  out->idx = idx;
+  out->kind = w->spec->library.kind;
+  if (rr_library_point(w->spec, idx, &out->gait, out->target, out->index) != RR_OK) {
+    snprintf(err, (size_t)errlen, "grid entry %ld is outside the grid (0 .. %ld)", idx,
+             rr_library_size(w->spec) - 1);
+    return RR_ERR_INPUT;
+  }
+  rr_Status st = out->kind == RR_LIBRARY_MOTION ? compute_motion(w, out, interrupt, err, errlen)
+                                                : compute_target(w, out, interrupt, err, errlen);
+  out->wall_time = now() - t0;
+  return st;
+}
