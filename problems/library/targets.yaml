@@ -6,7 +6,8 @@
 # horizon) planned to 4 x 3 target points: x from 0.15 to 0.30 m, y from
 # -0.05 to 0.05 m, the heading free. Each entry records the verified gait,
 # whether it reached the target (within 1 mm), its errors, its objective and
-# the positive work of the planned motion. Build it with
+# the positive work of the planned motion. Ipopt stops at 60 iterations, so
+# a target out of reach costs a few seconds, not half a minute. Build it with
 #   rootless library build problems/library/targets.yaml --db targets.db --jobs 2
 # and warm-start a plan from it with
 #   rootless plan problems/forward.yaml --library targets.db
@@ -27,6 +28,7 @@ plan:
   segments: 1
   mode: constant
   objective: effort
+  ipopt: {max_iter: 60}   # a target out of reach gives up after 60 iterations, not 200
 library:
   kind: targets
   grid:

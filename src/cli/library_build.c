@@ -696,6 +696,7 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   if (!b.quiet) fputc('\n', stderr);
   b.t0 = b.last_show = rr_cli_now();
   run(&b);
+  if (b.tty) show(&b, 1); /* the bar as it ends */
 stop:
   for (int i = 0; i < b.nslots; i++)
     if (b.slots[i].rank == 0 && (b.slots[i].alive || b.slots[i].has_thread || b.slots[i].pid > 0))
