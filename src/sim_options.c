@@ -4,6 +4,10 @@
 
 #include "rootless/sim.h"
 
+/* At most this many output times: each is a row written, and they are counted
+ * in a long (a duration of 1e300 s overflowed it and ran zero steps). */
+#define RR_MAX_OUTPUT_STEPS 1e7
+
 rr_SimOptions rr_default_sim_options(void) {
   rr_SimOptions o;
   o.duration = 10.0;
@@ -27,6 +31,13 @@ rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, int errlen) {
     return bad(err, errlen, "simulation.duration: must be a finite number > 0");
   if (!(o->output_step > 0) || !isfinite(o->output_step))
     return bad(err, errlen, "simulation.output_step: must be a finite number > 0");
+  if (o->duration / o->output_step > RR_MAX_OUTPUT_STEPS) {
+    char msg[160];
+    snprintf(msg, sizeof msg,
+             "simulation.output_step: duration / output_step = %.3g output steps, more than %.0e",
+             o->duration / o->output_step, RR_MAX_OUTPUT_STEPS);
+    return bad(err, errlen, msg);
+  }
   if (!(o->rtol > 0) || !(o->rtol < 1))
     return bad(err, errlen, "simulation.rtol: must be in (0, 1)");
   if (o->rtol < 1e-15) return bad(err, errlen, "simulation.rtol: below 1e-15, under round-off");

@@ -1,6 +1,8 @@
 /* atomic_file.c: output files written under a temporary name and renamed
  * into place, so a reader never sees half a file and a failed or
- * interrupted run leaves nothing behind. */
+ * interrupted run leaves nothing behind. Devices and pipes (/dev/stdout,
+ * /dev/null) cannot be renamed over and are written in place. */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include <errno.h>
 #include <fcntl.h>
 #include <stdlib.h>
@@ -18,19 +20,43 @@ int rr_atomic_open(rr_AtomicFile *af, const char *path, char *err, int errlen) {
     snprintf(err, (size_t)errlen, "empty output path");
     return -1;
   }
-  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+  int exists = stat(path, &sb) == 0;
+  if (exists && S_ISDIR(sb.st_mode)) {
     snprintf(err, (size_t)errlen, "cannot write '%s': it is a directory", path);
     return -1;
+  }
+  if (exists && !S_ISREG(sb.st_mode)) {
+    /* a device or a pipe (/dev/stdout, /dev/null): written in place, since
+     * renaming over it would replace the device node (as root) */
+    af->path = malloc(len + 1);
+    af->f = af->path ? fopen(path, "w") : NULL;
+    if (!af->f) {
+      snprintf(err, (size_t)errlen, "cannot write '%s': %s", path,
+               af->path ? strerror(errno) : "out of memory");
+      rr_atomic_abort(af);
+      return -1;
+    }
+    memcpy(af->path, path, len + 1);
+    return 0;
+  }
+  /* a symbolic link to a file: the file is replaced, the link stays */
+  char *real = NULL;
+  if (exists && lstat(path, &sb) == 0 && S_ISLNK(sb.st_mode) && (real = realpath(path, NULL))) {
+    path = real;
+    len = strlen(path);
   }
   af->path = malloc(len + 1);
   af->tmp = malloc(len + 16);
   if (!af->path || !af->tmp) {
     snprintf(err, (size_t)errlen, "out of memory");
+    free(real);
     rr_atomic_abort(af);
     return -1;
   }
   memcpy(af->path, path, len + 1);
   snprintf(af->tmp, len + 16, "%s.tmp.XXXXXX", path);
+  free(real);
+  path = af->path;
   int fd = mkstemp(af->tmp);
   if (fd < 0) {
     snprintf(err, (size_t)errlen, "cannot write '%s': %s", path, strerror(errno));
@@ -54,6 +80,17 @@ int rr_atomic_open(rr_AtomicFile *af, const char *path, char *err, int errlen) {
 }
 
 int rr_atomic_commit(rr_AtomicFile *af, char *err, int errlen) {
+  if (!af->tmp) { /* written in place */
+    errno = 0;
+    int ok = af->f && fflush(af->f) == 0 && !ferror(af->f);
+    int saved = errno ? errno : EIO;
+    if (af->f && fclose(af->f) != 0 && ok) ok = 0, saved = errno;
+    af->f = NULL;
+    if (!ok) snprintf(err, (size_t)errlen, "writing '%s' failed: %s", af->path, strerror(saved));
+    free(af->path);
+    af->path = NULL;
+    return ok ? 0 : -1;
+  }
   int ok = af->f && fflush(af->f) == 0 && !ferror(af->f) && fsync(fileno(af->f)) == 0;
   int saved = errno;
   if (af->f && fclose(af->f) != 0) ok = 0;
