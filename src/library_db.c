@@ -7,7 +7,7 @@
  *     schema_version  "1"
  *     kind            "motion" | "targets"
  *     spec            the resolved spec, YAML as rr_problem_write_yaml writes it
- *     spec_hash       FNV-1a 64 of the spec's lines less name, description, plan.threads
+ *     spec_hash       FNV-1a 64 of the spec's lines its entries depend on (rr_library_spec_hash)
  *     robot_hash      FNV-1a 64 of its robot, friction and drive sections
  *     problem_json    the same spec as JSON (for other tools)
  *     grid_size       number of grid entries

@@ -217,15 +217,45 @@ static int starts(const char *path, const char *section) {
   return strncmp(path, section, n) == 0 && (path[n] == '\0' || path[n] == '.');
 }
 
-static int in_part(const char *path, rr__SpecPart part) {
+/* Does the line at path take part? Entries depend on neither the labels nor
+ * the thread count; a motion entry not on the plan, the target or the bench
+ * expectation (nor the target axes, which follow target.pose); a targets
+ * entry not on the simulation settings (the plan has its own tolerances;
+ * simulation.duration is resolved into plan.horizon) nor on the motion keys
+ * (the gait axes follow gait.*, which stays as the initial guess). */
+static int in_part(const char *path, rr__SpecPart part, const char *kind) {
   if (part == RR_SPEC_ROBOT) return starts(path, "robot") || starts(path, "friction") || starts(path, "drive");
-  return strcmp(path, "name") != 0 && strcmp(path, "description") != 0 &&
-         strcmp(path, "plan.threads") != 0;
+  if (!strcmp(path, "name") || !strcmp(path, "description") || !strcmp(path, "plan.threads") ||
+      !strcmp(path, "expect"))
+    return 0;
+  if (!strcmp(kind, "motion"))
+    return !starts(path, "plan") && !starts(path, "target") && !starts(path, "library.grid.x") &&
+           !starts(path, "library.grid.y") && !starts(path, "library.grid.phi");
+  if (!strcmp(kind, "targets"))
+    return !starts(path, "simulation") && !starts(path, "library.transient") &&
+           !starts(path, "library.cycles") && !starts(path, "library.grid.amplitude") &&
+           !starts(path, "library.grid.frequency") && !starts(path, "library.grid.phase_lag") &&
+           !starts(path, "library.grid.offset");
+  return 1;
 }
 
-static int next_in(Reader *r, Line *ln, rr__SpecPart part) {
+/* the value of library.kind in a resolved text ("" when absent) */
+static void kind_of(const char *yaml, char *kind, size_t n) {
+  Reader r;
+  Line ln;
+  memset(&r, 0, sizeof r);
+  r.at = yaml;
+  kind[0] = '\0';
+  while (next_line(&r, &ln))
+    if (!strcmp(ln.path, "library.kind")) {
+      snprintf(kind, n, "%.*s", (int)ln.vlen, ln.value);
+      return;
+    }
+}
+
+static int next_in(Reader *r, Line *ln, rr__SpecPart part, const char *kind) {
   while (next_line(r, ln))
-    if (in_part(ln->path, part)) return 1;
+    if (in_part(ln->path, part, kind)) return 1;
   return 0;
 }
 
@@ -235,7 +265,9 @@ void rr__library_hash_text(const char *yaml, rr__SpecPart part, char out[17]) {
   memset(&r, 0, sizeof r);
   r.at = yaml;
   Line ln;
-  while (next_in(&r, &ln, part)) {
+  char kind[32];
+  kind_of(yaml, kind, sizeof kind);
+  while (next_in(&r, &ln, part, kind)) {
     const char *pieces[3] = {ln.path, ": ", ln.value};
     size_t lens[3] = {strlen(ln.path), 2, ln.vlen};
     for (int p = 0; p < 3; p++)
@@ -273,8 +305,16 @@ int rr__library_compare(const char *a, const char *b, rr__SpecPart part, const c
   ra.at = a;
   rb.at = b;
   Line la, lb;
+  char ka[32], kb[32];
+  kind_of(a, ka, sizeof ka);
+  kind_of(b, kb, sizeof kb);
+  if (part == RR_SPEC_ENTRIES && strcmp(ka, kb) != 0) {
+    snprintf(why, whylen, "library.kind: %s in %s, %s in %s", ka[0] ? ka : "none", label_a,
+             kb[0] ? kb : "none", label_b);
+    return 1;
+  }
   for (;;) {
-    int ha = next_in(&ra, &la, part), hb = next_in(&rb, &lb, part);
+    int ha = next_in(&ra, &la, part, ka), hb = next_in(&rb, &lb, part, kb);
     if (!ha && !hb) return 0;
     if (ha && hb && strcmp(la.path, lb.path) == 0) {
       if (la.vlen == lb.vlen && memcmp(la.value, lb.value, la.vlen) == 0) continue;

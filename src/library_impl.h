@@ -8,7 +8,7 @@
 
 /* Which lines of a resolved spec take part in a comparison. */
 typedef enum rr__SpecPart {
-  RR_SPEC_ENTRIES = 0, /* everything an entry depends on: all but name, description, plan.threads */
+  RR_SPEC_ENTRIES = 0, /* what the kind's entries depend on (rr_library_spec_hash) */
   RR_SPEC_ROBOT = 1    /* the physical robot: the robot, friction and drive sections */
 } rr__SpecPart;
 

@@ -236,6 +236,25 @@ static void test_hashes(void **state) {
   assert_int_equal(rr_library_spec_hash(q, b), RR_OK);
   assert_string_equal(a, b); /* nothing an entry depends on */
   rr_problem_free(q);
+  const char *other_kind[] = {"plan.horizon=3", "target.pose=[1,1,1]", "expect=unreachable"};
+  q = parse_ok(MOTION, other_kind, 3);
+  assert_int_equal(rr_library_spec_hash(q, b), RR_OK);
+  assert_string_equal(a, b); /* motion entries do not depend on plan or target settings */
+  rr_problem_free(q);
+  char t1[17], t2[17];
+  rr_Problem *t = parse_ok(TARGETS, NULL, 0);
+  const char *sim[] = {"simulation.rtol=1e-5", "library.cycles=7"};
+  rr_Problem *u = parse_ok(TARGETS, sim, 2);
+  rr_library_spec_hash(t, t1);
+  rr_library_spec_hash(u, t2);
+  assert_string_equal(t1, t2); /* nor targets entries on the simulation settings */
+  rr_problem_free(u);
+  const char *tol[] = {"plan.verify_rtol=1e-9"};
+  u = parse_ok(TARGETS, tol, 1);
+  rr_library_spec_hash(u, t2);
+  assert_string_not_equal(t1, t2);
+  rr_problem_free(u);
+  rr_problem_free(t);
   const char *grid[] = {"library.grid.amplitude.count=4"};
   q = parse_ok(MOTION, grid, 1);
   rr_library_spec_hash(q, b);

@@ -88,9 +88,11 @@ rr_Status rr_library_point(const rr_Problem *spec, long idx, rr_GaitParams *gait
 double rr_library_default_heading_scale(const rr_Problem *spec);
 
 /* Hashes (FNV-1a 64, 16 hex digits; identification, not security) of the
- * resolved spec (its YAML less name, description and plan.threads, which do
- * not change any entry) and of its physical robot (the robot, friction and
- * drive sections). out: 17 chars. */
+ * resolved spec and of its physical robot (the robot, friction and drive
+ * sections). The spec hash covers the lines of its YAML that entries depend
+ * on: not name, description, plan.threads or expect; for motion not plan.*,
+ * target.* or the x, y, phi axes; for targets not simulation.*,
+ * library.transient, library.cycles or the gait axes. out: 17 chars. */
 rr_Status rr_library_spec_hash(const rr_Problem *spec, char out[17]);
 rr_Status rr_library_robot_hash(const rr_Problem *spec, char out[17]);
 

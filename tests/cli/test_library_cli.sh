@@ -65,6 +65,13 @@ run 0 -- library build "$WORK/small1.yaml" --db "$DB1"; stderr_has "12 stored, 0
 run 0 -- library info --db "$DB1"; stdout_has "kind +motion"; stdout_has "grid +12 entries"
 stdout_has "spec_hash +[0-9a-f]{16}"
 
+# --limit: a build in parts
+run 0 -- library build "$MOTION" --db "$WORK/part.db" "${SMALL[@]}" --limit 5; stderr_has "5 of 12 entries stored"
+run 0 -- library build "$MOTION" --db "$WORK/part.db" "${SMALL[@]}" --limit 5 --jobs 2; stderr_has "10 of 12"
+run 0 -- library build "$MOTION" --db "$WORK/part.db" "${SMALL[@]}"; stderr_has "10 stored, 2 to compute"
+run 0 -- library export --db "$WORK/part.db" --csv "$WORK/part.csv"
+cmp -s <(results "$WORK/small1.csv") <(results "$WORK/part.csv") || fail "a build in parts: other results"
+
 # the same entries from 2 threads, 2 processes, and 2 MPI ranks
 for w in threads processes; do
   run 0 -- library build "$MOTION" --db "$WORK/small-$w.db" "${SMALL[@]}" --jobs 2 --workers "$w"
