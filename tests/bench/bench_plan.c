@@ -16,6 +16,7 @@
 
 #include "rootless/plan.h"
 #include "rootless/problem.h"
+#include "rootless/sim.h"
 
 typedef struct Sample {
   double wall, sims;
@@ -88,6 +89,44 @@ static void row(const char *label, const Sample *s) {
          s->rhs, s->status == RR_PLAN_REACHED ? "reached" : "NOT reached");
 }
 
+static double now(void) {
+  struct timespec ts;
+  timespec_get(&ts, TIME_UTC);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* median wall time of one whole-horizon run of the problem's gait at the
+ * planner's iteration tolerance, without (ns = 0) or with ns = 4 gait
+ * parameter sensitivities (single shooting's directions) */
+static double horizon_run(const rr_Problem *p, int ns, int reps) {
+  char err[512];
+  rr_Model *m = rr_model_create(&p->model, err, sizeof err);
+  rr_SimOptions so = rr_default_sim_options();
+  so.rtol = p->plan.rtol;
+  so.atol = p->plan.atol;
+  so.max_steps = 500000;
+  rr_Sim *sim = rr_sim_create(m, &so, err, sizeof err);
+  rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
+  double y[2 * (RR_MAX_LINKS + 2)], S0[4 * 2 * (RR_MAX_LINKS + 2)], dp[16], t[32];
+  int nx = rr_model_nstates(m);
+  memset(S0, 0, sizeof S0);
+  memset(dp, 0, sizeof dp);
+  for (int k = 0; k < 4; k++) dp[k * 4 + k] = 1.0;
+  if (reps > 32) reps = 32;
+  for (int r = 0; r < reps; r++) {
+    rr_initial_state(m, &g, 0, p->head, p->nominal_rates, y, err, sizeof err);
+    rr_sim_set_sensitivities(sim, ns, S0, dp, 4, 0);
+    double t0 = now();
+    rr_sim_reset(sim, 0, y, &g);
+    rr_sim_advance(sim, p->plan.horizon, y);
+    t[r] = now() - t0;
+  }
+  (void)nx;
+  rr_sim_destroy(sim);
+  rr_model_destroy(m);
+  return median(t, reps);
+}
+
 static int load(const char *path, rr_Problem **p) {
   rr_ProblemError e;
   if (rr_problem_load(path, NULL, 0, p, &e) != RR_OK) {
@@ -143,6 +182,17 @@ int main(int argc, char **argv) {
   printf("\n| problem | differences / sensitivities: wall | RHS evaluations |\n|---|---|---|\n");
   for (int f = 0; f < nfiles && f < 64; f++)
     printf("| %s | %.2f | %.2f |\n", files[f], ratio_wall[f], ratio_rhs[f]);
+
+  /* what a plan's time is made of */
+  printf("\n## One horizon of each problem's initial gait at the planner's tolerance (medians of 9)\n\n");
+  printf("| problem | plain run (s) | with 4 gait-parameter sensitivities (s) | ratio |\n|---|---|---|---|\n");
+  for (int f = 0; f < nfiles && f < 64; f++) {
+    rr_Problem *q;
+    if (load(files[f], &q) != 0) return 2;
+    double a = horizon_run(q, 0, 9), b = horizon_run(q, 4, 9);
+    printf("| %s | %.4f | %.4f | %.1f |\n", q->name, a, b, b / a);
+    rr_problem_free(q);
+  }
 
   /* the forward problem over 1 .. 10 shooting segments */
   rr_Problem *p;
