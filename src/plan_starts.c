@@ -81,12 +81,12 @@ rr_Status rr__plan_starts_parallel(int starts, int workers, rr__PlanStartFn fn, 
   } Worker;
   Worker *w = calloc((size_t)workers, sizeof *w);
   if (!w) return RR_ERR_MEMORY;
-  int next = 0, running = 0;
+  int next = 0, running = 0, stopping = 0;
   rr_Status overall = RR_OK;
   fflush(NULL); /* no buffered output is written twice */
   while (next < starts || running > 0) {
     /* fill the free slots */
-    for (int s = 0; s < workers && next < starts; s++) {
+    for (int s = 0; s < workers && next < starts && !stopping; s++) {
       if (w[s].pid > 0) continue;
       int fds[2];
       if (pipe(fds) != 0) {
@@ -120,8 +120,14 @@ rr_Status rr__plan_starts_parallel(int starts, int workers, rr__PlanStartFn fn, 
     int wstatus = 0;
     pid_t done = waitpid(-1, &wstatus, 0);
     if (done < 0) {
-      if (errno == EINTR) continue;
-      break;
+      if (errno != EINTR) break;
+      /* a caught signal (the CLI's SIGINT/SIGTERM handler) reached this
+       * process only (kill PID, not the group): pass it on as SIGTERM, whose
+       * inherited handler stops each worker's start, and start no more */
+      stopping = 1;
+      for (int s = 0; s < workers; s++)
+        if (w[s].pid > 0) kill(w[s].pid, SIGTERM);
+      continue;
     }
     for (int s = 0; s < workers; s++) {
       if (w[s].pid != done) continue;
