@@ -271,6 +271,10 @@ static rr_Status check_library(rr_Library *L) {
       st = ps == RR_ERR_MEMORY ? ps : RR_ERR_INPUT;
     }
   }
+  if (st == RR_OK && L->spec->library.kind == RR_LIBRARY_NONE) {
+    snprintf(L->err, sizeof L->err, "%s: the stored spec is not a library spec (library.kind none)", L->path);
+    st = RR_ERR_INPUT;
+  }
   if (st == RR_OK && strcmp(kind, rr_library_kind_str(L->spec->library.kind)) != 0) {
     snprintf(L->err, sizeof L->err, "%s: meta.kind (%.20s) disagrees with the stored spec (%s)",
              L->path, kind, rr_library_kind_str(L->spec->library.kind));
