@@ -82,8 +82,12 @@ static int progress(const rr_PlanProgress *p, void *user) {
 }
 
 static int write_result(const rr_PlanResult *r, const rr_Problem *p, int partial, const char *out) {
-  char err[512];
-  if (!out) return rr_result_write_json(r, p, partial, stdout) == RR_OK ? 0 : -1;
+  char err[512] = "writing the result failed";
+  if (!out) {
+    if (rr_result_write_json(r, p, partial, stdout) == RR_OK && fflush(stdout) == 0) return 0;
+    rr_cli_error("plan", "writing the result to standard output failed");
+    return -1;
+  }
   rr_AtomicFile af;
   if (rr_atomic_open(&af, out, err, sizeof err) != 0) {
     rr_cli_error("plan", "--out: %s", err);
@@ -287,8 +291,18 @@ int rr_cmd_plan(int argc, char **argv) {
             p->plan.solver, p->plan.starts, p->plan.starts > 1 ? "s" : "");
   rr_Status st = rr_plan(&prob, &p->plan, progress, &quiet, &rr_cli_interrupted, &r, err, sizeof err);
   if (st == RR_ERR_INTERRUPTED) {
-    rr_cli_error("plan", "interrupted; no result written");
+    /* a start that finished before the signal has a verified gait: it is
+     * written, marked "partial": true and "status": "interrupted" */
     code = RR_EXIT_INTERRUPTED;
+    if (!r.params) {
+      rr_cli_error("plan", "interrupted; no start had finished, no result written");
+      goto done;
+    }
+    snprintf(r.message, sizeof r.message,
+             "interrupted before all %d starts finished: the best finished start (%s)",
+             p->plan.starts, rr_plan_status_str(r.status));
+    if (write_result(&r, p, 1, pa.out) != 0) code = RR_EXIT_INPUT;
+    else rr_cli_error("plan", "interrupted; the best finished start written, marked partial");
     goto done;
   }
   if (st != RR_OK) {
