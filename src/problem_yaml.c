@@ -1204,6 +1204,57 @@ static rr_Status duplicates(Loader *L, struct fy_node *n, const char *path) {
   return RR_OK;
 }
 
+/* ---- alias expansion ---------------------------------------------------- */
+
+/* Aliases are resolved into copies, so ten nested lists of ten aliases each
+ * (a "billion laughs") would take all memory; the expanded size is counted
+ * first, each anchored node once. A problem file has a few thousand nodes. */
+enum { MAX_EXPANDED_NODES = 1000000, MAX_ANCHORS = 4096 };
+
+typedef struct Anchored {
+  struct fy_node *node;
+  double size; /* nodes once expanded; -1 while being counted (a cycle) */
+} Anchored;
+
+typedef struct Expansion {
+  Anchored memo[MAX_ANCHORS];
+  int n;
+  struct fy_document *doc;
+} Expansion;
+
+static double expanded_size(Expansion *x, struct fy_node *n, int depth) {
+  if (!n || depth > 1000) return 1; /* libfyaml reports what is wrong there */
+  if (fy_node_is_alias(n)) {
+    size_t len = 0;
+    const char *name = fy_node_get_scalar(n, &len);
+    struct fy_anchor *a = name ? fy_document_lookup_anchor(x->doc, name, len) : NULL;
+    return a ? expanded_size(x, fy_anchor_node(a), depth + 1) : 1;
+  }
+  int m = -1;
+  if (fy_node_get_anchor(n)) {
+    for (int i = 0; i < x->n && m < 0; i++)
+      if (x->memo[i].node == n) m = i;
+    if (m >= 0) return x->memo[m].size < 0 ? 1 : x->memo[m].size; /* a cycle: reported later */
+    if (x->n == MAX_ANCHORS) return MAX_EXPANDED_NODES + 1.0;
+    m = x->n++;
+    x->memo[m] = (Anchored){n, -1};
+  }
+  double size = 1;
+  void *it = NULL;
+  if (fy_node_is_mapping(n)) {
+    struct fy_node_pair *pr;
+    while ((pr = fy_node_mapping_iterate(n, &it)) && size <= MAX_EXPANDED_NODES)
+      size += expanded_size(x, fy_node_pair_key(pr), depth + 1) +
+              expanded_size(x, fy_node_pair_value(pr), depth + 1);
+  } else if (fy_node_is_sequence(n)) {
+    struct fy_node *item;
+    while ((item = fy_node_sequence_iterate(n, &it)) && size <= MAX_EXPANDED_NODES)
+      size += expanded_size(x, item, depth + 1);
+  }
+  if (m >= 0) x->memo[m].size = size;
+  return size;
+}
+
 /* Parse the file's one document, which must be a mapping. */
 static rr_Status parse_document(Loader *L) {
   char got[96], bad[96];
@@ -1240,6 +1291,14 @@ static rr_Status parse_document(Loader *L) {
                    describe(L->root, got, sizeof got));
   rr_Status st = duplicates(L, L->root, "");
   if (st) return st;
+  Expansion *x = calloc(1, sizeof *x);
+  if (!x) return no_memory(L);
+  x->doc = L->doc;
+  double size = expanded_size(x, L->root, 0);
+  free(x);
+  if (size > MAX_EXPANDED_NODES)
+    return report(L, RR_ERR_INPUT, top, "",
+                  "aliases expand the document to more than %d nodes", MAX_EXPANDED_NODES);
   /* aliases and merge keys (<<) */
   if (fy_document_resolve(L->doc) != 0) {
     e = diag_error(L->diag, 0);
