@@ -30,6 +30,7 @@ function(rr_add_cli_test name)
     ENVIRONMENT "ROOTLESS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROOTLESS_BIN=$<TARGET_FILE:rootless_cli>")
 endfunction()
 rr_add_cli_test(test_simulate_cli)
+rr_add_cli_test(test_bad_input_cli)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
 
