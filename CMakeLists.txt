@@ -40,6 +40,7 @@ pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(OpenMP REQUIRED COMPONENTS C)
 
 set(ROOTLESS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wmissing-prototypes
@@ -70,6 +71,7 @@ add_library(rootless
   src/problem_yaml.c
   src/shooting.c
   src/solve_ipopt.c
+  src/solve_nlopt.c
   src/plan.c
   src/plan_starts.c
   src/result_json.c
@@ -89,6 +91,7 @@ target_link_libraries(rootless
   PRIVATE SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML PkgConfig::IPOPT PkgConfig::CJSON
           PkgConfig::SQLITE3
+          PkgConfig::NLOPT
           OpenMP::OpenMP_C m)
 set_target_properties(rootless PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 

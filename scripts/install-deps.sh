@@ -8,6 +8,7 @@ PACKAGES="
   cmake make gcc pkg-config
   libsundials-dev
   libfyaml-dev
+  libnlopt-dev
   libcmocka-dev
   libmujoco-dev
   gnuplot-nox

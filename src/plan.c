@@ -14,6 +14,7 @@
 #include "rr_math.h"
 #include "shooting.h"
 #include "solve_ipopt.h"
+#include "solve_nlopt.h"
 
 rr_PlanOptions rr_default_plan_options(void) {
   rr_PlanOptions o;
@@ -93,8 +94,10 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
   if (o->starts < 1 || o->starts > 256) FAIL("plan.starts: must be in [1, 256]");
   if (!(o->rtol > 0) || !(o->verify_rtol > 0) || !(o->atol > 0) || !(o->verify_atol > 0))
     FAIL("plan: integrator tolerances must be > 0");
-  if (strcmp(o->solver, "ipopt") != 0 && strncmp(o->solver, "nlopt:", 6) != 0)
-    FAIL("plan.solver: unknown solver '%s' (ipopt, or nlopt:ALG)", o->solver);
+  if (strcmp(o->solver, "ipopt") != 0 &&
+      (strncmp(o->solver, "nlopt:", 6) != 0 || !rr__nlopt_known(o->solver + 6)))
+    FAIL("plan.solver: unknown solver '%s' (ipopt, or nlopt:ALG with ALG one of %s)", o->solver,
+         rr__nlopt_names());
   if (!t) return RR_OK;
   int constrained = 0;
   for (int a = 0; a < 3; a++) {
@@ -473,10 +476,8 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
   if (err && errlen > 0) err[0] = '\0';
   rr_Status st = rr_plan_options_check(opt, &prob->target, err, errlen);
   if (st != RR_OK) return st;
-  if (strcmp(opt->solver, "ipopt") != 0) {
-    snprintf(err, (size_t)errlen, "plan.solver: '%s' is not available in this build", opt->solver);
-    return RR_ERR_INPUT;
-  }
+  if (strcmp(opt->solver, "ipopt") != 0)
+    return rr__plan_nlopt(prob, opt, cb, user, interrupt, out, err, errlen);
   if (opt->torque_limit > 0 && rr_model_drive(prob->model) != RR_DRIVE_COMPLIANT) {
     snprintf(err, (size_t)errlen, "plan.torque_limit: supported with drive.type compliant only");
     return RR_ERR_INPUT;
