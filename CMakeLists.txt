@@ -106,6 +106,10 @@ add_executable(rootless_cli
   src/cli/cmd_simulate.c
   src/cli/cmd_analyze.c
   src/cli/cmd_plan.c
+  src/cli/cmd_bench.c
+  src/cli/bench_spawn.c
+  src/cli/bench_worker.c
+  src/cli/bench_report.c
   src/cli/trajectory_read.c
   src/cli/body_geometry.c
   src/cli/figure_opts.c

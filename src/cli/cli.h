@@ -31,6 +31,7 @@ int rr_cmd_library(int argc, char **argv);
  * be for p's robot. 0, or the exit code after printing why. */
 struct rr_LibraryEntry;
 int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct rr_LibraryEntry *out);
+int rr_cmd_bench(int argc, char **argv);
 
 /* --- shared option handling (args.c) ---------------------------------------- */
 

@@ -15,7 +15,7 @@ static void usage(FILE *f) {
           "usage: rootless plan PROBLEM.yaml [--set KEY=VALUE]... [--target X,Y,PHI]\n"
           "                     [--out RESULT.json] [--trajectory FILE.csv]\n"
           "                     [--animate FILE.html] [--warm-start RESULT.json | --library FILE.db]\n"
-          "                     [--quiet]\n\n"
+          "                     [--solver S] [--quiet]\n\n"
           "Find serpenoid gait parameters that take the robot from its initial pose to the\n"
           "target pose (target.pose in the problem, or --target) by direct multiple shooting\n"
           "with CVODES sensitivities and Ipopt (plan.solver). The returned gait is then\n"
@@ -29,6 +29,10 @@ static void usage(FILE *f) {
           "  --warm-start FILE.json  start from a previous result's gait\n"
           "  --library FILE.db       start from the gait of the nearest reached entry of a\n"
           "                          targets library (rootless library) of this robot\n"
+          "  --solver S              ipopt (the default), or a derivative-free baseline on\n"
+          "                          single shooting: nlopt:cobyla, nlopt:bobyqa,\n"
+          "                          nlopt:neldermead, nlopt:sbplx, nlopt:direct, nlopt:crs2,\n"
+          "                          nlopt:isres (the same as --set plan.solver=S)\n"
           "  --set KEY=VALUE         override a problem key (repeatable)\n"
           "  --quiet                 no progress and no summary on standard error\n"
           "  --help                  this text\n\n"
@@ -37,11 +41,11 @@ static void usage(FILE *f) {
 }
 
 typedef struct PlanArgs {
-  const char *out, *trajectory, *warm, *target, *animate, *library;
-  char target_set[256];
+  const char *out, *trajectory, *warm, *target, *animate, *library, *solver;
+  char target_set[256], solver_set[96];
 } PlanArgs;
 
-enum { OPT_OUT = 256, OPT_TRAJ, OPT_WARM, OPT_TARGET, OPT_ANIMATE, OPT_LIBRARY };
+enum { OPT_OUT = 256, OPT_TRAJ, OPT_WARM, OPT_TARGET, OPT_ANIMATE, OPT_LIBRARY, OPT_SOLVER };
 
 static int on_opt(int val, const char *arg, void *user) {
   PlanArgs *a = user;
@@ -52,6 +56,7 @@ static int on_opt(int val, const char *arg, void *user) {
     case OPT_TARGET: a->target = arg; break;
     case OPT_ANIMATE: a->animate = arg; break;
     case OPT_LIBRARY: a->library = arg; break;
+    case OPT_SOLVER: a->solver = arg; break;
   }
   return -1;
 }
@@ -215,6 +220,7 @@ int rr_cmd_plan(int argc, char **argv) {
                                         {"trajectory", required_argument, NULL, OPT_TRAJ},
                                         {"warm-start", required_argument, NULL, OPT_WARM},
                                         {"target", required_argument, NULL, OPT_TARGET},
+                                        {"solver", required_argument, NULL, OPT_SOLVER},
                                         {"animate", required_argument, NULL, OPT_ANIMATE},
                                         {"library", required_argument, NULL, OPT_LIBRARY},
                                         {NULL, 0, NULL, 0}};
@@ -234,6 +240,11 @@ int rr_cmd_plan(int argc, char **argv) {
       return RR_EXIT_INPUT;
     }
     a.sets[a.nsets++] = pa.target_set;
+  }
+  if (pa.solver) {
+    /* quoted, a YAML flow scalar; the loader checks the name */
+    snprintf(pa.solver_set, sizeof pa.solver_set, "plan.solver=\"%.60s\"", pa.solver);
+    a.sets[a.nsets++] = pa.solver_set;
   }
   rr_Problem *p = rr_cli_load_problem("plan", &a, &code);
   int quiet = a.quiet;

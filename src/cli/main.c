@@ -22,6 +22,7 @@ static const Command commands[] = {
     {"simulate", rr_cmd_simulate, "integrate a problem's gait and write its trajectory (CSV)"},
     {"analyze", rr_cmd_analyze, "the Eq. 6-11 decomposition at a time, and its checks along a run"},
     {"plan", rr_cmd_plan, "find the gait that takes the head to a target pose (Ipopt, multiple shooting)"},
+    {"bench", rr_cmd_bench, "every problem of a set with every solver: bench.csv and a summary"},
     {"library", rr_cmd_library, "gait libraries in SQLite: build (parallel, resumable, MPI), query, export"},
     {"plot", rr_cmd_plot, "figures of trajectory CSVs (SVG or PNG, drawn by gnuplot)"},
     {"animate", rr_cmd_animate, "a trajectory as a self-contained HTML animation"},

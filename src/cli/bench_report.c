@@ -1,0 +1,300 @@
+/* bench_report.c: bench.csv and the Markdown summary of a bench.
+ *
+ * A problem and a solver make one cell: the first repeat's row, with the
+ * wall time the median over the repeats (which must agree on everything
+ * but time; a disagreement is flagged as nondeterminism). A cell is
+ * correct when it reached a reachable target, or did not report reaching an
+ * unreachable one. Ratios to Ipopt are medians of per-problem ratios over
+ * the problems both reached. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/utsname.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli/bench.h"
+
+typedef struct Cell {
+  const rr_BenchRun *r; /* the first repeat; NULL: not run */
+  double wall;          /* median over the repeats (s) */
+  int nondeterministic;
+} Cell;
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* the median of v (n, reordered); NAN when n == 0 */
+static double median(double *v, int n) {
+  if (n == 0) return NAN;
+  qsort(v, (size_t)n, sizeof *v, cmp_double);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static int same_outcome(const rr_BenchRun *a, const rr_BenchRun *b) {
+  return !strcmp(a->status, b->status) && a->iterations == b->iterations &&
+         a->rhs_evaluations == b->rhs_evaluations;
+}
+
+static Cell cell(const rr_Bench *b, int p, int s) {
+  Cell c = {NULL, NAN, 0};
+  double t[64];
+  int n = 0;
+  for (int i = 0; i < b->nruns; i++) {
+    const rr_BenchRun *r = &b->runs[i];
+    if (r->problem != p || r->solver != s || r->state != RR_RUN_DONE) continue;
+    if (!c.r) c.r = r;
+    else if (!same_outcome(c.r, r)) c.nondeterministic = 1;
+    if (n < 64) t[n++] = r->wall_time;
+  }
+  c.wall = median(t, n);
+  return c;
+}
+
+static int reached(const Cell *c) { return c->r && !strcmp(c->r->status, "reached"); }
+
+static int correct(const rr_Bench *b, int p, const Cell *c) {
+  if (!c->r) return 0;
+  return b->problems[p].expect == RR_EXPECT_UNREACHABLE ? !reached(c) : reached(c);
+}
+
+/* --- bench.csv ---------------------------------------------------------------------- */
+
+static void csv_number(FILE *f, const char *fmt, double v, int have) {
+  fputc(',', f);
+  if (have && isfinite(v)) fprintf(f, fmt, v);
+}
+
+int rr_bench_write_csv(const rr_Bench *b, const char *path, char *err, int errlen) {
+  rr_AtomicFile af;
+  if (rr_atomic_open(&af, path, err, errlen) != 0) return -1;
+  FILE *f = af.f;
+  fprintf(f, "problem,solver,status,position_error,heading_error,objective,wall_time_s,"
+             "iterations,simulations,rhs_evaluations\n");
+  for (int p = 0; p < b->nproblems; p++)
+    for (int s = 0; s < b->nsolvers; s++) {
+      Cell c = cell(b, p, s);
+      if (!c.r) continue;
+      int h = c.r->have_row;
+      fprintf(f, "%s,%s,%s", b->problems[p].name, b->solvers[s], c.r->status);
+      csv_number(f, "%.6e", c.r->position_error, h);
+      csv_number(f, "%.6e", c.r->heading_error, h);
+      csv_number(f, "%.6e", c.r->objective, h);
+      csv_number(f, "%.4f", c.wall, 1);
+      csv_number(f, "%.0f", (double)c.r->iterations, h);
+      csv_number(f, "%.6g", c.r->simulations, h);
+      csv_number(f, "%.0f", (double)c.r->rhs_evaluations, h);
+      fputc('\n', f);
+    }
+  if (rr_atomic_commit(&af, err, errlen) != 0) {
+    rr_atomic_abort(&af);
+    return -1;
+  }
+  return 0;
+}
+
+/* --- the summary -------------------------------------------------------------------- */
+
+static void machine(FILE *f) {
+  struct utsname u;
+  char cpu[256] = "unknown CPU", line[512];
+  FILE *ci = fopen("/proc/cpuinfo", "r");
+  while (ci && fgets(line, sizeof line, ci))
+    if (!strncmp(line, "model name", 10) && strchr(line, ':')) {
+      snprintf(cpu, sizeof cpu, "%s", strchr(line, ':') + 2);
+      cpu[strcspn(cpu, "\n")] = '\0';
+      break;
+    }
+  if (ci) fclose(ci);
+  long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  if (uname(&u) == 0) fprintf(f, "- machine: %s %s %s, %s, %ld cores\n", u.sysname, u.release, u.machine, cpu, cores);
+  else fprintf(f, "- machine: %s, %ld cores\n", cpu, cores);
+}
+
+static void header(const rr_Bench *b, FILE *f) {
+  char when[64] = "";
+  time_t now = time(NULL);
+  struct tm tm;
+  if (gmtime_r(&now, &tm)) strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", &tm);
+  int ok = 0;
+  for (int p = 0; p < b->nproblems; p++) ok += b->problems[p].ok;
+  fprintf(f, "# rootless bench\n\n- command: `%s`\n", b->command);
+  machine(f);
+  fprintf(f, "- date: %s; %d problems x %d solvers x %d repeat%s, %d job%s at a time, %.0f s in all\n",
+          when, ok, b->nsolvers, b->repeat, b->repeat > 1 ? "s" : "", b->jobs, b->jobs > 1 ? "s" : "",
+          b->elapsed);
+  fprintf(f, "- times are each plan's own wall time (`wall_time_s` of its result), the median "
+             "of the repeats\n");
+  for (int p = 0; p < b->nproblems; p++)
+    if (!b->problems[p].ok) fprintf(f, "- skipped: `%s` (it did not load; see the bench's messages)\n", b->problems[p].path);
+  fputc('\n', f);
+}
+
+static int ipopt_index(const rr_Bench *b) {
+  for (int s = 0; s < b->nsolvers; s++)
+    if (!strcmp(b->solvers[s], "ipopt")) return s;
+  return -1;
+}
+
+typedef struct SolverStats {
+  int reachable, reached, unreachable, unreached_ok, nondeterministic;
+  double med_wall, med_sims, med_rhs;
+  int both;                 /* problems this and Ipopt reached */
+  double r_sims, r_rhs, r_wall; /* median ratios to Ipopt there */
+  int faster, fewer_rhs;    /* of those, where this beat Ipopt */
+} SolverStats;
+
+static SolverStats solver_stats(const rr_Bench *b, int s, int ip) {
+  SolverStats st;
+  memset(&st, 0, sizeof st);
+  const int np = b->nproblems;
+  double *w = malloc((size_t)(6 * np + 6) * sizeof(double)), *sm = w + np + 1, *rh = sm + np + 1;
+  double *q1 = rh + np + 1, *q2 = q1 + np + 1, *q3 = q2 + np + 1;
+  int n = 0, nb = 0;
+  for (int p = 0; p < np; p++) {
+    Cell c = cell(b, p, s);
+    if (!c.r) continue;
+    st.nondeterministic += c.nondeterministic;
+    if (b->problems[p].expect == RR_EXPECT_UNREACHABLE) {
+      st.unreachable++;
+      st.unreached_ok += !reached(&c);
+    } else {
+      st.reachable++;
+      st.reached += reached(&c);
+    }
+    w[n] = c.wall;
+    sm[n] = c.r->simulations;
+    rh[n++] = (double)c.r->rhs_evaluations;
+    Cell ci = ip >= 0 ? cell(b, p, ip) : c;
+    if (ip < 0 || s == ip || !reached(&c) || !reached(&ci)) continue;
+    if (b->problems[p].expect == RR_EXPECT_UNREACHABLE) continue;
+    q1[nb] = c.r->simulations / ci.r->simulations;
+    q2[nb] = (double)c.r->rhs_evaluations / (double)ci.r->rhs_evaluations;
+    q3[nb++] = c.wall / ci.wall;
+    st.faster += c.wall < ci.wall;
+    st.fewer_rhs += c.r->rhs_evaluations < ci.r->rhs_evaluations;
+  }
+  st.med_wall = median(w, n);
+  st.med_sims = median(sm, n);
+  st.med_rhs = median(rh, n);
+  st.both = nb;
+  st.r_sims = median(q1, nb);
+  st.r_rhs = median(q2, nb);
+  st.r_wall = median(q3, nb);
+  free(w);
+  return st;
+}
+
+static void per_solver(const rr_Bench *b, FILE *f) {
+  int ip = ipopt_index(b);
+  fprintf(f, "## Per solver\n\n"
+             "Success: reachable problems reached (verified). Unreachable: `expect: unreachable` "
+             "problems not reported reached. Medians over every problem the solver ran.%s\n\n",
+          ip >= 0 ? " Ratios to Ipopt: medians of the per-problem ratios (this solver / Ipopt) "
+                    "on the reachable problems both reached; below 1 the baseline needed less."
+                  : "");
+  fprintf(f, "| solver | success | unreachable | median wall time (s) | median simulations | "
+             "median RHS evaluations |%s\n|---|---|---|---|---|---|%s\n",
+          ip >= 0 ? " both reached | simulations / Ipopt | RHS / Ipopt | time / Ipopt | faster than Ipopt |" : "",
+          ip >= 0 ? "---|---|---|---|---|" : "");
+  for (int s = 0; s < b->nsolvers; s++) {
+    SolverStats st = solver_stats(b, s, ip);
+    fprintf(f, "| %s | %d/%d (%.0f%%) | %d/%d | %.3g | %.4g | %.4g |", b->solvers[s], st.reached,
+            st.reachable, st.reachable ? 100.0 * st.reached / st.reachable : 0.0, st.unreached_ok,
+            st.unreachable, st.med_wall, st.med_sims, st.med_rhs);
+    if (ip >= 0 && s == ip) fprintf(f, " - | 1 | 1 | 1 | - |");
+    else if (ip >= 0 && st.both == 0) fprintf(f, " 0 | - | - | - | - |");
+    else if (ip >= 0)
+      fprintf(f, " %d | %.3g | %.3g | %.3g | %d of %d |", st.both, st.r_sims, st.r_rhs, st.r_wall,
+              st.faster, st.both);
+    fputc('\n', f);
+    if (st.nondeterministic)
+      fprintf(f, "\n**%s: %d problems gave different results across repeats.**\n\n", b->solvers[s],
+              st.nondeterministic);
+  }
+  fputc('\n', f);
+}
+
+static const char *mode_name(const rr_BenchProblem *p) {
+  return p->mode == RR_PLAN_SCHEDULE ? "schedule" : "constant";
+}
+
+static void per_problem(const rr_Bench *b, FILE *f) {
+  fprintf(f, "## Per problem\n\nEach cell: status, wall time (s), simulations; the verified "
+             "position error (m) when not reached.\n\n| problem | N | gait (variables) | expect |");
+  for (int s = 0; s < b->nsolvers; s++) fprintf(f, " %s |", b->solvers[s]);
+  fprintf(f, "\n|---|---|---|---|");
+  for (int s = 0; s < b->nsolvers; s++) fprintf(f, "---|");
+  fputc('\n', f);
+  for (int p = 0; p < b->nproblems; p++) {
+    const rr_BenchProblem *bp = &b->problems[p];
+    if (!bp->ok) continue;
+    fprintf(f, "| %s | %d | %s (%d) | %s |", bp->name, bp->links, mode_name(bp), bp->nparams,
+            bp->expect == RR_EXPECT_UNREACHABLE ? "unreachable" : "reachable");
+    for (int s = 0; s < b->nsolvers; s++) {
+      Cell c = cell(b, p, s);
+      if (!c.r) fprintf(f, " - |");
+      else if (reached(&c)) fprintf(f, " %s%.3g s, %.4g |", correct(b, p, &c) ? "reached " : "**reached** ", c.wall, c.r->simulations);
+      else if (c.r->have_row)
+        fprintf(f, " %s %.3g s, %.4g, %.2g m |", c.r->status, c.wall, c.r->simulations,
+                c.r->position_error);
+      else fprintf(f, " failed: %s |", c.r->note);
+    }
+    fputc('\n', f);
+  }
+  fputc('\n', f);
+}
+
+/* where a baseline reached what Ipopt did not, or beat it on time or RHS */
+static void ipopt_losses(const rr_Bench *b, FILE *f) {
+  int ip = ipopt_index(b), any = 0;
+  if (ip < 0) return;
+  fprintf(f, "## Where Ipopt loses\n\n");
+  for (int p = 0; p < b->nproblems; p++) {
+    if (!b->problems[p].ok || b->problems[p].expect == RR_EXPECT_UNREACHABLE) continue;
+    Cell ci = cell(b, p, ip);
+    for (int s = 0; s < b->nsolvers; s++) {
+      Cell c = cell(b, p, s);
+      if (s == ip || !reached(&c)) continue;
+      if (!reached(&ci)) {
+        fprintf(f, "- %s: %s reached it, Ipopt did not (%s)\n", b->problems[p].name, b->solvers[s],
+                ci.r ? ci.r->status : "not run");
+        any = 1;
+      } else if (c.wall < ci.wall || c.r->rhs_evaluations < ci.r->rhs_evaluations) {
+        fprintf(f, "- %s: %s took %.3g s and %ld RHS evaluations, Ipopt %.3g s and %ld\n",
+                b->problems[p].name, b->solvers[s], c.wall, c.r->rhs_evaluations, ci.wall,
+                ci.r->rhs_evaluations);
+        any = 1;
+      }
+    }
+  }
+  if (!any) fprintf(f, "Nowhere: on every problem a baseline reached, Ipopt reached it too, in "
+                       "less time and with fewer RHS evaluations.\n");
+  fputc('\n', f);
+}
+
+static void problems_list(const rr_Bench *b, FILE *f) {
+  fprintf(f, "## The problems\n\n");
+  for (int p = 0; p < b->nproblems; p++)
+    if (b->problems[p].ok)
+      fprintf(f, "- `%s`: %s\n", b->problems[p].path,
+              b->problems[p].description[0] ? b->problems[p].description : "(no description)");
+  fputc('\n', f);
+}
+
+int rr_bench_write_summary(const rr_Bench *b, const char *path, char *err, int errlen) {
+  rr_AtomicFile af;
+  if (rr_atomic_open(&af, path, err, errlen) != 0) return -1;
+  header(b, af.f);
+  per_solver(b, af.f);
+  per_problem(b, af.f);
+  ipopt_losses(b, af.f);
+  problems_list(b, af.f);
+  if (rr_atomic_commit(&af, err, errlen) != 0) {
+    rr_atomic_abort(&af);
+    return -1;
+  }
+  return 0;
+}

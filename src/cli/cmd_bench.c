@@ -1,0 +1,412 @@
+/* cmd_bench.c: `rootless bench [DIR or FILES...] [--solvers S,...] [--repeat K]
+ * [--jobs J] [--timeout S] [--out DIR] [--set KEY=VALUE]...`: every problem
+ * with every solver, each plan in a worker process; bench.csv and
+ * summary.md in the output directory. */
+#include <dirent.h>
+#include <errno.h>
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli/bench.h"
+
+#define DEFAULT_DIR "problems/bench"
+#define DEFAULT_OUT "results/bench"
+#define DEFAULT_SOLVERS \
+  "ipopt,nlopt:cobyla,nlopt:bobyqa,nlopt:neldermead,nlopt:sbplx,nlopt:direct,nlopt:crs2,nlopt:isres"
+
+static void usage(FILE *f) {
+  fprintf(f,
+          "usage: rootless bench [DIR or PROBLEM.yaml...] [--solvers S1,S2,...] [--repeat K]\n"
+          "                      [--jobs J] [--timeout SECONDS] [--out DIR] [--set KEY=VALUE]...\n"
+          "                      [--quiet]\n\n"
+          "Plan every problem (the *.yaml files of each DIR, and each file given; default\n"
+          DEFAULT_DIR ") with every solver, each plan in a process of its own, and write\n"
+          "DIR/bench.csv (one row per problem and solver) and DIR/summary.md (success rates,\n"
+          "medians, ratios to Ipopt). A problem that does not load is reported by name and\n"
+          "skipped; the rest still run. Each run's plan result and messages are kept in\n"
+          "DIR/runs/.\n\n"
+          "options:\n"
+          "  --solvers LIST     comma-separated (default: all): ipopt, nlopt:cobyla, nlopt:bobyqa,\n"
+          "                     nlopt:neldermead, nlopt:sbplx, nlopt:direct, nlopt:crs2, nlopt:isres\n"
+          "  --repeat K         run each plan K times (default 1): wall time is the median, and\n"
+          "                     the repeats must agree on everything else\n"
+          "  --jobs J           plans at a time, one process each (default 1)\n"
+          "  --timeout SECONDS  stop a plan after this long and count it failed (default: none)\n"
+          "  --out DIR          output directory, made if missing (default " DEFAULT_OUT ")\n"
+          "  --set KEY=VALUE    override a key in every problem (repeatable)\n"
+          "  --quiet            no progress and no per-run lines on standard error\n"
+          "  --help             this text\n\n"
+          "exit codes: 0 every problem ran, 1 a worker crashed, 2 bad usage or a problem that\n"
+          "did not load (the others still ran), 130 interrupted (no output written)\n");
+}
+
+typedef struct BenchArgs {
+  const char *solvers, *out;
+  const char **inputs;
+  int ninputs;
+  int repeat, jobs;
+  double timeout;
+} BenchArgs;
+
+enum { OPT_SOLVERS = 256, OPT_REPEAT, OPT_JOBS, OPT_OUT, OPT_TIMEOUT, OPT_SET, OPT_QUIET, OPT_HELP };
+
+static int int_arg(const char *opt, const char *s, int lo, int hi, int *out) {
+  double v;
+  if (rr_cli_parse_double(s, &v) != 0 || v != (int)v || v < lo || v > hi) {
+    rr_cli_error("bench", "%s: expected an integer in [%d, %d], got '%s'", opt, lo, hi, s);
+    return -1;
+  }
+  *out = (int)v;
+  return 0;
+}
+
+/* parse argv into a and b (sets, quiet); -1 to go on, else the exit code */
+static int parse(int argc, char **argv, BenchArgs *a, rr_Bench *b) {
+  static const struct option opts[] = {
+      {"solvers", required_argument, NULL, OPT_SOLVERS}, {"repeat", required_argument, NULL, OPT_REPEAT},
+      {"jobs", required_argument, NULL, OPT_JOBS},       {"out", required_argument, NULL, OPT_OUT},
+      {"timeout", required_argument, NULL, OPT_TIMEOUT}, {"set", required_argument, NULL, OPT_SET},
+      {"quiet", no_argument, NULL, OPT_QUIET},           {"help", no_argument, NULL, OPT_HELP},
+      {NULL, 0, NULL, 0}};
+  a->solvers = DEFAULT_SOLVERS;
+  a->out = DEFAULT_OUT;
+  a->repeat = a->jobs = 1;
+  optind = 1;
+  opterr = 0;
+  for (;;) {
+    int c = getopt_long(argc, argv, ":", opts, NULL);
+    if (c == -1) break;
+    switch (c) {
+      case OPT_SOLVERS: a->solvers = optarg; break;
+      case OPT_OUT: a->out = optarg; break;
+      case OPT_SET: b->sets[b->nsets++] = optarg; break;
+      case OPT_QUIET: b->quiet = 1; break;
+      case OPT_HELP: usage(stdout); return RR_EXIT_OK;
+      case OPT_REPEAT:
+        if (int_arg("--repeat", optarg, 1, 64, &a->repeat)) return RR_EXIT_INPUT;
+        break;
+      case OPT_JOBS:
+        if (int_arg("--jobs", optarg, 1, 256, &a->jobs)) return RR_EXIT_INPUT;
+        break;
+      case OPT_TIMEOUT:
+        if (rr_cli_parse_double(optarg, &a->timeout) != 0 || a->timeout < 0) {
+          rr_cli_error("bench", "--timeout: expected seconds >= 0, got '%s'", optarg);
+          return RR_EXIT_INPUT;
+        }
+        break;
+      case ':':
+        rr_cli_error("bench", "option '%s' needs a value (see rootless bench --help)", argv[optind - 1]);
+        return RR_EXIT_INPUT;
+      default:
+        rr_cli_error("bench", "unknown option '%s' (see rootless bench --help)", argv[optind - 1]);
+        return RR_EXIT_INPUT;
+    }
+  }
+  for (int i = optind; i < argc; i++) a->inputs[a->ninputs++] = argv[i];
+  return -1;
+}
+
+/* --solvers into b->solvers, each checked by the planner's own option check */
+static int parse_solvers(const char *list, rr_Bench *b) {
+  char buf[1024], *save = NULL, err[512];
+  snprintf(buf, sizeof buf, "%s", list);
+  for (char *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+    while (*t == ' ') t++;
+    rr_PlanOptions o = rr_default_plan_options();
+    if (strlen(t) >= sizeof o.solver || b->nsolvers == RR_BENCH_MAX_SOLVERS) {
+      rr_cli_error("bench", "--solvers: '%.40s' is too long, or too many solvers", t);
+      return -1;
+    }
+    snprintf(o.solver, sizeof o.solver, "%s", t);
+    if (rr_plan_options_check(&o, NULL, err, sizeof err) != RR_OK) {
+      rr_cli_error("bench", "--solvers: %s", err);
+      return -1;
+    }
+    for (int s = 0; s < b->nsolvers; s++)
+      if (!strcmp(b->solvers[s], t)) {
+        rr_cli_error("bench", "--solvers: '%s' given twice", t);
+        return -1;
+      }
+    snprintf(b->solvers[b->nsolvers++], sizeof b->solvers[0], "%s", t);
+  }
+  if (b->nsolvers == 0) {
+    rr_cli_error("bench", "--solvers: no solver given");
+    return -1;
+  }
+  return 0;
+}
+
+/* --- the problem set ------------------------------------------------------------ */
+
+static int ends_with(const char *s, const char *tail) {
+  size_t n = strlen(s), k = strlen(tail);
+  return n > k && !strcmp(s + n - k, tail);
+}
+
+static int cmp_str(const void *a, const void *b) {
+  return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static char *join(const char *dir, const char *name) {
+  size_t n = strlen(dir) + strlen(name) + 2;
+  char *s = malloc(n);
+  if (s) snprintf(s, n, "%s%s%s", dir, ends_with(dir, "/") ? "" : "/", name);
+  return s;
+}
+
+static int add_path(char ***paths, int *n, int *cap, char *path) {
+  if (!path) return -1;
+  if (*n == *cap) {
+    int c = *cap ? 2 * *cap : 32;
+    char **p = realloc(*paths, (size_t)c * sizeof(char *));
+    if (!p) {
+      free(path);
+      return -1;
+    }
+    *paths = p;
+    *cap = c;
+  }
+  (*paths)[(*n)++] = path;
+  return 0;
+}
+
+/* the *.yaml files of a directory, sorted, appended to paths */
+static int list_dir(const char *dir, char ***paths, int *n, int *cap) {
+  DIR *d = opendir(dir);
+  if (!d) {
+    rr_cli_error("bench", "%s: cannot read the directory: %s", dir, strerror(errno));
+    return RR_EXIT_INPUT;
+  }
+  int first = *n;
+  for (struct dirent *e = readdir(d); e; e = readdir(d))
+    if (e->d_name[0] != '.' && ends_with(e->d_name, ".yaml") &&
+        add_path(paths, n, cap, join(dir, e->d_name)) != 0) {
+      closedir(d);
+      return RR_EXIT_INTERNAL;
+    }
+  closedir(d);
+  qsort(*paths + first, (size_t)(*n - first), sizeof(char *), cmp_str);
+  if (*n == first) rr_cli_error("bench", "%s: no *.yaml problem files", dir);
+  return *n == first ? RR_EXIT_INPUT : 0;
+}
+
+static int collect(const BenchArgs *a, char ***paths, int *n) {
+  int cap = 0, code = 0;
+  const char *def = DEFAULT_DIR;
+  const char *const *in = a->ninputs ? a->inputs : &def;
+  for (int i = 0; i < (a->ninputs ? a->ninputs : 1) && code != RR_EXIT_INTERNAL; i++) {
+    struct stat sb;
+    if (stat(in[i], &sb) == 0 && S_ISDIR(sb.st_mode)) {
+      int c = list_dir(in[i], paths, n, &cap);
+      code = c ? c : code;
+    } else if (add_path(paths, n, &cap, strdup(in[i])) != 0) {
+      code = RR_EXIT_INTERNAL;
+    }
+  }
+  return code;
+}
+
+static char *stem_of(const char *path) {
+  const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
+  char *s = strdup(base);
+  if (s && ends_with(s, ".yaml")) s[strlen(s) - 5] = '\0';
+  return s;
+}
+
+/* load and check one problem for every solver; 0 when it can run */
+static int check_problem(rr_Bench *b, rr_BenchProblem *bp) {
+  rr_Problem *p = NULL;
+  rr_ProblemError perr;
+  if (rr_problem_load(bp->path, b->sets, b->nsets, &p, &perr) != RR_OK) {
+    rr_cli_error("bench", "skipping %s: %s", bp->name, perr.message);
+    return -1;
+  }
+  char err[512];
+  for (int s = 0; s < b->nsolvers; s++) {
+    rr_PlanOptions o = p->plan;
+    snprintf(o.solver, sizeof o.solver, "%s", b->solvers[s]);
+    if (rr_plan_options_check(&o, &p->target, err, sizeof err) != RR_OK) {
+      rr_cli_error("bench", "skipping %s: %s: %s", bp->name, bp->path, err);
+      rr_problem_free(p);
+      return -1;
+    }
+  }
+  bp->description = strdup(p->description);
+  bp->expect = p->expect;
+  bp->mode = p->plan.mode;
+  bp->objective = p->plan.objective;
+  bp->links = p->links;
+  int K = p->plan.mode != RR_PLAN_SCHEDULE ? 1
+          : p->plan.segments == 1         ? (p->plan.nodes >= 2 ? p->plan.nodes : 2)
+                                          : p->plan.segments + 1;
+  bp->nparams = 4 * K + (p->plan.objective == RR_OBJECTIVE_TIME);
+  rr_problem_free(p);
+  return bp->description ? 0 : -1;
+}
+
+/* every problem, loaded and checked; returns how many failed (or -1) */
+static int load_problems(rr_Bench *b, char **paths, int n) {
+  b->problems = calloc((size_t)n, sizeof(rr_BenchProblem));
+  if (!b->problems) return -1;
+  b->nproblems = n;
+  int bad = 0;
+  for (int i = 0; i < n; i++) {
+    rr_BenchProblem *bp = &b->problems[i];
+    bp->path = paths[i];
+    paths[i] = NULL;
+    bp->name = stem_of(bp->path);
+    if (!bp->name) return -1;
+    for (int j = 0; j < i; j++)
+      if (!strcmp(b->problems[j].name, bp->name)) {
+        rr_cli_error("bench", "skipping %s: another problem is named %s (%s)", bp->path, bp->name,
+                     b->problems[j].path);
+        bp->ok = -1;
+      }
+    if (bp->ok == 0) bp->ok = check_problem(b, bp) == 0;
+    else bp->ok = 0;
+    bad += !bp->ok;
+    if (bp->ok) bp->ordinal = ++b->nrunnable;
+  }
+  return bad;
+}
+
+static int make_runs(rr_Bench *b) {
+  b->runs = calloc((size_t)(b->nproblems * b->nsolvers * b->repeat) + 1, sizeof(rr_BenchRun));
+  if (!b->runs) return -1;
+  for (int p = 0; p < b->nproblems; p++)
+    for (int s = 0; b->problems[p].ok && s < b->nsolvers; s++)
+      for (int k = 0; k < b->repeat; k++) {
+        rr_BenchRun *r = &b->runs[b->nruns++];
+        r->problem = p;
+        r->solver = s;
+        r->rep = k;
+        r->fd = -1;
+      }
+  return 0;
+}
+
+/* --- the output directory and the program ------------------------------------- */
+
+static int make_dir(const char *path) {
+  char buf[4096];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *c = buf + 1; *c; c++) {
+    if (*c != '/') continue;
+    *c = '\0';
+    if (mkdir(buf, 0755) != 0 && errno != EEXIST) return -1;
+    *c = '/';
+  }
+  return mkdir(buf, 0755) != 0 && errno != EEXIST ? -1 : 0;
+}
+
+static int prepare_out(rr_Bench *b) {
+  char runs[4096];
+  snprintf(runs, sizeof runs, "%s/runs", b->out);
+  if (make_dir(b->out) != 0 || make_dir(runs) != 0) {
+    rr_cli_error("bench", "--out: cannot make %s: %s", runs, strerror(errno));
+    return -1;
+  }
+  ssize_t n = readlink("/proc/self/exe", b->self, sizeof b->self - 1);
+  if (n <= 0) {
+    rr_cli_error("bench", "cannot find this program (/proc/self/exe): %s", strerror(errno));
+    return -1;
+  }
+  b->self[n] = '\0';
+  return 0;
+}
+
+static void command_line(rr_Bench *b, int argc, char **argv) {
+  size_t at = (size_t)snprintf(b->command, sizeof b->command, "rootless");
+  for (int i = 0; i < argc && at < sizeof b->command; i++)
+    at += (size_t)snprintf(b->command + at, sizeof b->command - at, " %s", argv[i]);
+}
+
+/* --- the command ------------------------------------------------------------------ */
+
+static void bench_free(rr_Bench *b) {
+  for (int p = 0; p < b->nproblems; p++) {
+    free(b->problems[p].path);
+    free(b->problems[p].name);
+    free(b->problems[p].description);
+  }
+  free(b->problems);
+  free(b->runs);
+  free(b->sets);
+}
+
+/* a line per solver on stderr, and the exit code the runs call for */
+static int conclude(const rr_Bench *b, int skipped) {
+  int code = skipped ? RR_EXIT_INPUT : RR_EXIT_OK;
+  for (int i = 0; i < b->nruns; i++) {
+    const rr_BenchRun *r = &b->runs[i];
+    if (r->exit_code == RR_EXIT_INPUT) code = RR_EXIT_INPUT;
+    else if (!r->have_row && !r->term_sent && code == RR_EXIT_OK) code = RR_EXIT_INTERNAL;
+  }
+  if (skipped)
+    rr_cli_error("bench", "%d problem file%s did not load and %s skipped", skipped,
+                 skipped > 1 ? "s" : "", skipped > 1 ? "were" : "was");
+  return code;
+}
+
+static int run_bench(rr_Bench *b, const BenchArgs *a, int argc, char **argv) {
+  char **paths = NULL;
+  int n = 0, code = collect(a, &paths, &n);
+  if (code == RR_EXIT_INTERNAL || n == 0) {
+    for (int i = 0; i < n; i++) free(paths[i]);
+    free(paths);
+    return code ? code : RR_EXIT_INPUT;
+  }
+  int skipped = load_problems(b, paths, n);
+  for (int i = 0; i < n; i++) free(paths[i]);
+  free(paths);
+  if (skipped < 0 || make_runs(b) != 0) return RR_EXIT_INTERNAL;
+  if (code == RR_EXIT_INPUT) skipped++; /* a directory that could not be read */
+  if (prepare_out(b) != 0) return RR_EXIT_INPUT;
+  command_line(b, argc, argv);
+  double t0 = rr_cli_now();
+  if (rr_bench_execute(b) == RR_EXIT_INTERRUPTED) {
+    rr_cli_error("bench", "interrupted; no bench.csv or summary written");
+    return RR_EXIT_INTERRUPTED;
+  }
+  b->elapsed = rr_cli_now() - t0;
+  char path[4200], err[512];
+  snprintf(path, sizeof path, "%s/bench.csv", b->out);
+  int bad = rr_bench_write_csv(b, path, err, sizeof err);
+  if (!bad) {
+    snprintf(path, sizeof path, "%s/summary.md", b->out);
+    bad = rr_bench_write_summary(b, path, err, sizeof err);
+  }
+  if (bad) {
+    rr_cli_error("bench", "--out: %s", err);
+    return RR_EXIT_INPUT;
+  }
+  if (!b->quiet)
+    fprintf(stderr, "rootless bench: %d runs in %.1f s; %s/bench.csv and %s/summary.md written\n",
+            b->nruns, b->elapsed, b->out, b->out);
+  return conclude(b, skipped);
+}
+
+int rr_cmd_bench(int argc, char **argv) {
+  if (argc > 1 && !strcmp(argv[1], "--worker")) return rr_bench_worker(argc - 1, argv + 1);
+  rr_Bench b;
+  memset(&b, 0, sizeof b);
+  BenchArgs a;
+  memset(&a, 0, sizeof a);
+  b.sets = calloc((size_t)argc + 1, sizeof(char *));
+  a.inputs = calloc((size_t)argc + 1, sizeof(char *));
+  int code = b.sets && a.inputs ? parse(argc, argv, &a, &b) : RR_EXIT_INTERNAL;
+  if (code < 0 && parse_solvers(a.solvers, &b) != 0) code = RR_EXIT_INPUT;
+  if (code < 0) {
+    b.repeat = a.repeat;
+    b.jobs = a.jobs;
+    b.timeout = a.timeout;
+    b.out = a.out;
+    code = run_bench(&b, &a, argc, argv);
+  }
+  free(a.inputs);
+  bench_free(&b);
+  return code;
+}
