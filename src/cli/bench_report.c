@@ -275,6 +275,34 @@ static void ipopt_losses(const rr_Bench *b, FILE *f) {
   fputc('\n', f);
 }
 
+/* the verified objective of each reached plan, where the problem has one */
+static void objectives(const rr_Bench *b, FILE *f) {
+  static const char *names[] = {"effort", "energy", "time", "none"};
+  int any = 0;
+  for (int p = 0; p < b->nproblems; p++) {
+    const rr_BenchProblem *bp = &b->problems[p];
+    if (!bp->ok || bp->objective == RR_OBJECTIVE_NONE) continue;
+    if (!any) {
+      fprintf(f, "## Objectives\n\nThe verified objective of each reached plan (Ipopt minimizes "
+                 "it; the baselines with `plan.nlopt.weight_objective` 0 stop at the first gait "
+                 "that reaches).\n\n| problem | objective |");
+      for (int s = 0; s < b->nsolvers; s++) fprintf(f, " %s |", b->solvers[s]);
+      fprintf(f, "\n|---|---|");
+      for (int s = 0; s < b->nsolvers; s++) fprintf(f, "---|");
+      fputc('\n', f);
+      any = 1;
+    }
+    fprintf(f, "| %s | %s |", bp->name, names[bp->objective]);
+    for (int s = 0; s < b->nsolvers; s++) {
+      Cell c = cell(b, p, s);
+      if (reached(&c)) fprintf(f, " %.4g |", c.r->objective);
+      else fprintf(f, " - |");
+    }
+    fputc('\n', f);
+  }
+  if (any) fputc('\n', f);
+}
+
 static void problems_list(const rr_Bench *b, FILE *f) {
   fprintf(f, "## The problems\n\n");
   for (int p = 0; p < b->nproblems; p++)
@@ -291,6 +319,7 @@ int rr_bench_write_summary(const rr_Bench *b, const char *path, char *err, int e
   per_solver(b, af.f);
   per_problem(b, af.f);
   ipopt_losses(b, af.f);
+  objectives(b, af.f);
   problems_list(b, af.f);
   if (rr_atomic_commit(&af, err, errlen) != 0) {
     rr_atomic_abort(&af);
