@@ -22,7 +22,7 @@ option(ROOTLESS_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" O
 # findings abort instead of printing and going on, so a test can fail on one.
 if(ROOTLESS_SANITIZE OR ROOTLESS_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-    -fno-omit-frame-pointer -g)
+    -fno-omit-frame-pointer -g -O1) # -O1: quicker to build, still fast enough to test
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(ROOTLESS_FUZZ)

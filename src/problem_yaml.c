@@ -1208,8 +1208,9 @@ static rr_Status duplicates(Loader *L, struct fy_node *n, const char *path) {
 
 /* Aliases are resolved into copies, so ten nested lists of ten aliases each
  * (a "billion laughs") would take all memory; the expanded size is counted
- * first, each anchored node once. A problem file has a few thousand nodes. */
-enum { MAX_EXPANDED_NODES = 1000000, MAX_ANCHORS = 4096 };
+ * first, each anchored node once. A problem file has a few thousand nodes
+ * (a 1000-link robot with every list written out: about 6000). */
+enum { MAX_EXPANDED_NODES = 100000, MAX_ANCHORS = 4096 };
 
 typedef struct Anchored {
   struct fy_node *node;

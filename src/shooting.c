@@ -378,7 +378,7 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->zc = calloc((size_t)sh->nvar, sizeof(double));
   sh->differences = opt->derivatives == RR_DERIVATIVES_DIFFERENCES;
   sh->zd = calloc((size_t)sh->nvar, sizeof(double));
-  sh->x0dp = calloc((size_t)(sh->maxl * sh->nx), sizeof(double));
+  sh->x0dp = calloc((size_t)sh->maxl * (size_t)sh->nx, sizeof(double));
   if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd) goto oom;
   const size_t nx = (size_t)sh->nx, ml = (size_t)sh->maxl, nd = nx + ml;
   const size_t ng = (size_t)(sh->K > 2 ? sh->K : 2);
@@ -692,7 +692,7 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   const int nx = sh->nx, S = sh->S, n = sh->n, nj = sh->nj;
   const int values = e->val != NULL;
   rr_Status st = RR_OK;
-  double T = values ? horizon(sh, z) : sh->opt.horizon;
+  double T = values && z ? horizon(sh, z) : sh->opt.horizon;
   const Segment *last = &sh->seg[S - 1];
   /* scratch: c (nx), cp (npl), the terminal Jacobians, the reference at T */
   const int ml = sh->maxl;

@@ -239,7 +239,8 @@ static void load_direction(rr_Sim *s, const double *si, int i, int first, int co
   memset(s->dthdd, 0, 3 * sizeof(double));
   memcpy(s->dth + 3, dr, (size_t)nj * sizeof(double));
   memcpy(s->dthd + 3, drd, (size_t)nj * sizeof(double));
-  memcpy(s->dthdd + 3, drdd, (size_t)nj * sizeof(double));
+  if (drdd) memcpy(s->dthdd + 3, drdd, (size_t)nj * sizeof(double));
+  else memset(s->dthdd + 3, 0, (size_t)nj * sizeof(double));
 }
 
 static void gait_derivatives(rr_Sim *s, double t, int *first, int *count) {
@@ -496,7 +497,7 @@ rr_Status rr_sim_set_sensitivities(rr_Sim *s, int ns, const double *S0, const do
     snprintf(s->err, sizeof s->err, "rr_sim_set_sensitivities: bad arguments");
     return RR_ERR_INPUT;
   }
-  if (ns > s->ns_cap) {
+  if (ns > 0 && ns > s->ns_cap) {
     if (s->yS) N_VDestroyVectorArray(s->yS, s->ns_cap);
     if (s->qS) N_VDestroyVectorArray(s->qS, s->ns_cap);
     /* CVODES keeps its own vectors sized at CVodeSensInit: start it afresh */

@@ -384,7 +384,7 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
       case 'l': p->labels[nlabels++] = optarg; break;
       case 'k': {
         int k = 0;
-        while (k < 4 && strcmp(optarg, kind_names[k])) k++;
+        while (k < 4 && strcmp(optarg, kind_names[k]) != 0) k++;
         if (k == 4) {
           rr_cli_error("plot", "--kind '%s': expected nominal, joints, torques or path", optarg);
           return RR_EXIT_INPUT;

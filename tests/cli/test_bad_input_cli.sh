@@ -56,7 +56,7 @@ sim 2 'alias.yaml:1:[0-9]+: .*alias' "$WORK/alias.yaml"
     printf '*a%d]\n' $((i - 1))
   done
 } >"$WORK/laughs.yaml"
-sim 2 'laughs.yaml:1:1: aliases expand .* more than 1000000 nodes' "$WORK/laughs.yaml"
+sim 2 'laughs.yaml:1:1: aliases expand .* more than 100000 nodes' "$WORK/laughs.yaml"
 
 # --- empty files: whitespace, a comment, a bare document marker ---
 printf '  \n\n   \n' >"$WORK/blank.yaml"
