@@ -16,6 +16,8 @@ PACKAGES="
   libpng-dev
   libsqlite3-dev
   libopenmpi-dev openmpi-bin
+  coinor-libipopt-dev libcjson-dev
+  clang libclang-rt-14-dev libomp-14-dev clang-tidy cppcheck valgrind
 "
 if [ "$(id -u)" != 0 ]; then
   echo "install-deps.sh: run as root (sudo $0)" >&2

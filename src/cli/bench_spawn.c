@@ -39,7 +39,7 @@ static void free_argv(char **argv) {
 
 /* the worker's command line (NULL-terminated, each entry owned) */
 static char **worker_argv(const rr_Bench *b, const rr_BenchRun *r, const char *json) {
-  char **argv = calloc((size_t)(2 * b->nsets + 10), sizeof(char *));
+  char **argv = calloc(2 * (size_t)b->nsets + 10, sizeof(char *));
   if (!argv) return NULL;
   int n = 0;
   argv[n++] = strdup(b->self);

@@ -188,7 +188,7 @@ static int list_dir(const char *dir, char ***paths, int *n, int *cap) {
       return RR_EXIT_INTERNAL;
     }
   closedir(d);
-  qsort(*paths + first, (size_t)(*n - first), sizeof(char *), cmp_str);
+  if (*n > first) qsort(*paths + first, (size_t)(*n - first), sizeof(char *), cmp_str);
   if (*n == first) rr_cli_error("bench", "%s: no *.yaml problem files", dir);
   return *n == first ? RR_EXIT_INPUT : 0;
 }

@@ -664,7 +664,7 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   }
   /* the workers: jobs local ones, then one slot per remote rank */
   int nlocal = b.ntodo > 0 ? (b.jobs < b.ntodo ? b.jobs : (int)b.ntodo) : 0;
-  b.slots = calloc((size_t)(nlocal + nranks), sizeof *b.slots);
+  b.slots = calloc((size_t)nlocal + (size_t)nranks, sizeof *b.slots);
   if (!b.slots) {
     code = RR_EXIT_INTERNAL;
     goto out;
