@@ -468,6 +468,12 @@ static int status_of(rr_LibraryKind k, const char *t) {
   return -1;
 }
 
+rr_Status rr_library_set_sync(rr_Library *L, int full) {
+  return exec(L, full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL") == SQLITE_OK
+             ? RR_OK
+             : db_fail(L, RR_ERR_IO, "cannot set synchronous");
+}
+
 /* --- entries ------------------------------------------------------------------------ */
 
 rr_Status rr_library_count(rr_Library *L, long *n, long by_status[4]) {

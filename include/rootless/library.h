@@ -203,7 +203,14 @@ char *rr_library_meta(rr_Library *lib, const char *key);
 rr_Status rr_library_count(rr_Library *lib, long *n, long by_status[4]);
 rr_Status rr_library_done(rr_Library *lib, unsigned char *done);
 
-/* Store one entry in its own transaction (durable when this returns).
+/* How commits reach the disk: full (1, the default: the WAL is synced at
+ * every commit, so an entry survives a power loss once stored) or normal
+ * (0: synced at checkpoints and on close; a power loss may roll back the
+ * last entries stored, never corrupt or duplicate one, and a resumed build
+ * computes them again; kill -9 loses nothing either way). */
+rr_Status rr_library_set_sync(rr_Library *lib, int full);
+
+/* Store one entry in its own transaction (durable as rr_library_set_sync says).
  * An entry already stored is an error (RR_ERR_INPUT): grid indices are unique. */
 rr_Status rr_library_put(rr_Library *lib, const rr_LibraryEntry *e);
 

@@ -11,8 +11,9 @@
  *              entries back; see library_mpi.c)
  * Local workers of either kind speak the same protocol over two pipes: a
  * task is a grid index (a long; -1 or end of file: stop), a reply an
- * rr_Reply. The writer keeps two tasks in flight per worker, so a worker
- * never waits for a commit.
+ * rr_Reply. The writer keeps two tasks in flight per worker of a motion
+ * library, so a worker never waits for a commit (one for targets, whose
+ * entries take seconds: a queued task would only unbalance the work).
  *
  * Resuming: the entries already stored are read first and skipped. Each
  * entry commits in its own transaction as its reply arrives, so a build
@@ -39,6 +40,9 @@
 #include "cli/cli.h"
 #include "cli/library_build.h"
 
+/* tasks in flight per worker: 2 hides the commit behind the next entry of a
+ * motion library (entries of milliseconds); a targets entry takes seconds,
+ * and a second task queued behind a slow plan would only unbalance the work */
 enum { DEPTH = 2, MAX_RESPAWNS = 64 };
 
 typedef enum WorkerKind { W_THREAD = 0, W_PROCESS = 1 } WorkerKind;
@@ -59,7 +63,7 @@ typedef struct Build {
   rr_Library *lib;
   const char *db;
   WorkerKind kind;
-  int jobs, nranks, quiet;
+  int jobs, nranks, quiet, depth, sync_full;
   long size, limit;
   long *todo, ntodo, next;
   long stored, failed, already, lost;
@@ -340,7 +344,7 @@ static int any_alive(const Build *b) {
 static void dispatch(Build *b) {
   for (int i = 0; i < b->nslots; i++) {
     Slot *s = &b->slots[i];
-    while (s->alive && s->inflight < DEPTH && b->next < b->ntodo) {
+    while (s->alive && s->inflight < b->depth && b->next < b->ntodo) {
       long idx = b->todo[b->next];
       int ok = s->rank == 0 ? write_full(s->task_fd, &idx, sizeof idx) == 0
                             : rr_mpi_send_task(s->rank, idx) == 0;
@@ -484,6 +488,7 @@ static void usage(FILE *f) {
   fprintf(f,
           "usage: rootless library build SPEC.yaml --db FILE.db [--jobs J]\n"
           "                              [--workers threads|processes] [--limit N]\n"
+          "                              [--sync full|normal]\n"
           "                              [--set KEY=VALUE]... [--quiet]\n"
           "       mpirun -np K rootless library build SPEC.yaml --db FILE.db [...]\n\n"
           "Compute every grid entry of the library spec (a problem file with a library:\n"
@@ -497,6 +502,10 @@ static void usage(FILE *f) {
           "  --workers KIND          threads (default for motion) or processes (default,\n"
           "                          and the only choice, for targets: Ipopt/MUMPS)\n"
           "  --limit N               compute at most N entries in this run\n"
+          "  --sync full|normal      full (default): every stored entry survives a power\n"
+          "                          loss; normal: faster commits, a power loss may undo the\n"
+          "                          last entries (never corrupt or repeat one; the next run\n"
+          "                          computes them); kill -9 loses nothing either way\n"
           "  --set KEY=VALUE         override a spec key (repeatable)\n"
           "  --quiet                 no progress and no summary\n\n"
           "Under mpirun (%s in this build) rank 0 writes the database and runs its --jobs\n"
@@ -509,10 +518,10 @@ static void usage(FILE *f) {
 }
 
 typedef struct BuildArgs {
-  const char *db, *workers, *jobs, *limit;
+  const char *db, *workers, *jobs, *limit, *sync;
 } BuildArgs;
 
-enum { OPT_DB = 256, OPT_JOBS, OPT_WORKERS, OPT_LIMIT };
+enum { OPT_DB = 256, OPT_JOBS, OPT_WORKERS, OPT_LIMIT, OPT_SYNC };
 
 static int on_opt(int val, const char *arg, void *user) {
   BuildArgs *a = user;
@@ -521,6 +530,7 @@ static int on_opt(int val, const char *arg, void *user) {
     case OPT_JOBS: a->jobs = arg; break;
     case OPT_WORKERS: a->workers = arg; break;
     case OPT_LIMIT: a->limit = arg; break;
+    case OPT_SYNC: a->sync = arg; break;
   }
   return -1;
 }
@@ -538,6 +548,7 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
                                         {"jobs", required_argument, NULL, OPT_JOBS},
                                         {"workers", required_argument, NULL, OPT_WORKERS},
                                         {"limit", required_argument, NULL, OPT_LIMIT},
+                                        {"sync", required_argument, NULL, OPT_SYNC},
                                         {NULL, 0, NULL, 0}};
   int code = rr_cli_parse("library build", argc, argv, extra, on_opt, ba, usage, a);
   if (code >= 0) return code == 0 ? -1 : code; /* -1: --help, exit 0 */
@@ -561,6 +572,12 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
     rr_cli_error("library build", "--limit: expected an integer >= 0, got '%s'", ba->limit);
     return RR_EXIT_INPUT;
   }
+  b->sync_full = 1;
+  if (ba->sync && strcmp(ba->sync, "full") != 0 && strcmp(ba->sync, "normal") != 0) {
+    rr_cli_error("library build", "--sync: expected full or normal, got '%s'", ba->sync);
+    return RR_EXIT_INPUT;
+  }
+  if (ba->sync) b->sync_full = !strcmp(ba->sync, "full");
   *spec = rr_cli_load_problem("library build", a, &code);
   if (!*spec) return code;
   if ((*spec)->library.kind == RR_LIBRARY_NONE) {
@@ -571,6 +588,7 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
     return RR_EXIT_INPUT;
   }
   b->kind = (*spec)->library.kind == RR_LIBRARY_TARGETS ? W_PROCESS : W_THREAD;
+  b->depth = (*spec)->library.kind == RR_LIBRARY_TARGETS ? 1 : DEPTH;
   if (ba->workers) {
     if (!strcmp(ba->workers, "processes") || !strcmp(ba->workers, "process")) {
       b->kind = W_PROCESS;
@@ -618,6 +636,11 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   if (st != RR_OK) {
     rr_cli_error("library build", "%s", err);
     code = rr_cli_exit_code(st);
+    goto out;
+  }
+  if (rr_library_set_sync(b.lib, b.sync_full) != RR_OK) {
+    rr_cli_error("library build", "%s", rr_library_error(b.lib));
+    code = RR_EXIT_INPUT;
     goto out;
   }
   /* what is left to do */
@@ -693,6 +716,7 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
             b.db, rr_library_kind_str(spec->library.kind), b.size, b.already, b.ntodo, nlocal,
             nlocal == 1 ? (b.kind == W_THREAD ? "thread" : "process") : wk);
   if (!b.quiet && nranks > 1) fprintf(stderr, " and %d MPI rank%s", nranks - 1, nranks > 2 ? "s" : "");
+  if (!b.quiet && !b.sync_full) fprintf(stderr, " (sync normal)");
   if (!b.quiet) fputc('\n', stderr);
   b.t0 = b.last_show = rr_cli_now();
   run(&b);

@@ -3,7 +3,8 @@
  * Rank 0 is the only writer. It opens the database (refusing one of another
  * spec before any rank starts work), sends every rank the resolved spec, so
  * the other ranks need neither the spec file nor the database, and then
- * hands out grid indices: two in flight per rank, the next one sent as each
+ * hands out grid indices (two in flight per rank for motion, one for
+ * targets), the next one sent as each
  * reply (an rr_Reply, as raw bytes: every rank runs the same binary) comes
  * back and is committed. Why not let every rank write: SQLite's WAL needs
  * all its connections on one host (a shared-memory index), and file locks

@@ -65,6 +65,12 @@ run 0 -- library build "$WORK/small1.yaml" --db "$DB1"; stderr_has "12 stored, 0
 run 0 -- library info --db "$DB1"; stdout_has "kind +motion"; stdout_has "grid +12 entries"
 stdout_has "spec_hash +[0-9a-f]{16}"
 
+# --sync normal: the same entries
+run 2 -- library build "$MOTION" --db "$WORK/x.db" --sync sometimes; stderr_has "--sync: expected full or normal"
+run 0 -- library build "$MOTION" --db "$WORK/normal.db" "${SMALL[@]}" --sync normal; stderr_has "sync normal"
+run 0 -- library export --db "$WORK/normal.db" --csv "$WORK/normal.csv"
+cmp -s <(results "$WORK/small1.csv") <(results "$WORK/normal.csv") || fail "--sync normal: other results"
+
 # --limit: a build in parts
 run 0 -- library build "$MOTION" --db "$WORK/part.db" "${SMALL[@]}" --limit 5; stderr_has "5 of 12 entries stored"
 run 0 -- library build "$MOTION" --db "$WORK/part.db" "${SMALL[@]}" --limit 5 --jobs 2; stderr_has "10 of 12"
