@@ -120,7 +120,7 @@ void rr_library_reply(rr_LibraryWorker *w, long idx, rr_Reply *r) {
 static void worker_loop(const rr_Problem *spec, int tfd, int rfd) {
   char err[512] = "";
   rr_LibraryWorker *w = rr_library_worker_create(spec, err, (int)sizeof err);
-  rr_Reply *r = malloc(sizeof *r);
+  rr_Reply *r = calloc(1, sizeof *r); /* every byte defined: it goes through a pipe or MPI whole */
   long idx;
   while (r && read_full(tfd, &idx, sizeof idx) == 0 && idx >= 0) {
     if (w) {
@@ -693,12 +693,27 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
     goto out;
   }
   signal(SIGPIPE, SIG_IGN);
+  /* worker processes are forked with the database closed, so that none holds
+   * a copy of the connection (the lock file stays held) */
+  if (b.kind == W_PROCESS && nlocal > 0) {
+    rr_library_close(b.lib);
+    b.lib = NULL;
+  }
   for (int i = 0; i < nlocal; i++, b.nslots++)
     if (start_worker(&b, &b.slots[i], err, sizeof err) != 0) {
       rr_cli_error("library build", "%s", err);
       code = RR_EXIT_INTERNAL;
       goto stop;
     }
+  if (!b.lib) {
+    st = rr_library_create(b.db, spec, &b.lib, err, (int)sizeof err);
+    if (st == RR_OK && rr_library_set_sync(b.lib, b.sync_full) != RR_OK) st = RR_ERR_IO;
+    if (st != RR_OK) {
+      rr_cli_error("library build", "%s", b.lib ? rr_library_error(b.lib) : err);
+      code = rr_cli_exit_code(st);
+      goto stop;
+    }
+  }
   for (int r = 1; r < nranks; r++, b.nslots++) {
     b.slots[b.nslots].rank = r;
     b.slots[b.nslots].alive = 1;

@@ -84,7 +84,7 @@ int rr_mpi_poll_reply(rr_Reply *reply, int *from) {
 int rr_mpi_serve(const rr_Problem *spec) {
   char err[512] = "";
   rr_LibraryWorker *w = rr_library_worker_create(spec, err, (int)sizeof err);
-  rr_Reply *r = malloc(sizeof *r);
+  rr_Reply *r = calloc(1, sizeof *r); /* every byte defined: it goes through a pipe or MPI whole */
   int code = RR_EXIT_OK;
   long idx;
   while (r && PMPI_Recv(&idx, 1, MPI_LONG, 0, TAG_TASK, MPI_COMM_WORLD, MPI_STATUS_IGNORE) == MPI_SUCCESS &&

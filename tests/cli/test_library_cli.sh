@@ -9,6 +9,10 @@
 MOTION="$SRC/problems/library/motion.yaml"
 TARGETS="$SRC/problems/library/targets.yaml"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 # mpirun as root (CI)
+# mpirun for the MPI checks. In a sanitizer build LeakSanitizer would report
+# OpenMPI's own allocations (from components it unloads at MPI_Finalize, so
+# no suppression can name them); leaks of ours are checked by the other runs.
+MPIRUN=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" mpirun --oversubscribe -x ASAN_OPTIONS)
 
 # stored N: the entries a library holds, from `library info`
 stored() { "$ROOTLESS" library info --db "$1" 2>/dev/null | awk '/^stored/ { print $2 }'; }
@@ -87,7 +91,7 @@ for w in threads processes; do
 done
 if "$ROOTLESS" library build --help | grep -q "(available in this build)" && command -v mpirun >/dev/null; then
   CHECKS=$((CHECKS + 1))
-  if ! mpirun --oversubscribe -np 2 "$ROOTLESS" library build "$MOTION" --db "$WORK/small-mpi.db" "${SMALL[@]}" \
+  if ! "${MPIRUN[@]}" -np 2 "$ROOTLESS" library build "$MOTION" --db "$WORK/small-mpi.db" "${SMALL[@]}" \
       >"$WORK/out" 2>"$WORK/err"; then
     fail "mpirun -np 2: $(head -c 600 "$WORK/err")"
   fi
@@ -148,7 +152,7 @@ run 0 -- library export --db "$DBI" --csv "$WORK/int.csv"; check_unique "$WORK/i
 # --- MPI: a rank killed with -9 ends the job; the next run (no MPI) completes it ---
 if "$ROOTLESS" library build --help | grep -q "(available in this build)" && command -v mpirun >/dev/null; then
   DBM="$WORK/mpikill.db"
-  mpirun --oversubscribe -np 2 "$ROOTLESS" library build "$MOTION" --db "$DBM" --set library.cycles=6 --quiet \
+  "${MPIRUN[@]}" -np 2 "$ROOTLESS" library build "$MOTION" --db "$DBM" --set library.cycles=6 --quiet \
     >"$WORK/mpi.out" 2>&1 &
   mpid=$!
   for _ in $(seq 200); do n=$(stored "$DBM"); [ "${n:-0}" -ge 10 ] && break; sleep 0.05; done
