@@ -1,5 +1,6 @@
 #!/bin/sh
 # fuzz.sh BUILD_DIR [SECONDS]: run each libFuzzer target of BUILD_DIR
+# (fuzz_problem, fuzz_result, fuzz_library)
 # (configured with CC=clang -DROOTLESS_FUZZ=ON) for SECONDS (default 60) on
 # a corpus seeded from the shipped problems, the test problems, the result
 # seeds and every regression input. Exits nonzero on the first crash, leak,
@@ -14,14 +15,15 @@ secs=${2:-60}
 work="$build/fuzz-work"
 mkdir -p "$work"
 
-# LeakSanitizer needs full stacks to match tests/fuzz/lsan.supp (third-party
-# leaks only; see the file)
-export ASAN_OPTIONS="${ASAN_OPTIONS:-fast_unwind_on_malloc=0:detect_leaks=1}"
+# LeakSanitizer needs real stacks into libfyaml (built without frame
+# pointers) to match tests/fuzz/lsan.supp (third-party leaks only; see the
+# file); 8 frames reach the function it names and keep the unwinding cheap
+export ASAN_OPTIONS="${ASAN_OPTIONS:-fast_unwind_on_malloc=0:malloc_context_size=8:detect_leaks=1}"
 export LSAN_OPTIONS="suppressions=$src/tests/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 status=0
-for target in problem result; do
+for target in problem result library; do
   bin="$build/tests/fuzz/fuzz_$target"
   [ -x "$bin" ] || { echo "fuzz.sh: $bin not built (cmake --build $build --target fuzz_$target)" >&2; exit 1; }
   corpus="$work/corpus-$target"
@@ -32,14 +34,17 @@ for target in problem result; do
         cp "$f" "$corpus/$(echo "$f" | tr / -)"
       done ;;
     result) cp tests/fuzz/seeds/result/*.json "$corpus/" ;;
+    library) cp tests/fuzz/seeds/library/*.db "$corpus/" ;;
   esac
   find "tests/fuzz/regressions/$target" -type f ! -name '.*' -exec cp {} "$corpus/" \;
+  maxlen=16384
+  [ "$target" = library ] && maxlen=65536 # SQLite files of a few pages
   dict=""
   [ -f "tests/fuzz/$target.dict" ] && dict="-dict=tests/fuzz/$target.dict"
   echo "== fuzz.sh: fuzz_$target for $secs s ($(ls "$corpus" | wc -l) corpus inputs)"
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: a blow-up
   # shellcheck disable=SC2086
-  if ! "$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
+  if ! "$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len="$maxlen" \
       -print_final_stats=1 -artifact_prefix="$work/$target-" $dict "$corpus" \
       >"$work/$target.log" 2>&1; then
     echo "fuzz.sh: fuzz_$target found a failure:" >&2

@@ -59,7 +59,7 @@ endforeach()
 # by a plain driver on every input that ever crashed them
 # (tests/fuzz/regressions/<target>/) and on their seeds, in every build; in
 # the sanitizer build this is where a fixed bug would show again.
-foreach(t problem result)
+foreach(t problem result library)
   add_executable(replay_${t} fuzz/fuzz_${t}.c fuzz/fuzz_replay.c)
   target_compile_options(replay_${t} PRIVATE ${ROOTLESS_WARNINGS})
   target_link_libraries(replay_${t} PRIVATE rootless)
@@ -69,5 +69,8 @@ add_test(NAME fuzz_regressions_problem COMMAND replay_problem
   ${CMAKE_CURRENT_SOURCE_DIR}/data/problems)
 add_test(NAME fuzz_regressions_result COMMAND replay_result
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/result ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/result)
+add_test(NAME fuzz_regressions_library COMMAND replay_library
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/library ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/library)
 # an input that once made the loader loop forever must fail the test, not hang it
-set_tests_properties(fuzz_regressions_problem fuzz_regressions_result PROPERTIES TIMEOUT 120)
+set_tests_properties(fuzz_regressions_problem fuzz_regressions_result fuzz_regressions_library
+  PROPERTIES TIMEOUT 120)

@@ -3,11 +3,9 @@
 # ASan and UBSan (see the top-level CMakeLists.txt). scripts/fuzz.sh runs
 # them on the seed corpora for a bounded time. The same sources are replayed
 # on tests/fuzz/regressions/ by ctest in every build (tests/CMakeLists.txt).
-foreach(t fuzz_problem fuzz_result)
+foreach(t fuzz_problem fuzz_result fuzz_library)
   add_executable(${t} ${t}.c)
   target_compile_options(${t} PRIVATE ${ROOTLESS_WARNINGS})
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(${t} PRIVATE rootless)
 endforeach()
-# TODO(library): a fuzz_library target for the gait-library reader once
-# src/library* has an entry point that reads a db/spec from memory.
