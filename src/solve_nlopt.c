@@ -12,10 +12,10 @@
  *
  * with p the target point (head tip or centre of mass), free components left
  * out, w_h = plan.nlopt.weight_heading ((m/rad)^2), w_o =
- * plan.nlopt.weight_objective and J the plan objective (effort, energy or
- * T). |A| + |gamma| <= q_max is kept by projection: an amplitude above
- * q_max - |gamma| is simulated (and returned) as that bound, so every
- * algorithm sees the same feasible set. A simulation that fails costs
+ * plan.nlopt.weight_objective and J the plan objective (effort, energy
+ * smoothed by plan.energy_smoothing, or T). |A| + |gamma| <= q_max is kept
+ * by projection: an amplitude above q_max - |gamma| is simulated (and
+ * returned) as that bound, so every algorithm sees the same feasible set. A simulation that fails costs
  * PENALTY. With w_o = 0 (or objective none) the run stops once f is below
  * the value that puts both errors within a tenth of the tolerance (Ipopt's
  * constraint tolerance), else by plan.nlopt's rules alone. The best point
@@ -157,12 +157,14 @@ static rr_Status simulate(Cost *c, double *f, double *e) {
   rr_Gait g = decoded_gait(c);
   rr_Status st = rr_initial_state(c->m, &g, 0.0, c->prob->head, c->prob->nominal_rates, c->y,
                                   err, sizeof err);
-  if (st == RR_OK) st = rr_sim_reset(c->sim, 0.0, c->y, &g);
-  if (st == RR_OK) st = rr_sim_advance(c->sim, c->T, c->y);
-  rr_SimStats ss;
-  rr_sim_stats(c->sim, &ss);
-  c->sims += 1.0;
-  c->rhs += ss.rhs_evals + ss.tangent_evals;
+  if (st == RR_OK && (st = rr_sim_reset(c->sim, 0.0, c->y, &g)) == RR_OK) {
+    /* the work, counted once the integrator has started (the counters are its own) */
+    st = rr_sim_advance(c->sim, c->T, c->y);
+    rr_SimStats ss;
+    rr_sim_stats(c->sim, &ss);
+    c->sims += 1.0;
+    c->rhs += ss.rhs_evals + ss.tangent_evals;
+  }
   double pose[3], J = 0, ep, eh;
   if (st == RR_OK) st = end_pose(c, &g, pose, &J);
   if (st != RR_OK) {
@@ -251,6 +253,11 @@ static rr_Status cost_init(Cost *c, const rr_PlanProblem *prob, const rr_PlanOpt
   so.method = RR_METHOD_BDF;
   c->sim = rr_sim_create(c->m, &so, err, errlen);
   if (!c->sim) return RR_ERR_INPUT;
+  rr_Status st = rr_sim_set_energy_smoothing(c->sim, opt->energy_smoothing);
+  if (st != RR_OK) {
+    snprintf(err, (size_t)errlen, "plan.energy_smoothing: %s", rr_sim_error(c->sim));
+    return st;
+  }
   c->d = rr_data_create(c->m);
   c->free_idx = malloc((size_t)c->dim * sizeof(int));
   c->full = malloc((size_t)(3 * c->dim + c->K) * sizeof(double));

@@ -111,6 +111,13 @@ static void machine(FILE *f) {
   long cores = sysconf(_SC_NPROCESSORS_ONLN);
   if (uname(&u) == 0) fprintf(f, "- machine: %s %s %s, %s, %ld cores\n", u.sysname, u.release, u.machine, cpu, cores);
   else fprintf(f, "- machine: %s, %ld cores\n", cpu, cores);
+  /* other work on the machine inflates every time: say how busy it was */
+  FILE *la = fopen("/proc/loadavg", "r");
+  double l1, l5, l15;
+  if (la && fscanf(la, "%lf %lf %lf", &l1, &l5, &l15) == 3)
+    fprintf(f, "- load average at the end (this bench's jobs included): %.2f, %.2f, %.2f (1, 5, 15 min)\n",
+            l1, l5, l15);
+  if (la) fclose(la);
 }
 
 static void header(const rr_Bench *b, FILE *f) {
