@@ -1,6 +1,6 @@
 /* library_db.c: gait libraries in SQLite.
  *
- * The schema (version 1; PRAGMA user_version = 1, application_id 0x72726C62 "rrlb"):
+ * The schema (version 2; PRAGMA user_version = 2, application_id 0x72726C62 "rrlb"):
  *
  *   meta(key TEXT PRIMARY KEY, value TEXT)   one row each:
  *     format          "rootless gait library"
@@ -19,7 +19,7 @@
  *   motion(idx INTEGER PRIMARY KEY, i_amplitude, i_frequency, i_phase_lag, i_offset,
  *          amplitude, frequency, phase_lag, offset, status ('ok' | 'failed'),
  *          forward, lateral, turn, speed, distance, period, energy, drive_work,
- *          effort, cot, spread, wall_time, message)
+ *          effort, cot, spread, transient, settled, wall_time, message)
  *   targets(idx INTEGER PRIMARY KEY, i_x, i_y, i_phi, x, y, phi,
  *          status ('reached' | 'not_reached' | 'infeasible' | 'failed'),
  *          reached_x, reached_y, reached_phi, err_position, err_heading,
@@ -77,6 +77,7 @@ static const char *MOTION_SQL =
     "  status TEXT NOT NULL CHECK (status IN ('ok', 'failed')),\n"
     "  forward REAL, lateral REAL, turn REAL, speed REAL, distance REAL, period REAL,\n"
     "  energy REAL, drive_work REAL, effort REAL, cot REAL, spread REAL,\n"
+    "  transient REAL, settled INTEGER,\n"
     "  wall_time REAL NOT NULL, message TEXT NOT NULL);\n"
     "CREATE INDEX motion_by_motion ON motion(forward, lateral) WHERE status = 'ok';\n";
 
@@ -99,8 +100,8 @@ static const char *TARGETS_SQL =
 static const char *MOTION_COLS =
     "idx, i_amplitude, i_frequency, i_phase_lag, i_offset, amplitude, frequency, phase_lag, "
     "offset, status, forward, lateral, turn, speed, distance, period, energy, drive_work, "
-    "effort, cot, spread, wall_time, message";
-#define MOTION_NCOLS 23
+    "effort, cot, spread, transient, settled, wall_time, message";
+#define MOTION_NCOLS 25
 static const char *TARGETS_COLS =
     "idx, i_x, i_y, i_phi, x, y, phi, status, reached_x, reached_y, reached_phi, err_position, "
     "err_heading, objective, energy, cot, horizon, amplitude, frequency, phase_lag, offset, "
@@ -587,6 +588,9 @@ rr_Status rr_library_put(rr_Library *L, const rr_LibraryEntry *e) {
     const double v[11] = {m->forward, m->lateral, m->turn, m->speed, m->distance, m->period,
                           m->energy, m->drive_work, m->effort, m->cot, m->spread};
     for (int c = 0; c < 11; c++) bind_real(s, i++, ok || c == 5 ? v[c] : NAN);
+    bind_real(s, i++, ok ? m->transient : NAN);
+    if (ok) sqlite3_bind_int(s, i++, m->settled);
+    else sqlite3_bind_null(s, i++);
   } else {
     const rr_TargetResult *r = &e->plan;
     for (int a = RR_AXIS_X; a < RR_NAXES; a++) sqlite3_bind_int(s, i++, e->index[a]);
@@ -652,6 +656,8 @@ static int row_entry(rr_Library *L, sqlite3_stmt *s, rr_LibraryEntry *e) {
     double *v[11] = {&m->forward, &m->lateral, &m->turn, &m->speed, &m->distance, &m->period,
                      &m->energy, &m->drive_work, &m->effort, &m->cot, &m->spread};
     for (int k = 0; k < 11; k++) *v[k] = col_real(s, c++);
+    m->transient = col_real(s, c++);
+    m->settled = sqlite3_column_int(s, c++);
   } else {
     rr_TargetResult *r = &e->plan;
     for (int a = RR_AXIS_X; a < RR_NAXES; a++) e->index[a] = sqlite3_column_int(s, c++);

@@ -106,60 +106,109 @@ static void relative(const double a[3], const double b[3], double out[3]) {
   out[2] = b[2] - a[2];
 }
 
+/* the distance of two motions per cycle in the motion metric */
+static double motion_gap(const double a[3], const double b[3], double rho) {
+  return sqrt(pow(a[0] - b[0], 2) + pow(a[1] - b[1], 2) + pow(rho * (a[2] - b[2]), 2));
+}
+
+/* Simulate cycle boundaries t_j = (transient + j) T one after the other:
+ * frames (3 each) and quadratures (RR_NQUAD each) at every one reached. */
+typedef struct Cycles {
+  rr_LibraryWorker *w;
+  const rr_Gait *g;
+  double t0, period;
+  int n, cap;
+  double *frames, *quads;
+} Cycles;
+
+static rr_Status reach(Cycles *c, int j) {
+  while (c->n <= j) {
+    if (c->n >= c->cap) return RR_ERR_INPUT;
+    double t = c->t0 + c->n * c->period;
+    rr_Status st = RR_OK;
+    if (t > rr_sim_time(c->w->sim)) st = rr_sim_advance(c->w->sim, t, c->w->y);
+    if (st == RR_OK) st = body_frame(c->w, c->g, t, c->frames + 3 * c->n);
+    if (st != RR_OK) return st;
+    rr_sim_quadratures(c->w->sim, c->quads + RR_NQUAD * c->n, NULL);
+    c->n++;
+  }
+  return RR_OK;
+}
+
 static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
                                 const volatile sig_atomic_t *interrupt, char *err, int errlen) {
   const rr_Problem *p = w->spec;
-  const int K = p->library.cycles;
+  const rr_LibrarySpec *L = &p->library;
+  const int K = L->cycles;
+  const double rho = rr_library_default_heading_scale(p);
   rr_MotionResult *r = &e->motion;
   rr_Gait g = rr_gait_constant(&e->gait, p->phase0);
   r->period = 2.0 * RR_PI / e->gait.frequency;
-  double *frames = malloc((size_t)(K + 1) * 3 * sizeof(double));
-  if (!frames) {
+  /* boundaries: the cycles that may be skipped past the first, then K, and one more */
+  int extra = L->settle > 0 ? (int)floor(L->max_transient - L->transient) : 0;
+  Cycles c = {w, &g, L->transient * r->period, r->period, 0, extra + K + 2, NULL, NULL};
+  c.frames = malloc((size_t)c.cap * (3 + RR_NQUAD) * sizeof(double));
+  if (!c.frames) {
     snprintf(err, (size_t)errlen, "out of memory");
     return RR_ERR_MEMORY;
   }
+  c.quads = c.frames + 3 * c.cap;
   char msg[512] = "";
-  double q0[RR_NQUAD] = {0}, q1[RR_NQUAD] = {0};
   rr_Status st = rr_initial_state(w->model, &g, 0.0, p->head, p->nominal_rates, w->y, msg,
                                   (int)sizeof msg);
   if (st == RR_OK) {
     rr_sim_set_interrupt(w->sim, interrupt);
     st = rr_sim_reset(w->sim, 0.0, w->y, &g);
   }
-  for (int k = 0; k <= K && st == RR_OK; k++) {
-    double t = (p->library.transient + k) * r->period;
-    if (t > rr_sim_time(w->sim)) st = rr_sim_advance(w->sim, t, w->y);
-    if (st == RR_OK) st = body_frame(w, &g, t, frames + 3 * k);
-    if (st == RR_OK) rr_sim_quadratures(w->sim, k == 0 ? q0 : q1, NULL);
-    if (st != RR_OK && !msg[0])
-      snprintf(msg, sizeof msg, "%s", rr_sim_error(w->sim)[0] ? rr_sim_error(w->sim) : rr_data_error(w->data));
+  /* the start-up transient: skip cycles until one moves the body as the one
+   * before it did (to library.settle), or library.max_transient is reached */
+  int s = 0;
+  double last = 0.0, d[3], prev[3];
+  r->settled = 1;
+  if (st == RR_OK && L->settle > 0 && extra >= 1) {
+    r->settled = 0;
+    for (s = 1; st == RR_OK; s++) {
+      st = reach(&c, s + 1);
+      if (st != RR_OK) break;
+      relative(c.frames + 3 * (s - 1), c.frames + 3 * s, prev);
+      relative(c.frames + 3 * s, c.frames + 3 * (s + 1), d);
+      last = motion_gap(prev, d, rho);
+      if (last <= L->settle) {
+        r->settled = 1;
+        break;
+      }
+      if (s >= extra) break;
+    }
   }
+  if (st == RR_OK) st = reach(&c, s + K);
+  if (st != RR_OK && !msg[0])
+    snprintf(msg, sizeof msg, "%s", rr_sim_error(w->sim)[0] ? rr_sim_error(w->sim) : rr_data_error(w->data));
   if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) {
-    free(frames);
+    free(c.frames);
     snprintf(err, (size_t)errlen, "%s", msg);
     return st;
   }
   if (st != RR_OK) {
     e->status = RR_MOTION_FAILED;
     snprintf(e->message, sizeof e->message, "simulation failed: %.360s", msg);
-    free(frames);
+    free(c.frames);
     return RR_OK;
   }
-  /* the mean of the cycles' motions, and how far the cycles stray from it */
-  double mean[3] = {0, 0, 0}, d[3];
+  /* the mean of the measured cycles' motions, and how far they stray from it */
+  const double *F = c.frames + 3 * s, *q0 = c.quads + RR_NQUAD * s, *q1 = c.quads + RR_NQUAD * (s + K);
+  double mean[3] = {0, 0, 0};
   r->distance = 0;
   for (int k = 0; k < K; k++) {
-    relative(frames + 3 * k, frames + 3 * (k + 1), d);
-    for (int c = 0; c < 3; c++) mean[c] += d[c] / K;
-    r->distance += hypot(frames[3 * k + 3] - frames[3 * k], frames[3 * k + 4] - frames[3 * k + 1]);
+    relative(F + 3 * k, F + 3 * (k + 1), d);
+    for (int i = 0; i < 3; i++) mean[i] += d[i] / K;
+    r->distance += hypot(F[3 * k + 3] - F[3 * k], F[3 * k + 4] - F[3 * k + 1]);
   }
-  const double rho = rr_library_default_heading_scale(p);
   r->spread = 0;
   for (int k = 0; k < K; k++) {
-    relative(frames + 3 * k, frames + 3 * (k + 1), d);
-    double dev = sqrt(pow(d[0] - mean[0], 2) + pow(d[1] - mean[1], 2) + pow(rho * (d[2] - mean[2]), 2));
-    r->spread = fmax(r->spread, dev);
+    relative(F + 3 * k, F + 3 * (k + 1), d);
+    r->spread = fmax(r->spread, motion_gap(d, mean, rho));
   }
+  r->transient = L->transient + s;
   r->forward = mean[0];
   r->lateral = mean[1];
   r->turn = mean[2];
@@ -170,8 +219,14 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
   double weight = rr_model_total_mass(w->model) * p->model.friction.g;
   r->cot = r->distance > 0 && weight > 0 ? r->energy / (weight * r->distance) : NAN;
   e->status = RR_MOTION_OK;
-  snprintf(e->message, sizeof e->message, "ok");
-  free(frames);
+  if (r->settled)
+    snprintf(e->message, sizeof e->message, "ok");
+  else
+    snprintf(e->message, sizeof e->message,
+             "ok, but not settled: after %.6g cycles two cycles' motions still differ by %.3g m "
+             "(library.settle %.3g m)",
+             r->transient, last, L->settle);
+  free(c.frames);
   return RR_OK;
 }
 

@@ -233,6 +233,7 @@ static int in_part(const char *path, rr__SpecPart part, const char *kind) {
            !starts(path, "library.grid.y") && !starts(path, "library.grid.phi");
   if (!strcmp(kind, "targets"))
     return !starts(path, "simulation") && !starts(path, "library.transient") &&
+           !starts(path, "library.max_transient") && !starts(path, "library.settle") &&
            !starts(path, "library.cycles") && !starts(path, "library.grid.amplitude") &&
            !starts(path, "library.grid.frequency") && !starts(path, "library.grid.phase_lag") &&
            !starts(path, "library.grid.offset");

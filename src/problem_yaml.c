@@ -223,6 +223,12 @@ static int check_axis(const rr_Problem *p, int a, char *msg, size_t len) {
     return 0;
   return 1;
 }
+static int check_max_transient(const rr_Problem *p, char *msg, size_t len) {
+  if (p->library.max_transient >= p->library.transient) return 0;
+  snprintf(msg, len, "must be >= library.transient (%.15g), got %.15g", p->library.transient,
+           p->library.max_transient);
+  return 1;
+}
 #define AXIS_CHECK(name, a) \
   static int check_axis_##name(const rr_Problem *p, char *msg, size_t len) { \
     return check_axis(p, a, msg, len);                                       \
@@ -359,7 +365,10 @@ static const Key SCHEMA[] = {
       {KEY("library.grid." #name ".step", K_REAL, library.axis[a].step), .flags = LIB, GE(0)}
     {.path = "library", .kind = K_SECTION, .flags = LIB},
     {KEY("library.kind", K_ENUM, library.kind), .flags = LIB, .names = LIBKIND_NAMES},
-    {KEY("library.transient", K_REAL, library.transient), .flags = LIB, GE(0), LE(1000)},
+    {KEY("library.transient", K_REAL, library.transient), .flags = LIB, GE(0), LE(10000)},
+    {KEY("library.max_transient", K_REAL, library.max_transient), .flags = LIB, GE(0), LE(10000),
+     .check = check_max_transient},
+    {KEY("library.settle", K_REAL, library.settle), .flags = LIB, GE(0)},
     {KEY("library.cycles", K_INT, library.cycles), .flags = LIB, GE(1), LE(1000)},
     {.path = "library.grid", .kind = K_SECTION, .flags = LIB},
     AXIS(amplitude, RR_AXIS_AMPLITUDE, NULL),
@@ -393,6 +402,8 @@ static void problem_defaults(rr_Problem *p) {
   p->expect = RR_EXPECT_REACHABLE;
   p->library.kind = RR_LIBRARY_NONE;
   p->library.transient = 2.0;
+  p->library.max_transient = 50.0;
+  p->library.settle = 1e-4;
   p->library.cycles = 3;
   for (int a = 0; a < RR_NAXES; a++) {
     p->library.axis[a].from = p->library.axis[a].to = NAN; /* absent: the problem's value */

@@ -296,6 +296,8 @@ static void fake_entry(const rr_Problem *p, long idx, unsigned *seed, rr_Library
     m->effort = tu_uniform(seed, 0, 2);
     m->cot = idx % 7 == 0 ? NAN : tu_uniform(seed, 0, 3);
     m->spread = tu_uniform(seed, 0, 1e-3);
+    m->transient = 2 + (int)tu_uniform(seed, 0, 10);
+    m->settled = idx % 3 != 0;
     return;
   }
   rr_TargetResult *r = &e->plan;
@@ -344,6 +346,8 @@ static void assert_same_entry(const rr_LibraryEntry *a, const rr_LibraryEntry *b
     assert_same_real(ok ? m->cot : NAN, n->cot);
     assert_same_real(ok ? m->spread : NAN, n->spread);
     assert_same_real(m->period, n->period);
+    assert_same_real(ok ? m->transient : NAN, n->transient);
+    if (ok) assert_int_equal(m->settled, n->settled);
     return;
   }
   for (int c = 0; c < 3; c++) {
@@ -440,9 +444,9 @@ static void test_database(void **state) {
   exec_sql(path, "UPDATE meta SET value = replace(value, 'links: 4', 'links: 5') WHERE key = 'spec'");
   assert_int_equal(rr_library_open(path, &lib, err, (int)sizeof err), RR_ERR_INPUT);
   assert_non_null(strstr(err, "does not match its hash"));
-  exec_sql(path, "UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+  exec_sql(path, "UPDATE meta SET value = '1' WHERE key = 'schema_version'");
   assert_int_equal(rr_library_open(path, &lib, err, (int)sizeof err), RR_ERR_INPUT);
-  assert_non_null(strstr(err, "schema version 2"));
+  assert_non_null(strstr(err, "schema version 1, this rootless reads version 2"));
   remove_db(path);
 
   /* not a library at all */
@@ -612,7 +616,7 @@ static void test_motion_entries(void **state) {
   assert_true(fabs(a.motion.period - 2 * PI / 3.0) < 1e-15);
 
   /* a moving gait: finite results, positive work at least the net work */
-  compute(MOTION, NULL, 0, 12, &a);
+  compute(MOTION, NULL, 0, 14, &a);
   assert_int_equal(a.status, RR_MOTION_OK);
   assert_true(a.motion.distance > 1e-3);
   assert_true(a.motion.energy >= a.motion.drive_work - 1e-9);
@@ -622,7 +626,7 @@ static void test_motion_entries(void **state) {
    * and phase psi_0 + pi, so the whole motion mirrors: forward the same,
    * lateral and turn negated, the same energy */
   const char *mirror[] = {"library.grid.offset.from=-0.1", "gait.phase0=3.6415926535897931"};
-  compute(MOTION, mirror, 2, 12, &b);
+  compute(MOTION, mirror, 2, 14, &b);
   assert_int_equal(b.status, RR_MOTION_OK);
   assert_true(fabs(a.motion.forward - b.motion.forward) < 1e-6);
   assert_true(fabs(a.motion.lateral + b.motion.lateral) < 1e-6);
@@ -631,8 +635,24 @@ static void test_motion_entries(void **state) {
   assert_true(fabs(a.motion.turn) > 1e-3); /* the test would be empty without a turn */
 
   /* deterministic: the same entry twice is the same, bit for bit */
-  compute(MOTION, NULL, 0, 12, &b);
+  compute(MOTION, NULL, 0, 14, &b);
   assert_memory_equal(&a.motion, &b.motion, sizeof a.motion);
+
+  /* the transient: settled by default; a fixed count with settle 0; a flag
+   * and a word when max_transient comes first */
+  compute(MOTION, NULL, 0, 14, &a);
+  assert_true(a.motion.settled && a.motion.transient > 1);
+  assert_true(a.motion.spread < 1e-3);
+  const char *fixed[] = {"library.settle=0"};
+  compute(MOTION, fixed, 1, 14, &b);
+  assert_true(b.motion.settled && b.motion.transient == 1.0);
+  const char *impatient[] = {"library.settle=1e-14", "library.max_transient=3"};
+  compute(MOTION, impatient, 2, 14, &b);
+  assert_false(b.motion.settled);
+  assert_true(b.motion.transient == 3.0);
+  assert_non_null(strstr(b.message, "not settled"));
+  parse_bad("library: {kind: motion, transient: 4, max_transient: 3}", "library.max_transient",
+            "must be >= library.transient");
 
   /* a simulation that fails is an entry that says so */
   const char *tight[] = {"simulation.max_steps=3"};

@@ -5,7 +5,8 @@
  * plan settings of the problem, and a grid.
  *
  *   motion   the forward map. Over a grid of gait parameters (A, omega, beta,
- *            gamma), simulate library.transient gait cycles, then measure
+ *            gamma), simulate gait cycles until the start-up transient has
+ *            died out, then measure
  *            library.cycles more: the net motion per cycle in the body frame
  *            (forward, lateral, turn), the mean speed and the cost of transport.
  *   targets  the inverse map. Over a grid of target poses (x, y, phi), plan
@@ -19,8 +20,14 @@
  * plain struct that can be copied byte for byte through a pipe or an MPI
  * message, and stored by rr_library_put, one transaction per entry.
  *
+ * The start-up transient. The robot starts from rest with its joints on the
+ * reference. The cycles skipped are the fewest s >= library.transient for
+ * which cycle s moves the body as cycle s - 1 did, to library.settle (m, in
+ * the motion metric below), but at most library.max_transient (then the
+ * entry says it did not settle); library.settle 0 skips library.transient.
+ *
  * The body frame of the motion library. At the start of every measured
- * cycle (times t_k = (transient + k) 2 pi / omega, the same gait phase) the
+ * cycle (times t_k = (s + k) 2 pi / omega, the same gait phase) the
  * frame F_k has its origin at the centre of mass and its x axis along the mean
  * absolute link angle (1/N) sum phi_i. The motion of cycle k is F_k^-1 F_{k+1}:
  * forward and lateral (left positive) displacement of the centre of mass in
@@ -59,7 +66,7 @@
 extern "C" {
 #endif
 
-#define RR_LIBRARY_SCHEMA_VERSION 1
+#define RR_LIBRARY_SCHEMA_VERSION 2 /* 2: motion.transient and motion.settled */
 #define RR_LIBRARY_MAX_NODES 64         /* schedule nodes a targets entry stores */
 #define RR_LIBRARY_MAX_ENTRIES 100000000L /* grid entries a library may have */
 
@@ -92,7 +99,8 @@ double rr_library_default_heading_scale(const rr_Problem *spec);
  * sections). The spec hash covers the lines of its YAML that entries depend
  * on: not name, description, plan.threads or expect; for motion not plan.*,
  * target.* or the x, y, phi axes; for targets not simulation.*,
- * library.transient, library.cycles or the gait axes. out: 17 chars. */
+ * library.transient, max_transient, settle, cycles or the gait axes.
+ * out: 17 chars. */
 rr_Status rr_library_spec_hash(const rr_Problem *spec, char out[17]);
 rr_Status rr_library_robot_hash(const rr_Problem *spec, char out[17]);
 
@@ -113,6 +121,8 @@ typedef struct rr_MotionResult {
   double effort;                 /* integral of sum tau_j^2 over them (N^2 m^2 s) */
   double cot;                    /* energy / (M g distance); NaN when distance is 0 */
   double spread;                 /* cycle-to-cycle variation (m, in the motion metric) */
+  double transient;              /* gait cycles skipped before measuring */
+  int settled;                   /* the transient settled within library.max_transient */
 } rr_MotionResult;
 
 typedef struct rr_TargetResult {

@@ -34,7 +34,9 @@
  *   simulation.max_step                      >= 0 (0: no limit)
  *   library.kind                             none | motion | targets (default none:
  *                                            not a library spec; see rootless/library.h)
- *   library.transient library.cycles         motion: cycles skipped (>= 0), measured (>= 1)
+ *   library.transient library.max_transient  motion: cycles skipped, at least and at most
+ *   library.settle                           motion: settling tolerance (m; 0: skip transient)
+ *   library.cycles                           motion: cycles measured (>= 1)
  *   library.grid.AXIS.from .to .count .step  AXIS: amplitude frequency phase_lag offset
  *                                            (motion) or x y phi (targets); absent: the
  *                                            problem's gait / target.pose value
@@ -85,7 +87,9 @@ typedef struct rr_LibraryAxis {
 
 typedef struct rr_LibrarySpec {
   rr_LibraryKind kind;
-  double transient;              /* motion: gait cycles simulated before measuring */
+  double transient;              /* motion: gait cycles simulated before measuring, at least */
+  double max_transient;          /* motion: and at most */
+  double settle;                 /* motion: measure once two cycles' motions differ by this (m) */
   int cycles;                    /* motion: cycles measured */
   rr_LibraryAxis axis[RR_NAXES];
 } rr_LibrarySpec;

@@ -2,11 +2,14 @@
 #
 # The robot and ground of problems/forward.yaml. For every gait of the grid
 # (3 amplitudes x 3 frequencies x 5 phase lags x 3 offsets = 135 gaits) the
-# robot starts from rest with its joints on the reference, runs
-# library.transient = 2 gait cycles to let the start-up transient die out,
-# and then library.cycles = 3 more are measured: the motion per cycle of the
-# body frame (centre of mass, mean link heading), the speed and the cost of
-# transport. Build it with
+# robot starts from rest with its joints on the reference and runs gait
+# cycles until the start-up transient has died out: at least
+# library.transient = 2, then until a cycle moves the body as the one before
+# it did, to library.settle = 0.1 mm (in the motion metric), but at most 50.
+# With links this heavy that takes 3 to 38 cycles (16 on average): the body
+# keeps turning for a while after a start from rest. Then library.cycles = 3
+# more are measured: the motion per cycle of the body frame (centre of mass,
+# mean link heading), the speed and the cost of transport. Build it with
 #   rootless library build problems/library/motion.yaml --db motion.db --jobs 2
 name: motion
 description: forward map of the paper's 8R robot (damped joints) over a gait grid
@@ -20,6 +23,8 @@ simulation: {duration: 5.0, rtol: 1.0e-6, atol: 1.0e-9, method: bdf}
 library:
   kind: motion
   transient: 2
+  max_transient: 50
+  settle: 1.0e-4
   cycles: 3
   grid:
     amplitude: {from: 0.2, to: 0.6, count: 3}

@@ -327,9 +327,11 @@ static int cmd_info(int argc, char **argv) {
   static const char *names[RR_NAXES] = {"amplitude", "frequency", "phase_lag", "offset", "x", "y", "phi"};
   char *hash = rr_library_meta(lib, "spec_hash"), *robot = rr_library_meta(lib, "robot_hash");
   char *created = rr_library_meta(lib, "created");
+  double mass = 0;
+  for (int i = 0; i < s->links; i++) mass += s->mass[i];
   printf("library     %s\nkind        %s\nspec        %s\nrobot       %d links, %.6g m, %.6g kg\n", db,
          rr_library_kind_str(k), s->name[0] ? s->name : "(unnamed)", s->links,
-         rr_library_default_heading_scale(s) * sqrt(12.0), s->mass[0] * s->links);
+         rr_library_default_heading_scale(s) * sqrt(12.0), mass);
   printf("grid        %ld entries\n", rr_library_size(s));
   for (int ax = k == RR_LIBRARY_MOTION ? 0 : RR_AXIS_X; ax < (k == RR_LIBRARY_MOTION ? RR_AXIS_X : RR_NAXES); ax++) {
     int c = rr_library_axis_count(s, ax);

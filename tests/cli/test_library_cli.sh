@@ -60,7 +60,7 @@ stderr_has "12 of 12 entries stored"; stderr_has "entries/s"
 run 0 -- library build "$MOTION" --db "$DB1" "${SMALL[@]}"; stderr_has "12 stored, 0 to compute"
 run 0 -- library export --db "$DB1" --csv "$WORK/small1.csv" --spec "$WORK/small1.yaml"
 [ "$(wc -l <"$WORK/small1.csv")" = 13 ] || fail "export: $(wc -l <"$WORK/small1.csv") lines, expected 13"
-head -1 "$WORK/small1.csv" | grep -q '^idx,i_amplitude,.*,forward,lateral,turn,speed,.*,cot,spread,wall_time,message$' \
+head -1 "$WORK/small1.csv" | grep -q '^idx,i_amplitude,.*,forward,lateral,turn,speed,.*,cot,spread,transient,settled,wall_time,message$' \
   || fail "export header: $(head -1 "$WORK/small1.csv")"
 grep -q ',ok,' "$WORK/small1.csv" || fail "no ok entry in the export"
 check_unique "$WORK/small1.csv" 12
