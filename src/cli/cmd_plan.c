@@ -37,7 +37,8 @@ static void usage(FILE *f) {
           "  --quiet                 no progress and no summary on standard error\n"
           "  --help                  this text\n\n"
           "exit codes: 0 reached, 2 bad input, 3 not reached / infeasible / numerical\n"
-          "failure, 130 interrupted\n");
+          "failure, 130 interrupted (the best start that had finished, if any, is\n"
+          "written marked \"partial\": true)\n");
 }
 
 typedef struct PlanArgs {
