@@ -34,7 +34,25 @@ for target in problem result library; do
         cp "$f" "$corpus/$(echo "$f" | tr / -)"
       done ;;
     result) cp tests/fuzz/seeds/result/*.json "$corpus/" ;;
-    library) cp tests/fuzz/seeds/library/*.db "$corpus/" ;;
+    library)
+      cp tests/fuzz/seeds/library/*.db "$corpus/"
+      # the checked-in seeds may be of an older schema: libraries of this
+      # build's are made now, with its own rootless (the rootless_cli target)
+      if [ -x "$build/rootless" ]; then
+        rm -f "$corpus"/now-*
+        "$build/rootless" library build problems/library/motion.yaml --db "$corpus/now-motion.db" \
+          --set library.grid.amplitude.count=2 --set library.grid.frequency.count=2 \
+          --set library.grid.offset.count=1 --set library.grid.offset.from=0 \
+          --set library.grid.offset.to=0 --quiet ||
+          echo "fuzz.sh: note: no motion library seed made now" >&2
+        "$build/rootless" library build problems/library/targets.yaml --db "$corpus/now-targets.db" \
+          --set 'library.grid.x={from: 0.2, to: 0.2, count: 1}' \
+          --set 'library.grid.y={from: 0, to: 0.05, count: 2}' --set plan.ipopt.max_iter=3 --quiet ||
+          echo "fuzz.sh: note: no targets library seed made now" >&2
+        rm -f "$corpus"/now-*-wal "$corpus"/now-*-shm
+      else
+        echo "fuzz.sh: note: no $build/rootless, the library seeds are the checked-in ones" >&2
+      fi ;;
   esac
   find "tests/fuzz/regressions/$target" -type f ! -name '.*' -exec cp {} "$corpus/" \;
   maxlen=16384
