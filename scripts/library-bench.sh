@@ -61,3 +61,9 @@ for spec in problems/library/motion.yaml problems/library/targets.yaml; do
   [ $MPI = 1 ] && [ "$k" = motion ] && \
     one "$k: mpirun -np 2 (rank 0: --jobs 1) --sync normal" "$spec" "mpirun --oversubscribe -np 2" "--jobs 1 --sync normal"
 done
+# the writer's ceiling: entries of a quarter of a millisecond (a 2-link robot,
+# one cycle, no transient), so that the commits are all the time there is
+TINY="--set robot.links=2 --set drive.type=prescribed --set library.settle=0 --set library.transient=0
+  --set library.cycles=1 --set library.grid.amplitude.count=10 --set library.grid.frequency.count=10"
+one "writer ceiling: tiny entries, --sync full" problems/library/motion.yaml "" "$TINY"
+one "writer ceiling: tiny entries, --sync normal" problems/library/motion.yaml "" "$TINY --sync normal"
