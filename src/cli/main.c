@@ -2,13 +2,22 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
 
 volatile sig_atomic_t rr_cli_interrupted = 0;
 
+/* The first SIGINT / SIGTERM asks the work to stop cleanly (temporary files
+ * removed, partial results marked); a second one, for work that does not
+ * notice, ends the process at once. Forked workers (plan starts) only stop
+ * cleanly: after a Ctrl-C to the group their parent's forwarded SIGTERM is
+ * their second signal, and they must still send their results. */
+static pid_t main_pid;
+
 static void on_signal(int sig) {
   (void)sig;
+  if (rr_cli_interrupted && getpid() == main_pid) _exit(RR_EXIT_INTERRUPTED);
   rr_cli_interrupted = 1;
 }
 
@@ -51,6 +60,7 @@ static void usage(FILE *f) {
 int main(int argc, char **argv) {
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
+  main_pid = getpid();
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, NULL);
