@@ -70,6 +70,7 @@ add_library(rootless
   src/sundials_fast.c
   src/problem_yaml.c
   src/shooting.c
+  src/shooting_lift.c
   src/solve_ipopt.c
   src/solve_nlopt.c
   src/plan.c

@@ -1,7 +1,8 @@
 /* shooting.c: direct multiple shooting (Bock and Plitt) of a plan: segment
  * integrations with CVODES forward sensitivities, and the NLP's objective,
- * constraints and sparse Jacobian assembled from them. See shooting.h for
- * the layout of variables and constraints. */
+ * constraints and sparse Jacobian assembled from them, all in the absolute
+ * node states (shooting_lift.c maps them to the NLP's variables). See
+ * shooting.h for the layout of variables and constraints. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,82 +11,7 @@
 #include <omp.h>
 #endif
 
-#include "data_impl.h"
-#include "rootless/dynamics.h"
-#include "shooting.h"
-
-#define BIG 1e19      /* Ipopt's infinity */
-
-typedef struct Segment {
-  int npl;                 /* local gait parameters */
-  int *map;                /* (maxl) local parameter -> index in z (-1: not a variable) */
-  rr_GaitParams *gp;       /* (2, or K for a single-shooting schedule) the local gait's nodes */
-  double *gt;              /* and their times */
-  rr_Gait gait;
-  double t0, t1;
-  double *ystart, *yend;   /* (nx) */
-  double *fstart, *fend;   /* (nx) right-hand sides at both ends (free horizon) */
-  double *S;               /* ((nx + npl) x nx) end sensitivities, one row per direction */
-  double *dq;              /* ((nx + npl) x RR_NQUAD) */
-  double q[RR_NQUAD];
-  rr_Status status;
-  char err[512];
-  long rhs;
-} Segment;
-
-typedef struct Thread {
-  rr_Sim *sim;
-  double *S0, *dp;         /* direction set-up scratch */
-} Thread;
-
-struct rr_Shooting {
-  const rr_Model *m;
-  rr_PlanProblem prob;
-  rr_PlanOptions opt;
-  int S, nx, n, nj;
-  int schedule, time_free, compliant;
-  int single;              /* a schedule in one segment: K nodes, no phase variables */
-  int K;                   /* schedule nodes (1 for a constant gait) */
-  int maxl;                /* the most local gait parameters of any segment */
-  int differences;         /* derivatives by central differences, not sensitivities */
-  double *zd, *gd;         /* (nvar), (2 ncon) difference scratch */
-  int ngp;                 /* gait variables */
-  int iT;                  /* index of T in z, or -1 */
-  int is0;                 /* index of s_1 in z */
-  int nvar, ncon, nnz;
-  int nterm, term[3];      /* constrained pose components */
-  int r_term, r_phase, r_amp, r_qend, r_torque; /* first row of each block */
-  int nnodes_amp;
-  Segment *seg;
-  int nthreads;
-  Thread *th;
-  rr_Data *d;
-  double *x0dp;            /* (npl0 x nx) d x0 / d local parameters */
-  double *zc;              /* (nvar) z of the cached evaluation */
-  int level;               /* 0 none, 1 values, 2 sensitivities */
-  rr_ShootingWork work;
-  const volatile sig_atomic_t *interrupt;
-  rr_Status status;
-  char err[768];
-};
-
-/* --- layout ------------------------------------------------------------------- */
-
-static double horizon(const rr_Shooting *sh, const double *z) {
-  return sh->iT >= 0 ? z[sh->iT] : sh->opt.horizon;
-}
-
-static int node_var(const rr_Shooting *sh, int node, int k) {
-  return sh->schedule ? 4 * node + k : k;
-}
-
-static int phase_var(const rr_Shooting *sh, int node) { /* node >= 1, multiple shooting */
-  return 4 * (sh->S + 1) + node - 1;
-}
-
-static int state_var(const rr_Shooting *sh, int node) { /* node >= 1 */
-  return sh->is0 + (node - 1) * sh->nx;
-}
+#include "shooting_impl.h"
 
 static void seg_layout(rr_Shooting *sh, int i) {
   Segment *g = &sh->seg[i];
@@ -103,7 +29,7 @@ static void seg_layout(rr_Shooting *sh, int i) {
 }
 
 /* the local gait of segment i at z */
-static void seg_gait(rr_Shooting *sh, int i, const double *z) {
+void rr__shooting_seg_gait(rr_Shooting *sh, int i, const double *z) {
   Segment *g = &sh->seg[i];
   double T = horizon(sh, z), h = T / sh->S;
   g->t0 = i * h;
@@ -227,7 +153,7 @@ static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
   if (sh->level >= level && memcmp(sh->zc, z, (size_t)sh->nvar * sizeof(double)) == 0)
     return sh->status;
   for (int i = 0; i < sh->S; i++) {
-    seg_gait(sh, i, z);
+    rr__shooting_seg_gait(sh, i, z);
     if (i > 0) memcpy(sh->seg[i].ystart, z + state_var(sh, i), (size_t)sh->nx * sizeof(double));
   }
   sh->status = initial_state(sh, &sh->seg[0].gait, sh->seg[0].ystart,
@@ -368,7 +294,9 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->r_qend = sh->r_amp + 2 * sh->nnodes_amp;
   sh->r_torque = sh->r_qend + (sh->compliant ? sh->nj : 0);
   int ntorque = (sh->compliant && opt->torque_limit > 0) ? sh->S * sh->nj : 0;
-  sh->ncon = sh->r_torque + ntorque;
+  sh->ncon0 = sh->r_torque + ntorque;
+  sh->lift = sh->compliant && sh->S > 1;
+  sh->ncon = sh->ncon0 + (sh->lift ? (sh->S - 1) * sh->nj : 0);
 
   sh->nthreads = threads < 1 ? 1 : threads;
   if (sh->nthreads > sh->S) sh->nthreads = sh->S;
@@ -413,7 +341,8 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
     if (!th->S0) goto oom;
     th->dp = th->S0 + nd * nx;
   }
-  sh->nnz = count_nnz(sh);
+  sh->nnz0 = sh->nnz = count_nnz(sh);
+  if (sh->lift && !rr__shooting_lift_create(sh)) goto oom;
   return sh;
 oom:
   if (err) snprintf(err, (size_t)errlen, "out of memory");
@@ -440,6 +369,14 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->zd);
   free(sh->gd);
   free(sh->x0dp);
+  free(sh->dep);
+  free(sh->D);
+  free(sh->za);
+  free(sh->ja);
+  free(sh->lrow);
+  free(sh->pos0);
+  free(sh->prod_src);
+  free(sh->lw);
   free(sh);
 }
 
@@ -468,7 +405,8 @@ void rr_shooting_work(const rr_Shooting *sh, rr_ShootingWork *w) { *w = sh->work
 
 /* --- bounds ------------------------------------------------------------------------------ */
 
-void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *gl, double *gu) {
+void rr__shooting_bounds_abs(const rr_Shooting *sh, double *zl, double *zu, double *gl,
+                             double *gu) {
   const rr_PlanOptions *o = &sh->opt;
   const int nx = sh->nx, n = sh->n, nj = sh->nj;
   for (int v = 0; v < sh->nvar; v++) {
@@ -517,7 +455,7 @@ void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *g
     gl[r] = -o->joint_limit;
     gu[r] = o->joint_limit;
   }
-  for (int r = sh->r_torque; r < sh->ncon; r++) {
+  for (int r = sh->r_torque; r < sh->ncon0; r++) {
     gl[r] = -o->torque_limit;
     gu[r] = o->torque_limit;
   }
@@ -525,7 +463,7 @@ void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *g
 
 /* --- values ---------------------------------------------------------------------------------- */
 
-rr_Status rr_shooting_objective(rr_Shooting *sh, const double *z, double *f) {
+rr_Status rr__shooting_objective_abs(rr_Shooting *sh, const double *z, double *f) {
   if (sh->opt.objective == RR_OBJECTIVE_TIME) {
     *f = z[sh->iT];
     return RR_OK;
@@ -552,7 +490,8 @@ static double fd_step(const rr_Shooting *sh, double zj) {
   return cbrt(sh->opt.rtol) * fmax(1.0, fabs(zj));
 }
 
-static rr_Status gradient_differences(rr_Shooting *sh, const double *z, double *grad) {
+rr_Status rr__shooting_gradient_differences(rr_Shooting *sh, const double *z,
+                                            double *grad) {
   memcpy(sh->zd, z, (size_t)sh->nvar * sizeof(double));
   for (int j = 0; j < sh->nvar; j++) {
     double h = fd_step(sh, z[j]), fp, fm;
@@ -567,14 +506,13 @@ static rr_Status gradient_differences(rr_Shooting *sh, const double *z, double *
   return RR_OK;
 }
 
-rr_Status rr_shooting_gradient(rr_Shooting *sh, const double *z, double *grad) {
+rr_Status rr__shooting_gradient_abs(rr_Shooting *sh, const double *z, double *grad) {
   memset(grad, 0, (size_t)sh->nvar * sizeof(double));
   if (sh->opt.objective == RR_OBJECTIVE_TIME) {
     grad[sh->iT] = 1.0;
     return RR_OK;
   }
   if (sh->opt.objective == RR_OBJECTIVE_NONE) return RR_OK;
-  if (sh->differences) return gradient_differences(sh, z, grad);
   rr_Status st = evaluate(sh, z, 2);
   if (st != RR_OK) return st;
   int k = sh->opt.objective == RR_OBJECTIVE_EFFORT ? RR_QUAD_EFFORT : RR_QUAD_ENERGY;
@@ -601,7 +539,7 @@ static void node_torques(const rr_Shooting *sh, const double *z, int i, double *
     tau[j] = K[j] * (ref[j] - s[3 + j]) + D[j] * (ref[nj + j] - s[n + 3 + j]);
 }
 
-rr_Status rr_shooting_constraints(rr_Shooting *sh, const double *z, double *g) {
+rr_Status rr__shooting_constraints_abs(rr_Shooting *sh, const double *z, double *g) {
   rr_Status st = evaluate(sh, z, 1);
   if (st != RR_OK) return st;
   const int nx = sh->nx, S = sh->S;
@@ -625,7 +563,7 @@ rr_Status rr_shooting_constraints(rr_Shooting *sh, const double *z, double *g) {
     g[sh->r_amp + 2 * node + 1] = A - gam;
   }
   for (int j = 0; j < sh->r_torque - sh->r_qend; j++) g[sh->r_qend + j] = yend[3 + j];
-  if (sh->ncon > sh->r_torque) {
+  if (sh->ncon0 > sh->r_torque) {
     double *ref = malloc((size_t)(3 * sh->nj) * sizeof(double));
     if (!ref) return RR_ERR_MEMORY;
     for (int i = 1; i <= S; i++) node_torques(sh, z, i, g + sh->r_torque + (i - 1) * sh->nj, ref);
@@ -750,7 +688,7 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
     emit_end_row(sh, e, sh->r_qend + j, c, NULL, 0.0);
   }
   /* node torques tau_j = K (theta_s - q) + D (theta_s_dot - q_dot) */
-  if (sh->ncon > sh->r_torque) {
+  if (sh->ncon0 > sh->r_torque) {
     const double *K = rr_model_stiffness(sh->m), *D = rr_model_damping(sh->m);
     for (int i = 1; i <= S; i++) {
       const Segment *g = &sh->seg[i - 1];
@@ -789,12 +727,13 @@ static int count_nnz(rr_Shooting *sh) {
   return e.k;
 }
 
-void rr_shooting_jacobian_structure(rr_Shooting *sh, int *row, int *col) {
+void rr__shooting_structure_abs(rr_Shooting *sh, int *row, int *col) {
   Emit e = {row, col, NULL, 0};
   jacobian_walk(sh, NULL, &e);
 }
 
-static rr_Status jacobian_differences(rr_Shooting *sh, const double *z, double *values) {
+rr_Status rr__shooting_jacobian_differences(rr_Shooting *sh, const double *z,
+                                            double *values) {
   const int n = sh->nvar, m = sh->ncon, nnz = sh->nnz;
   int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
   if (!sh->gd) sh->gd = malloc((size_t)(2 * m) * sizeof(double));
@@ -826,8 +765,7 @@ static rr_Status jacobian_differences(rr_Shooting *sh, const double *z, double *
   return st;
 }
 
-rr_Status rr_shooting_jacobian(rr_Shooting *sh, const double *z, double *values) {
-  if (sh->differences) return jacobian_differences(sh, z, values);
+rr_Status rr__shooting_jacobian_abs(rr_Shooting *sh, const double *z, double *values) {
   rr_Status st = evaluate(sh, z, 2);
   if (st != RR_OK) return st;
   Emit e = {NULL, NULL, values, 0};
@@ -858,8 +796,8 @@ void rr_shooting_decode(const rr_Shooting *sh, const double *z, rr_GaitParams *p
   rr_gait_node_phases(&g, phases);
 }
 
-rr_Status rr_shooting_guess(rr_Shooting *sh, const rr_GaitParams *params, int nnodes, double T,
-                            double *z) {
+rr_Status rr__shooting_guess_abs(rr_Shooting *sh, const rr_GaitParams *params, int nnodes,
+                                 double T, double *z) {
   const int S = sh->S, nx = sh->nx, K = sh->K;
   memset(z, 0, (size_t)sh->nvar * sizeof(double));
   if (sh->iT >= 0) z[sh->iT] = T;
@@ -911,4 +849,5 @@ rr_Status rr_shooting_guess(rr_Shooting *sh, const rr_GaitParams *params, int nn
   free(times);
   return st;
 }
+
 

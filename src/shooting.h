@@ -5,15 +5,20 @@
  *   schedule:      (A, omega, beta, gamma) at nodes 0..S, then psi_1..psi_S
  *                  (the phase at each node; psi_0 is the problem's phase0).
  * The initial state s_0 = x0(gait) and the end state are not variables: with
- * S = 1 this is single shooting over the gait alone.
+ * S = 1 this is single shooting over the gait alone. With a compliant drive
+ * the node joints are lifted (shooting_lift.c): their entries of s_i hold
+ * the deviations q - theta_s(t_i) and q_dot - theta_s_dot(t_i) from the
+ * gait's reference, so that a change of the gait does not drag the node
+ * states along with it.
  * Constraints g(z), in this order:
  *   continuity   Phi_i(s_i, gait) - s_{i+1} = 0        i = 0..S-2
  *   terminal     the target's constrained pose components at the end state
  *   phase        psi_{i+1} - psi_i - h (omega_i + omega_{i+1}) / 2 = 0 (schedule)
  *   amplitude    A + gamma <= q_max, A - gamma <= q_max at every node
- *   joint limit  |q_j| <= q_max at the end state (compliant; the interior
- *                nodes' joints are bounded as variables)
+ *   joint limit  |q_j| <= q_max at the end state (compliant)
  *   torque       |tau_j| <= tau_max at nodes 1..S (compliant, when limited)
+ *   node joints  |q_j| <= q_max at nodes 1..S-1 (compliant: theta_s + the
+ *                lifted deviation)
  * Segment i integrates the local gait of its two nodes (a schedule) or the
  * constant gait from t_i = i T / S; its forward sensitivities give the
  * Jacobian blocks, and rows on the end state use the last segment's
