@@ -230,7 +230,10 @@ static long nearest_row(const rr_Trajectory *tr, double t) {
   return t - tl <= th - t ? lo : hi;
 }
 
-/* the target: its tolerance circle, heading arrow and heading tolerance lines */
+/* the target: its tolerance circle, heading arrow and heading tolerance lines;
+ * a free heading (NaN) has the circle alone, its $TH a single point and no $TA.
+ * Every datablock must end in EOD: an open one swallows the rest of the script
+ * as data, and gnuplot then draws nothing and still exits 0. */
 static void script_target(FILE *f, const Plot *p, double scale) {
   const rr_FigureTarget *t = &p->target;
   double x = t->pose[0], y = t->pose[1], phi = t->pose[2];
@@ -244,15 +247,15 @@ static void script_target(FILE *f, const Plot *p, double scale) {
   else
     fprintf(f, "%.10g %.10g\n", x, y);
   fputs("EOD\n$TH << EOD\n", f);
-  for (int s = -1; s <= 1; s += 2) {
-    if (t->heading_tol <= 0 || isnan(phi)) break;
-    fprintf(f, "%.10g %.10g\n%.10g %.10g\n\n", x, y, x + len * cos(phi + s * t->heading_tol),
-            y + len * sin(phi + s * t->heading_tol));
-  }
-  if (t->heading_tol <= 0 || isnan(phi)) fprintf(f, "%.10g %.10g\n", x, y);
+  if (t->heading_tol > 0 && !isnan(phi))
+    for (int s = -1; s <= 1; s += 2)
+      fprintf(f, "%.10g %.10g\n%.10g %.10g\n\n", x, y, x + len * cos(phi + s * t->heading_tol),
+              y + len * sin(phi + s * t->heading_tol));
+  else
+    fprintf(f, "%.10g %.10g\n", x, y);
+  fputs("EOD\n", f);
   if (isnan(phi)) return; /* a free heading: no arrow */
-  fprintf(f, "EOD\n$TA << EOD\n%.10g %.10g %.10g %.10g\nEOD\n", x, y, len * cos(phi),
-          len * sin(phi));
+  fprintf(f, "$TA << EOD\n%.10g %.10g %.10g %.10g\nEOD\n", x, y, len * cos(phi), len * sin(phi));
 }
 
 /* the head's path, bodies at regular times, start, end and target */
@@ -333,6 +336,8 @@ static int script_path(FILE *f, const Plot *p) {
     if (!isnan(p->target.pose[2]))
       fprintf(f, ", $TA using 1:2:3:4 with vectors head filled size screen 0.015,20 lw 2.5 "
                  "lc rgb '#1a9e3a' title 'target heading'");
+    else if (p->target.position_tol > 0) /* no arrow to start at the point: mark it ($TH is it) */
+      fputs(", $TH using 1:2 with points pt 1 ps 2 lw 2 lc rgb '#1a9e3a' notitle", f);
     if (p->target.heading_tol > 0 && !isnan(p->target.pose[2]))
       fprintf(f, ", $TH using 1:2 with lines dt 2 lw 1.5 lc rgb '#1a9e3a' title 'heading ±%.3g rad'",
               p->target.heading_tol);

@@ -50,6 +50,23 @@ if [ -n "$PROBE" ] && [ -x "$PROBE" ]; then
   [ "$("$PROBE" "$WORK/path.png" --size)" = "640 480" ] || fail "--size 640x480 gave $("$PROBE" "$WORK/path.png" --size)"
 fi
 
+# --- a free target heading (a plan of problems/forward.yaml: pose [0.25, 0,
+# free]): the target point and its position tolerance, no heading marker, in
+# a complete SVG and PNG ---
+cat >"$WORK/free.json" <<'EOF'
+{"status": "reached", "target": {"pose": [0.25, 0, null], "tolerance": {"position": 0.05, "heading": 0.01}}}
+EOF
+is_svg() { [ -s "$1" ] && grep -q '</svg>' "$1"; }
+is_png() { [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
+run 0 -- plot "$A" --kind path --problem "$P" --plan "$WORK/free.json" --script "$WORK/free.gp" --out "$WORK/free.svg"
+is_svg "$WORK/free.svg" || fail "--plan with a free heading: not a complete SVG ($(wc -c <"$WORK/free.svg") bytes)"
+grep -q 'target ±0.05 m (any heading)' "$WORK/free.svg" || fail "free heading: no target circle in the figure"
+grep -q 'heading ±\|target heading' "$WORK/free.svg" && fail "free heading: a heading marker is drawn"
+[ "$(grep -c '^EOD$' "$WORK/free.gp")" = "$(grep -c '<< EOD$' "$WORK/free.gp")" ] || fail "free heading: a datablock is not closed"
+grep -q '^plot .*\$TH using 1:2 with points' "$WORK/free.gp" || fail "free heading: the target point is not drawn"
+run 0 -- plot "$A" --kind path --problem "$P" --plan "$WORK/free.json" --out "$WORK/free.png"
+is_png "$WORK/free.png" || fail "--plan with a free heading: not a PNG ($(wc -c <"$WORK/free.png") bytes)"
+
 # --- the path figure draws the body where the geometry says: with one
 # snapshot (the last row), the gnuplot data of that body is the head tip and
 # the tail computed here from the CSV ---
