@@ -5,6 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
 
@@ -39,7 +41,8 @@ static void usage(FILE *f) {
           "  --script FILE.gp     also write the gnuplot script (to restyle the figure)\n"
           "  --help               this text\n\n"
           "gnuplot is run as `gnuplot` from PATH, or as $ROOTLESS_GNUPLOT.\n"
-          "exit codes: 0 ok, 1 gnuplot missing or failed, 2 bad input (a CSV with missing\n"
+          "exit codes: 0 ok, 1 gnuplot missing or failed (or exited 0 without a whole\n"
+          "figure: nothing is written then), 2 bad input (a CSV with missing\n"
           "columns, rows of the wrong length or non-finite values; bad options)\n");
 }
 
@@ -505,6 +508,36 @@ static double path_aspect(const Plot *p) {
   return w > 0 && h > 0 ? h / w : 1.0;
 }
 
+/* gnuplot can exit 0 having drawn nothing (a script it read partly as data):
+ * what it wrote to fd must be a whole figure, an SVG ending in </svg> or a
+ * file with the PNG signature. Devices and pipes (written in place) are not
+ * checked. 0, or RR_EXIT_INTERNAL with err saying what is wrong. */
+static int check_figure(int fd, int png, char *err, int errlen) {
+  struct stat sb;
+  if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) return 0;
+  const char *what = NULL;
+  char buf[4096];
+  if (sb.st_size == 0) {
+    what = "no figure (an empty file)";
+  } else if (png) {
+    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (pread(fd, buf, 8, 0) != 8 || memcmp(buf, sig, 8) != 0) what = "no PNG (no PNG signature)";
+  } else {
+    /* the closing tag, near the end (only whitespace follows it) */
+    off_t from = sb.st_size > (off_t)sizeof buf ? sb.st_size - (off_t)sizeof buf : 0;
+    ssize_t n = pread(fd, buf, (size_t)(sb.st_size - from), from);
+    int found = 0;
+    for (ssize_t i = 0; i + 6 <= n && !found; i++) found = !memcmp(buf + i, "</svg>", 6);
+    if (!found) what = "an incomplete SVG (no </svg>)";
+  }
+  if (!what) return 0;
+  snprintf(err, (size_t)errlen,
+           "gnuplot exited 0 but wrote %s; no file written (--script FILE.gp keeps the script "
+           "to run by hand)",
+           what);
+  return RR_EXIT_INTERNAL;
+}
+
 static int draw(Plot *p, char *err, int errlen) {
   int png = ends_with(p->out, ".png");
   if (!png && !ends_with(p->out, ".svg")) {
@@ -536,6 +569,7 @@ static int draw(Plot *p, char *err, int errlen) {
   if (!code && rr_atomic_open(&af, p->out, err, errlen) != 0) code = RR_EXIT_INPUT;
   else if (!code) {
     code = rr_gnuplot_run(script, fileno(af.f), err, errlen);
+    if (!code) code = check_figure(fileno(af.f), png, err, errlen);
     /* gnuplot wrote through its own descriptor: our stream is still at 0 */
     if (!code && rr_atomic_commit(&af, err, errlen) != 0) code = RR_EXIT_INPUT;
     if (code) rr_atomic_abort(&af);

@@ -67,6 +67,21 @@ grep -q '^plot .*\$TH using 1:2 with points' "$WORK/free.gp" || fail "free headi
 run 0 -- plot "$A" --kind path --problem "$P" --plan "$WORK/free.json" --out "$WORK/free.png"
 is_png "$WORK/free.png" || fail "--plan with a free heading: not a PNG ($(wc -c <"$WORK/free.png") bytes)"
 
+# --- gnuplot exiting 0 without a whole figure is a failure (exit 1) that
+# leaves no file, not an empty or truncated one ---
+printf '#!/bin/sh\ncat >/dev/null\n' >"$WORK/gp-nothing"
+printf '#!/bin/sh\ncat >/dev/null; echo "<svg>half"\n' >"$WORK/gp-half"
+chmod +x "$WORK/gp-nothing" "$WORK/gp-half"
+for gp in nothing half; do
+  for ext in svg png; do
+    ROOTLESS_GNUPLOT="$WORK/gp-$gp" run 1 -- plot "$A" --out "$WORK/none.$ext"
+    stderr_has "gnuplot exited 0 but"; no_file "$WORK/none.$ext"
+  done
+done
+echo "keep me" >"$WORK/keep2.svg"
+ROOTLESS_GNUPLOT="$WORK/gp-nothing" run 1 -- plot "$A" --out "$WORK/keep2.svg"
+grep -q "keep me" "$WORK/keep2.svg" || fail "an empty gnuplot output replaced the --out file"
+
 # --- the path figure draws the body where the geometry says: with one
 # snapshot (the last row), the gnuplot data of that body is the head tip and
 # the tail computed here from the CSV ---
