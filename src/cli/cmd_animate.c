@@ -19,7 +19,7 @@ static void usage(FILE *f) {
           "  --problem FILE.yaml  link lengths from this problem's robot.length ...\n"
           "  --set KEY=VALUE      ... with the same overrides as the run (repeatable)\n"
           "  --length L[,L2..]    ... or given directly (m): one for all links, or one each\n"
-          "  --target X,Y,PHI     the target head pose (m, m, rad)\n"
+          "  --target X,Y,PHI     the target head pose (m, m, rad; PHI may be `free`)\n"
           "  --tolerance P[,H]    its position (m) and heading (rad) tolerance\n"
           "  --plan RESULT.json   the target and tolerance of a plan result\n"
           "  --title TEXT         shown in the page (default: the CSV's name)\n"

@@ -33,7 +33,7 @@ static void usage(FILE *f) {
           "  --set KEY=VALUE      ... with the same overrides as the run (repeatable)\n"
           "  --length L[,L2..]    ... or given directly (m): one for all links, or one each\n"
           "  --snapshots K        path: bodies drawn at K regular times (default 6; 0: none)\n"
-          "  --target X,Y,PHI     path: the target head pose (m, m, rad)\n"
+          "  --target X,Y,PHI     path: the target head pose (m, m, rad; PHI may be `free`)\n"
           "  --tolerance P[,H]    path: its position (m) and heading (rad) tolerance\n"
           "  --plan RESULT.json   path: the target and tolerance of a plan result\n"
           "  --time T0:T1         nominal, joints, torques: only this time window (s)\n"

@@ -125,10 +125,18 @@ int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t
     if (code) return code;
   }
   if (o->target) {
-    if (parse_list(o->target, t->pose, 3) != 3) {
-      rr_cli_error(cmd, "--target '%s': expected X,Y,PHI (m, m, rad)", o->target);
+    /* as for rootless plan, the heading may be `free` (drawn without it); a
+     * free position has nothing to draw */
+    char buf[200];
+    const char *c = strrchr(o->target, ',');
+    int free_phi = c && !strcmp(c + 1, "free") && (size_t)(c - o->target) < sizeof buf;
+    if (free_phi) snprintf(buf, sizeof buf, "%.*s", (int)(c - o->target), o->target);
+    if (free_phi ? parse_list(buf, t->pose, 2) != 2 : parse_list(o->target, t->pose, 3) != 3) {
+      rr_cli_error(cmd, "--target '%s': expected X,Y,PHI (m, m, rad; PHI may be `free`)",
+                   o->target);
       return RR_EXIT_INPUT;
     }
+    if (free_phi) t->pose[2] = NAN;
     t->set = 1;
   }
   if (o->tolerance) {

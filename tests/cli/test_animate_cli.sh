@@ -32,6 +32,10 @@ nframes=$(awk '/^"frames": \[$/ { on = 1; next } on { n++ } on && /\]\};$/ { exi
 # --length gives the same page as --problem (same lengths)
 run 0 -- animate "$CSV" --length $L --target 0.93,0.72,1.0 --tolerance 0.04,0.3 --out "$WORK/b.html"
 cmp -s "$HTML" "$WORK/b.html" || fail "--length $L and --problem give different pages"
+# a free heading, as rootless plan takes it: the position alone
+run 0 -- animate "$CSV" --length $L --target 0.93,0.72,free --tolerance 0.04 --out "$WORK/free.html"
+grep -q '"target": {"x": 0.93, "y": 0.72, "phi": null, "position": 0.04, "heading": 0}' "$WORK/free.html" \
+  || fail "--target X,Y,free: not a free-heading target in the page's data"
 
 # --- bad input: exit 2, a reason, no file ---
 bad() { # bad PATTERN -- ARGS...
@@ -44,6 +48,7 @@ bad "expected one length or 9" -- "$CSV" --length 0.1,0.2
 bad "has 5 links, but the trajectory has 9" -- "$CSV" --problem "$P" --set robot.links=5
 bad "once: --problem or --length" -- "$CSV" --problem "$P" --length 0.1
 bad "--target.*X,Y,PHI" -- "$CSV" --length $L --target 1,2
+bad "--target 'free,2,0'.*PHI may be .free." -- "$CSV" --length $L --target free,2,0
 bad "--tolerance needs a target" -- "$CSV" --length $L --tolerance 0.1
 bad "one trajectory per page" -- "$CSV" "$CSV" --length $L
 bad "cannot read" -- "$WORK/missing.csv" --length $L

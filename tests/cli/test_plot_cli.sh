@@ -66,6 +66,10 @@ grep -q 'heading ±\|target heading' "$WORK/free.svg" && fail "free heading: a h
 grep -q '^plot .*\$TH using 1:2 with points' "$WORK/free.gp" || fail "free heading: the target point is not drawn"
 run 0 -- plot "$A" --kind path --problem "$P" --plan "$WORK/free.json" --out "$WORK/free.png"
 is_png "$WORK/free.png" || fail "--plan with a free heading: not a PNG ($(wc -c <"$WORK/free.png") bytes)"
+# --target X,Y,free, as rootless plan takes it
+run 0 -- plot "$A" --kind path --problem "$P" --target 0.25,0,free --tolerance 0.05,0.01 --out "$WORK/freet.svg"
+is_svg "$WORK/freet.svg" || fail "--target X,Y,free: not a complete SVG"
+grep -q 'target ±0.05 m (any heading)' "$WORK/freet.svg" || fail "--target X,Y,free: no free-heading target"
 
 # --- gnuplot exiting 0 without a whole figure is a failure (exit 1) that
 # leaves no file, not an empty or truncated one ---
@@ -118,6 +122,8 @@ bad "--derivative '3'" -- "$A" --derivative 3
 bad "does not apply to --kind torques" -- "$A" --kind torques --derivative 1
 bad "link lengths" -- "$A" --kind path
 bad "apply to --kind path only" -- "$A" --target 1,2,3
+bad "--target '1,free,0'" -- "$A" --kind path --length $L --target 1,free,0
+bad "--target '1,2'" -- "$A" --kind path --length $L --target 1,2
 bad "--size" -- "$A" --size 10x10
 bad "--time '2:1'" -- "$A" --time 2:1
 bad "--time applies to" -- "$A" --kind path --length $L --time 0:1
