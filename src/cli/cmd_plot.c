@@ -102,13 +102,40 @@ static void put_columns(FILE *f, const char *name, const rr_Trajectory *tr, cons
   fputs("EOD\n", f);
 }
 
+/* the SVG's <title> (gnuplot's default: "Gnuplot"): --title, or what the
+ * figure shows. The svg terminal's `name` takes letters, digits and _ only,
+ * so every other run of characters becomes one _ */
+static void figure_name(const Plot *p, char *buf, size_t len) {
+  static const char *const what[3] = {"displacements", "velocities", "accelerations"};
+  char text[256];
+  if (p->title) snprintf(text, sizeof text, "%s", p->title);
+  else if (p->kind == KIND_NOMINAL) snprintf(text, sizeof text, "Nominal joint %s", what[p->derivative]);
+  else if (p->kind == KIND_JOINTS) snprintf(text, sizeof text, p->derivative ? "Joint rates" : "Joint angles");
+  else if (p->kind == KIND_TORQUES) snprintf(text, sizeof text, "Joint torques");
+  else snprintf(text, sizeof text, "Head path and body%s", p->target.set ? " with the target" : "");
+  size_t n = 0;
+  for (const char *c = text; *c && n + 2 < len; c++) {
+    int ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9');
+    if (ok) buf[n++] = *c;
+    else if (n > 0 && buf[n - 1] != '_') buf[n++] = '_';
+  }
+  while (n > 0 && buf[n - 1] == '_') n--;
+  buf[n] = '\0';
+  if (n == 0) snprintf(buf, len, "rootless_plot");
+}
+
 static void put_terminal(FILE *f, const Plot *p, int png) {
-  if (png)
+  if (png) {
     fprintf(f, "set terminal pngcairo size %d,%d enhanced font 'Sans,11' background rgb 'white'\n",
             p->width, p->height);
-  else
-    fprintf(f, "set terminal svg size %d,%d dynamic enhanced font 'Sans,12' background rgb 'white'\n",
-            p->width, p->height);
+  } else {
+    char name[128];
+    figure_name(p, name, sizeof name);
+    fprintf(f,
+            "set terminal svg size %d,%d dynamic enhanced font 'Sans,12' background rgb 'white' "
+            "name '%s'\n",
+            p->width, p->height, name);
+  }
   fputs("set encoding utf8\nset grid lc rgb '#dddddd' lw 1\nset border lc rgb '#444444'\n"
         "set key box opaque samplen 2 spacing 1.1\n",
         f);

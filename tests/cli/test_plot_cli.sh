@@ -70,6 +70,11 @@ is_png "$WORK/free.png" || fail "--plan with a free heading: not a PNG ($(wc -c 
 run 0 -- plot "$A" --kind path --problem "$P" --target 0.25,0,free --tolerance 0.05,0.01 --out "$WORK/freet.svg"
 is_svg "$WORK/freet.svg" || fail "--target X,Y,free: not a complete SVG"
 grep -q 'target ±0.05 m (any heading)' "$WORK/freet.svg" || fail "--target X,Y,free: no free-heading target"
+# the SVG's <title> says what it shows (gnuplot's svg name: letters, digits, _)
+grep -q '<title>Head_path_and_body_with_the_target</title>' "$WORK/freet.svg" || fail "path: the SVG's <title> is not the figure's"
+grep -q '<title>Joint_angles</title>' "$WORK/j.svg" || fail "joints: the SVG's <title> is not the figure's"
+run 0 -- plot "$A" --title "A = pi/6" --out "$WORK/titled.svg"
+grep -q '<title>A_pi_6</title>' "$WORK/titled.svg" || fail "--title: not the SVG's <title>"
 
 # --- gnuplot exiting 0 without a whole figure is a failure (exit 1) that
 # leaves no file, not an empty or truncated one ---
