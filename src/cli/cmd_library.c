@@ -15,7 +15,7 @@ static void usage(FILE *f) {
           "usage: rootless library build SPEC.yaml --db FILE.db [--jobs J] [...]\n"
           "       rootless library query --db FILE.db --target X,Y,PHI [--k K] [--reached]\n"
           "       rootless library query --db FILE.db --motion FORWARD,LATERAL,TURN [--k K]\n"
-          "       rootless library export --db FILE.db [--csv FILE.csv] [--spec FILE.yaml]\n"
+          "       rootless library export --db FILE.db (--csv FILE.csv | --spec FILE.yaml | both)\n"
           "       rootless library info --db FILE.db\n\n"
           "Gait libraries: tables of what gaits do (kind motion: the motion per gait cycle\n"
           "over a grid of gait parameters) or of plans to target poses (kind targets), kept\n"
@@ -226,7 +226,8 @@ static int cmd_query(int argc, char **argv) {
 
 static void export_usage(FILE *f) {
   fprintf(f,
-          "usage: rootless library export --db FILE.db [--csv FILE.csv] [--spec FILE.yaml]\n\n"
+          "usage: rootless library export --db FILE.db (--csv FILE.csv | --spec FILE.yaml | both)\n\n"
+          "At least one of --csv and --spec is required.\n"
           "--csv: every entry, a header row and one row per entry in grid order, every\n"
           "column of the library's table (README.md, Gait libraries); an empty cell for a\n"
           "missing value. --spec: the resolved spec the library was built for (build with\n"

@@ -33,6 +33,11 @@ check_unique() {
 # --- usage and bad input ---
 run 0 -- library --help; stdout_has "library build"
 run 0 -- library build --help; stdout_has "usage: rootless library build"
+# export needs --csv or --spec (or both), and its usage says so
+run 0 -- library export --help; stdout_has "usage: rootless library export --db FILE.db \(--csv FILE.csv \| --spec FILE.yaml \| both\)"
+stdout_has "At least one of --csv and --spec is required"
+run 0 -- library --help; stdout_has "library export --db FILE.db \(--csv FILE.csv \| --spec FILE.yaml \| both\)"
+run 2 -- library export --db "$WORK/none.db"; stderr_has "give --csv FILE.csv and/or --spec FILE.yaml"
 run 2 -- library; stderr_has "usage"
 run 2 -- library frobnicate; stderr_has "unknown subcommand"
 run 2 -- library build "$MOTION"; stderr_has "--db FILE.db is required"
