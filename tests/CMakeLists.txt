@@ -35,6 +35,7 @@ rr_add_cli_test(test_bench_cli)
 rr_add_cli_test(test_bad_input_cli)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
+rr_add_cli_test(test_gallery_files)
 
 # Figures and animations: plot needs gnuplot, animate's browser check needs
 # chromium and png_probe (libpng); each test is skipped (exit 77) without them.
