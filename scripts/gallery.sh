@@ -91,5 +91,10 @@ done
   echo
   for r in "${rows[@]}"; do printf '%s\n' "$r"; done
 } >results/README.md
+# every figure and page whole (rootless plot checks its own output; this also
+# covers animate and any future step); tests/cli/test_gallery_files.sh checks
+# the committed copy
+empty=$(find "$OUT" -type f -empty)
+[ -z "$empty" ] || { echo "gallery.sh: empty files in $OUT: $empty" >&2; exit 1; }
 echo "gallery.sh: wrote results/README.md and $OUT/ (${#rows[@]} problems)"
 [ "$failed" = 0 ] || { echo "gallery.sh: some problems failed (see results/README.md)" >&2; exit 1; }
