@@ -5,6 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
 
@@ -31,7 +33,7 @@ static void usage(FILE *f) {
           "  --set KEY=VALUE      ... with the same overrides as the run (repeatable)\n"
           "  --length L[,L2..]    ... or given directly (m): one for all links, or one each\n"
           "  --snapshots K        path: bodies drawn at K regular times (default 6; 0: none)\n"
-          "  --target X,Y,PHI     path: the target head pose (m, m, rad)\n"
+          "  --target X,Y,PHI     path: the target head pose (m, m, rad; PHI may be `free`)\n"
           "  --tolerance P[,H]    path: its position (m) and heading (rad) tolerance\n"
           "  --plan RESULT.json   path: the target and tolerance of a plan result\n"
           "  --time T0:T1         nominal, joints, torques: only this time window (s)\n"
@@ -39,7 +41,8 @@ static void usage(FILE *f) {
           "  --script FILE.gp     also write the gnuplot script (to restyle the figure)\n"
           "  --help               this text\n\n"
           "gnuplot is run as `gnuplot` from PATH, or as $ROOTLESS_GNUPLOT.\n"
-          "exit codes: 0 ok, 1 gnuplot missing or failed, 2 bad input (a CSV with missing\n"
+          "exit codes: 0 ok, 1 gnuplot missing or failed (or exited 0 without a whole\n"
+          "figure: nothing is written then), 2 bad input (a CSV with missing\n"
           "columns, rows of the wrong length or non-finite values; bad options)\n");
 }
 
@@ -99,13 +102,40 @@ static void put_columns(FILE *f, const char *name, const rr_Trajectory *tr, cons
   fputs("EOD\n", f);
 }
 
+/* the SVG's <title> (gnuplot's default: "Gnuplot"): --title, or what the
+ * figure shows. The svg terminal's `name` takes letters, digits and _ only,
+ * so every other run of characters becomes one _ */
+static void figure_name(const Plot *p, char *buf, size_t len) {
+  static const char *const what[3] = {"displacements", "velocities", "accelerations"};
+  char text[256];
+  if (p->title) snprintf(text, sizeof text, "%s", p->title);
+  else if (p->kind == KIND_NOMINAL) snprintf(text, sizeof text, "Nominal joint %s", what[p->derivative]);
+  else if (p->kind == KIND_JOINTS) snprintf(text, sizeof text, p->derivative ? "Joint rates" : "Joint angles");
+  else if (p->kind == KIND_TORQUES) snprintf(text, sizeof text, "Joint torques");
+  else snprintf(text, sizeof text, "Head path and body%s", p->target.set ? " with the target" : "");
+  size_t n = 0;
+  for (const char *c = text; *c && n + 2 < len; c++) {
+    int ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9');
+    if (ok) buf[n++] = *c;
+    else if (n > 0 && buf[n - 1] != '_') buf[n++] = '_';
+  }
+  while (n > 0 && buf[n - 1] == '_') n--;
+  buf[n] = '\0';
+  if (n == 0) snprintf(buf, len, "rootless_plot");
+}
+
 static void put_terminal(FILE *f, const Plot *p, int png) {
-  if (png)
+  if (png) {
     fprintf(f, "set terminal pngcairo size %d,%d enhanced font 'Sans,11' background rgb 'white'\n",
             p->width, p->height);
-  else
-    fprintf(f, "set terminal svg size %d,%d dynamic enhanced font 'Sans,12' background rgb 'white'\n",
-            p->width, p->height);
+  } else {
+    char name[128];
+    figure_name(p, name, sizeof name);
+    fprintf(f,
+            "set terminal svg size %d,%d dynamic enhanced font 'Sans,12' background rgb 'white' "
+            "name '%s'\n",
+            p->width, p->height, name);
+  }
   fputs("set encoding utf8\nset grid lc rgb '#dddddd' lw 1\nset border lc rgb '#444444'\n"
         "set key box opaque samplen 2 spacing 1.1\n",
         f);
@@ -230,7 +260,10 @@ static long nearest_row(const rr_Trajectory *tr, double t) {
   return t - tl <= th - t ? lo : hi;
 }
 
-/* the target: its tolerance circle, heading arrow and heading tolerance lines */
+/* the target: its tolerance circle, heading arrow and heading tolerance lines;
+ * a free heading (NaN) has the circle alone, its $TH a single point and no $TA.
+ * Every datablock must end in EOD: an open one swallows the rest of the script
+ * as data, and gnuplot then draws nothing and still exits 0. */
 static void script_target(FILE *f, const Plot *p, double scale) {
   const rr_FigureTarget *t = &p->target;
   double x = t->pose[0], y = t->pose[1], phi = t->pose[2];
@@ -244,15 +277,15 @@ static void script_target(FILE *f, const Plot *p, double scale) {
   else
     fprintf(f, "%.10g %.10g\n", x, y);
   fputs("EOD\n$TH << EOD\n", f);
-  for (int s = -1; s <= 1; s += 2) {
-    if (t->heading_tol <= 0 || isnan(phi)) break;
-    fprintf(f, "%.10g %.10g\n%.10g %.10g\n\n", x, y, x + len * cos(phi + s * t->heading_tol),
-            y + len * sin(phi + s * t->heading_tol));
-  }
-  if (t->heading_tol <= 0 || isnan(phi)) fprintf(f, "%.10g %.10g\n", x, y);
+  if (t->heading_tol > 0 && !isnan(phi))
+    for (int s = -1; s <= 1; s += 2)
+      fprintf(f, "%.10g %.10g\n%.10g %.10g\n\n", x, y, x + len * cos(phi + s * t->heading_tol),
+              y + len * sin(phi + s * t->heading_tol));
+  else
+    fprintf(f, "%.10g %.10g\n", x, y);
+  fputs("EOD\n", f);
   if (isnan(phi)) return; /* a free heading: no arrow */
-  fprintf(f, "EOD\n$TA << EOD\n%.10g %.10g %.10g %.10g\nEOD\n", x, y, len * cos(phi),
-          len * sin(phi));
+  fprintf(f, "$TA << EOD\n%.10g %.10g %.10g %.10g\nEOD\n", x, y, len * cos(phi), len * sin(phi));
 }
 
 /* the head's path, bodies at regular times, start, end and target */
@@ -333,6 +366,8 @@ static int script_path(FILE *f, const Plot *p) {
     if (!isnan(p->target.pose[2]))
       fprintf(f, ", $TA using 1:2:3:4 with vectors head filled size screen 0.015,20 lw 2.5 "
                  "lc rgb '#1a9e3a' title 'target heading'");
+    else if (p->target.position_tol > 0) /* no arrow to start at the point: mark it ($TH is it) */
+      fputs(", $TH using 1:2 with points pt 1 ps 2 lw 2 lc rgb '#1a9e3a' notitle", f);
     if (p->target.heading_tol > 0 && !isnan(p->target.pose[2]))
       fprintf(f, ", $TH using 1:2 with lines dt 2 lw 1.5 lc rgb '#1a9e3a' title 'heading ±%.3g rad'",
               p->target.heading_tol);
@@ -500,6 +535,36 @@ static double path_aspect(const Plot *p) {
   return w > 0 && h > 0 ? h / w : 1.0;
 }
 
+/* gnuplot can exit 0 having drawn nothing (a script it read partly as data):
+ * what it wrote to fd must be a whole figure, an SVG ending in </svg> or a
+ * file with the PNG signature. Devices and pipes (written in place) are not
+ * checked. 0, or RR_EXIT_INTERNAL with err saying what is wrong. */
+static int check_figure(int fd, int png, char *err, int errlen) {
+  struct stat sb;
+  if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) return 0;
+  const char *what = NULL;
+  char buf[4096];
+  if (sb.st_size == 0) {
+    what = "no figure (an empty file)";
+  } else if (png) {
+    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (pread(fd, buf, 8, 0) != 8 || memcmp(buf, sig, 8) != 0) what = "no PNG (no PNG signature)";
+  } else {
+    /* the closing tag, near the end (only whitespace follows it) */
+    off_t from = sb.st_size > (off_t)sizeof buf ? sb.st_size - (off_t)sizeof buf : 0;
+    ssize_t n = pread(fd, buf, (size_t)(sb.st_size - from), from);
+    int found = 0;
+    for (ssize_t i = 0; i + 6 <= n && !found; i++) found = !memcmp(buf + i, "</svg>", 6);
+    if (!found) what = "an incomplete SVG (no </svg>)";
+  }
+  if (!what) return 0;
+  snprintf(err, (size_t)errlen,
+           "gnuplot exited 0 but wrote %s; no file written (--script FILE.gp keeps the script "
+           "to run by hand)",
+           what);
+  return RR_EXIT_INTERNAL;
+}
+
 static int draw(Plot *p, char *err, int errlen) {
   int png = ends_with(p->out, ".png");
   if (!png && !ends_with(p->out, ".svg")) {
@@ -531,6 +596,7 @@ static int draw(Plot *p, char *err, int errlen) {
   if (!code && rr_atomic_open(&af, p->out, err, errlen) != 0) code = RR_EXIT_INPUT;
   else if (!code) {
     code = rr_gnuplot_run(script, fileno(af.f), err, errlen);
+    if (!code) code = check_figure(fileno(af.f), png, err, errlen);
     /* gnuplot wrote through its own descriptor: our stream is still at 0 */
     if (!code && rr_atomic_commit(&af, err, errlen) != 0) code = RR_EXIT_INPUT;
     if (code) rr_atomic_abort(&af);

@@ -50,6 +50,47 @@ if [ -n "$PROBE" ] && [ -x "$PROBE" ]; then
   [ "$("$PROBE" "$WORK/path.png" --size)" = "640 480" ] || fail "--size 640x480 gave $("$PROBE" "$WORK/path.png" --size)"
 fi
 
+# --- a free target heading (a plan of problems/forward.yaml: pose [0.25, 0,
+# free]): the target point and its position tolerance, no heading marker, in
+# a complete SVG and PNG ---
+cat >"$WORK/free.json" <<'EOF'
+{"status": "reached", "target": {"pose": [0.25, 0, null], "tolerance": {"position": 0.05, "heading": 0.01}}}
+EOF
+is_svg() { [ -s "$1" ] && grep -q '</svg>' "$1"; }
+is_png() { [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
+run 0 -- plot "$A" --kind path --problem "$P" --plan "$WORK/free.json" --script "$WORK/free.gp" --out "$WORK/free.svg"
+is_svg "$WORK/free.svg" || fail "--plan with a free heading: not a complete SVG ($(wc -c <"$WORK/free.svg") bytes)"
+grep -q 'target ±0.05 m (any heading)' "$WORK/free.svg" || fail "free heading: no target circle in the figure"
+grep -q 'heading ±\|target heading' "$WORK/free.svg" && fail "free heading: a heading marker is drawn"
+[ "$(grep -c '^EOD$' "$WORK/free.gp")" = "$(grep -c '<< EOD$' "$WORK/free.gp")" ] || fail "free heading: a datablock is not closed"
+grep -q '^plot .*\$TH using 1:2 with points' "$WORK/free.gp" || fail "free heading: the target point is not drawn"
+run 0 -- plot "$A" --kind path --problem "$P" --plan "$WORK/free.json" --out "$WORK/free.png"
+is_png "$WORK/free.png" || fail "--plan with a free heading: not a PNG ($(wc -c <"$WORK/free.png") bytes)"
+# --target X,Y,free, as rootless plan takes it
+run 0 -- plot "$A" --kind path --problem "$P" --target 0.25,0,free --tolerance 0.05,0.01 --out "$WORK/freet.svg"
+is_svg "$WORK/freet.svg" || fail "--target X,Y,free: not a complete SVG"
+grep -q 'target ±0.05 m (any heading)' "$WORK/freet.svg" || fail "--target X,Y,free: no free-heading target"
+# the SVG's <title> says what it shows (gnuplot's svg name: letters, digits, _)
+grep -q '<title>Head_path_and_body_with_the_target</title>' "$WORK/freet.svg" || fail "path: the SVG's <title> is not the figure's"
+grep -q '<title>Joint_angles</title>' "$WORK/j.svg" || fail "joints: the SVG's <title> is not the figure's"
+run 0 -- plot "$A" --title "A = pi/6" --out "$WORK/titled.svg"
+grep -q '<title>A_pi_6</title>' "$WORK/titled.svg" || fail "--title: not the SVG's <title>"
+
+# --- gnuplot exiting 0 without a whole figure is a failure (exit 1) that
+# leaves no file, not an empty or truncated one ---
+printf '#!/bin/sh\ncat >/dev/null\n' >"$WORK/gp-nothing"
+printf '#!/bin/sh\ncat >/dev/null; echo "<svg>half"\n' >"$WORK/gp-half"
+chmod +x "$WORK/gp-nothing" "$WORK/gp-half"
+for gp in nothing half; do
+  for ext in svg png; do
+    ROOTLESS_GNUPLOT="$WORK/gp-$gp" run 1 -- plot "$A" --out "$WORK/none.$ext"
+    stderr_has "gnuplot exited 0 but"; no_file "$WORK/none.$ext"
+  done
+done
+echo "keep me" >"$WORK/keep2.svg"
+ROOTLESS_GNUPLOT="$WORK/gp-nothing" run 1 -- plot "$A" --out "$WORK/keep2.svg"
+grep -q "keep me" "$WORK/keep2.svg" || fail "an empty gnuplot output replaced the --out file"
+
 # --- the path figure draws the body where the geometry says: with one
 # snapshot (the last row), the gnuplot data of that body is the head tip and
 # the tail computed here from the CSV ---
@@ -86,6 +127,8 @@ bad "--derivative '3'" -- "$A" --derivative 3
 bad "does not apply to --kind torques" -- "$A" --kind torques --derivative 1
 bad "link lengths" -- "$A" --kind path
 bad "apply to --kind path only" -- "$A" --target 1,2,3
+bad "--target '1,free,0'" -- "$A" --kind path --length $L --target 1,free,0
+bad "--target '1,2'" -- "$A" --kind path --length $L --target 1,2
 bad "--size" -- "$A" --size 10x10
 bad "--time '2:1'" -- "$A" --time 2:1
 bad "--time applies to" -- "$A" --kind path --length $L --time 0:1
