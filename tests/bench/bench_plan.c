@@ -4,10 +4,11 @@
  * equivalents) and RHS evaluations with CVODES sensitivities and with
  * central-difference derivatives of plain runs, the two taken in turn
  * repetition by repetition so that they share the machine's noise; the
- * ratios are of medians. Then the forward problem over 1 to 10 shooting
- * segments. Not a test: it prints numbers.
+ * ratios are of medians. Then the first two problems over 1 to 10 shooting
+ * segments (--sweep: only that). Not a test: it prints numbers.
  *
- *   bench_plan [--reps K] [PROBLEM.yaml...]   (default: forward, turn, sidestep) */
+ *   bench_plan [--reps K] [--sweep] [PROBLEM.yaml...]
+ *   (default: forward, turn, sidestep) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,7 +20,7 @@
 #include "rootless/sim.h"
 
 typedef struct Sample {
-  double wall, sims;
+  double wall, sims, obj;
   long rhs;
   int iters;
   rr_PlanStatus status;
@@ -56,6 +57,7 @@ static int plan_once(const rr_Problem *p, const rr_PlanOptions *o, Sample *s) {
   s->rhs = r.rhs_evaluations;
   s->iters = r.iterations;
   s->status = r.status;
+  s->obj = r.objective;
   rr_plan_result_free(&r);
   return 0;
 }
@@ -137,10 +139,14 @@ static int load(const char *path, rr_Problem **p) {
 }
 
 int main(int argc, char **argv) {
-  int reps = 5, first = 1;
-  if (argc > 2 && strcmp(argv[1], "--reps") == 0) {
-    reps = atoi(argv[2]);
-    first = 3;
+  int reps = 5, first = 1, sweep_only = 0;
+  if (argc > first + 1 && strcmp(argv[first], "--reps") == 0) {
+    reps = atoi(argv[first + 1]);
+    first += 2;
+  }
+  if (argc > first && strcmp(argv[first], "--sweep") == 0) {
+    sweep_only = 1;
+    first++;
   }
   if (reps < 1) reps = 1;
   static const char *defaults[] = {ROOTLESS_SOURCE_DIR "/problems/forward.yaml",
@@ -152,70 +158,77 @@ int main(int argc, char **argv) {
   if (nfiles == 0)
     for (int i = 0; i < 3; i++) files[nfiles++] = defaults[i];
 
-  printf("## Sensitivities against finite differences (medians of %d runs, taken in turn)\n\n", reps);
-  printf("| problem, derivatives               | wall (s) | iters | sims     | RHS evals  | status      |\n");
-  printf("|----------------------------------|----------|-------|----------|------------|-------------|\n");
-  double ratio_wall[64], ratio_rhs[64];
-  for (int f = 0; f < nfiles && f < 64; f++) {
+  if (!sweep_only) {
+    printf("## Sensitivities against finite differences (medians of %d runs, taken in turn)\n\n", reps);
+    printf("| problem, derivatives               | wall (s) | iters | sims     | RHS evals  | status      |\n");
+    printf("|----------------------------------|----------|-------|----------|------------|-------------|\n");
+    double ratio_wall[64], ratio_rhs[64];
+    for (int f = 0; f < nfiles && f < 64; f++) {
+      rr_Problem *p;
+      if (load(files[f], &p) != 0) return 2;
+      Sample *s = calloc((size_t)(2 * reps), sizeof(Sample));
+      for (int r = 0; r < reps; r++)
+        for (int k = 0; k < 2; k++) {
+          rr_PlanOptions o = p->plan;
+          o.derivatives = k ? RR_DERIVATIVES_DIFFERENCES : RR_DERIVATIVES_SENSITIVITIES;
+          if (plan_once(p, &o, &s[r * 2 + k]) != 0) return 3;
+        }
+      Sample a, b;
+      summarize(s, reps, 2, 0, &a);
+      summarize(s, reps, 2, 1, &b);
+      char label[80];
+      snprintf(label, sizeof label, "%s, sensitivities", p->name);
+      row(label, &a);
+      snprintf(label, sizeof label, "%s, differences", p->name);
+      row(label, &b);
+      ratio_wall[f] = b.wall / a.wall;
+      ratio_rhs[f] = (double)b.rhs / (double)a.rhs;
+      free(s);
+      rr_problem_free(p);
+    }
+    printf("\n| problem | differences / sensitivities: wall | RHS evaluations |\n|---|---|---|\n");
+    for (int f = 0; f < nfiles && f < 64; f++)
+      printf("| %s | %.2f | %.2f |\n", files[f], ratio_wall[f], ratio_rhs[f]);
+
+    /* what a plan's time is made of */
+    printf("\n## One horizon of each problem's initial gait at the planner's tolerance (medians of 9)\n\n");
+    printf("| problem | plain run (s) | with 4 gait-parameter sensitivities (s) | ratio |\n|---|---|---|---|\n");
+    for (int f = 0; f < nfiles && f < 64; f++) {
+      rr_Problem *q;
+      if (load(files[f], &q) != 0) return 2;
+      double a = horizon_run(q, 0, 9), b = horizon_run(q, 4, 9);
+      printf("| %s | %.4f | %.4f | %.1f |\n", q->name, a, b, b / a);
+      rr_problem_free(q);
+    }
+
+  }
+
+  /* the first two problems over 1 .. 10 shooting segments */
+  static const int segs[] = {1, 2, 3, 5, 10};
+  const int nseg = (int)(sizeof segs / sizeof segs[0]);
+  for (int f = 0; f < 2 && f < nfiles; f++) {
     rr_Problem *p;
     if (load(files[f], &p) != 0) return 2;
-    Sample *s = calloc((size_t)(2 * reps), sizeof(Sample));
+    printf("\n## %s over shooting segments (sensitivities, medians of %d runs)\n\n", p->name,
+           reps);
+    printf("| segments                         | wall (s) | iters | sims     | RHS evals  | status      | objective |\n");
+    printf("|----------------------------------|----------|-------|----------|------------|-------------|-----------|\n");
+    Sample *s = calloc((size_t)(nseg * reps), sizeof(Sample));
     for (int r = 0; r < reps; r++)
-      for (int k = 0; k < 2; k++) {
+      for (int k = 0; k < nseg; k++) {
         rr_PlanOptions o = p->plan;
-        o.derivatives = k ? RR_DERIVATIVES_DIFFERENCES : RR_DERIVATIVES_SENSITIVITIES;
-        if (plan_once(p, &o, &s[r * 2 + k]) != 0) return 3;
+        o.segments = segs[k];
+        if (plan_once(p, &o, &s[r * nseg + k]) != 0) return 3;
       }
-    Sample a, b;
-    summarize(s, reps, 2, 0, &a);
-    summarize(s, reps, 2, 1, &b);
-    char label[80];
-    snprintf(label, sizeof label, "%s, sensitivities", p->name);
-    row(label, &a);
-    snprintf(label, sizeof label, "%s, differences", p->name);
-    row(label, &b);
-    ratio_wall[f] = b.wall / a.wall;
-    ratio_rhs[f] = (double)b.rhs / (double)a.rhs;
+    for (int k = 0; k < nseg; k++) {
+      Sample a;
+      summarize(s, reps, nseg, k, &a);
+      printf("| %-32d | %8.3f | %5d | %8.1f | %10ld | %-11s | %9.4f |\n", segs[k], a.wall,
+             a.iters, a.sims, a.rhs, a.status == RR_PLAN_REACHED ? "reached" : "NOT reached",
+             s[k].obj);
+    }
     free(s);
     rr_problem_free(p);
   }
-  printf("\n| problem | differences / sensitivities: wall | RHS evaluations |\n|---|---|---|\n");
-  for (int f = 0; f < nfiles && f < 64; f++)
-    printf("| %s | %.2f | %.2f |\n", files[f], ratio_wall[f], ratio_rhs[f]);
-
-  /* what a plan's time is made of */
-  printf("\n## One horizon of each problem's initial gait at the planner's tolerance (medians of 9)\n\n");
-  printf("| problem | plain run (s) | with 4 gait-parameter sensitivities (s) | ratio |\n|---|---|---|---|\n");
-  for (int f = 0; f < nfiles && f < 64; f++) {
-    rr_Problem *q;
-    if (load(files[f], &q) != 0) return 2;
-    double a = horizon_run(q, 0, 9), b = horizon_run(q, 4, 9);
-    printf("| %s | %.4f | %.4f | %.1f |\n", q->name, a, b, b / a);
-    rr_problem_free(q);
-  }
-
-  /* the forward problem over 1 .. 10 shooting segments */
-  rr_Problem *p;
-  if (load(files[0], &p) != 0) return 2;
-  static const int segs[] = {1, 2, 5, 10};
-  printf("\n## %s over shooting segments (sensitivities, medians of %d runs)\n\n", p->name, reps);
-  printf("| segments                         | wall (s) | iters | sims     | RHS evals  | status      |\n");
-  printf("|----------------------------------|----------|-------|----------|------------|-------------|\n");
-  Sample *s = calloc((size_t)(4 * reps), sizeof(Sample));
-  for (int r = 0; r < reps; r++)
-    for (int k = 0; k < 4; k++) {
-      rr_PlanOptions o = p->plan;
-      o.segments = segs[k];
-      if (plan_once(p, &o, &s[r * 4 + k]) != 0) return 3;
-    }
-  for (int k = 0; k < 4; k++) {
-    Sample a;
-    summarize(s, reps, 4, k, &a);
-    char label[40];
-    snprintf(label, sizeof label, "%d", segs[k]);
-    row(label, &a);
-  }
-  free(s);
-  rr_problem_free(p);
   return 0;
 }
