@@ -92,8 +92,16 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
            o->horizon_bounds[1]);
   }
   if (o->starts < 1 || o->starts > 256) FAIL("plan.starts: must be in [1, 256]");
-  if (!(o->rtol > 0) || !(o->verify_rtol > 0) || !(o->atol > 0) || !(o->verify_atol > 0))
-    FAIL("plan: integrator tolerances must be > 0");
+  if (!(o->rtol >= RR_RTOL_MIN && o->rtol <= RR_RTOL_MAX))
+    FAIL("plan.rtol: must be in [%g, %g], got %.15g", RR_RTOL_MIN, RR_RTOL_MAX, o->rtol);
+  if (!(o->atol >= RR_ATOL_MIN && o->atol <= RR_ATOL_MAX))
+    FAIL("plan.atol: must be in [%g, %g], got %.15g", RR_ATOL_MIN, RR_ATOL_MAX, o->atol);
+  if (!(o->verify_rtol >= RR_RTOL_MIN && o->verify_rtol <= RR_RTOL_MAX))
+    FAIL("plan.verify_rtol: must be in [%g, %g], got %.15g", RR_RTOL_MIN, RR_RTOL_MAX,
+         o->verify_rtol);
+  if (!(o->verify_atol >= RR_ATOL_MIN && o->verify_atol <= RR_ATOL_MAX))
+    FAIL("plan.verify_atol: must be in [%g, %g], got %.15g", RR_ATOL_MIN, RR_ATOL_MAX,
+         o->verify_atol);
   if (strcmp(o->solver, "ipopt") != 0 &&
       (strncmp(o->solver, "nlopt:", 6) != 0 || !rr__nlopt_known(o->solver + 6)))
     FAIL("plan.solver: unknown solver '%s' (ipopt, or nlopt:ALG with ALG one of %s)", o->solver,

@@ -38,11 +38,18 @@ rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, int errlen) {
              o->duration / o->output_step, RR_MAX_OUTPUT_STEPS);
     return bad(err, errlen, msg);
   }
-  if (!(o->rtol > 0) || !(o->rtol < 1))
-    return bad(err, errlen, "simulation.rtol: must be in (0, 1)");
-  if (o->rtol < 1e-15) return bad(err, errlen, "simulation.rtol: below 1e-15, under round-off");
-  if (!(o->atol > 0) || !isfinite(o->atol))
-    return bad(err, errlen, "simulation.atol: must be a finite number > 0");
+  if (!(o->rtol >= RR_RTOL_MIN && o->rtol <= RR_RTOL_MAX)) {
+    char msg[160];
+    snprintf(msg, sizeof msg, "simulation.rtol: must be in [%g, %g], got %.15g", RR_RTOL_MIN,
+             RR_RTOL_MAX, o->rtol);
+    return bad(err, errlen, msg);
+  }
+  if (!(o->atol >= RR_ATOL_MIN && o->atol <= RR_ATOL_MAX)) {
+    char msg[160];
+    snprintf(msg, sizeof msg, "simulation.atol: must be in [%g, %g], got %.15g", RR_ATOL_MIN,
+             RR_ATOL_MAX, o->atol);
+    return bad(err, errlen, msg);
+  }
   if (o->method != RR_METHOD_BDF && o->method != RR_METHOD_ADAMS)
     return bad(err, errlen, "simulation.method: must be bdf or adams");
   if (o->linear_solver != RR_LINSOL_STRUCTURED && o->linear_solver != RR_LINSOL_DENSE)

@@ -46,6 +46,17 @@ typedef struct rr_SimOptions {
   double max_step;     /* largest step (s); 0: no limit */
 } rr_SimOptions;
 
+/* The integrator tolerances accepted, here and in problem files (the
+ * planner's plan.rtol / plan.atol and plan.verify_* too). Below the floors
+ * the error test asks for less than round-off; above the ceilings the
+ * integration of paper-8r stops being a trajectory of the model (at rtol 1e-1
+ * its head ends 580 m away instead of 0.22 m; at atol 1e-2 it travels 20 %
+ * short; at the ceilings it ends within 5 mm of the tight run). */
+#define RR_RTOL_MIN 1e-15
+#define RR_RTOL_MAX 1e-2
+#define RR_ATOL_MIN 1e-16
+#define RR_ATOL_MAX 1e-3
+
 /* duration 10 s, output_step 0.01 s, rtol 1e-8, atol 1e-10, BDF, structured,
  * max_steps 100000, max_step 0. */
 rr_SimOptions rr_default_sim_options(void);

@@ -120,16 +120,29 @@ sim 2 'drive.damping: must be >= 0, got -1' "$B" --set drive.damping=-1
 sim 2 'nominal.singular_distance: must be > 0, got 0' "$B" --set nominal.singular_distance=0
 
 # --- tolerances and steps out of range ---
-sim 2 'simulation.rtol: must be in \[1e-15, 1\), got 1$' "$B" --set simulation.rtol=1
-sim 2 'simulation.rtol: must be in \[1e-15, 1\), got 1e-16' "$B" --set simulation.rtol=1e-16
-sim 2 'simulation.atol: must be > 0, got 0' "$B" --set simulation.atol=0
-sim 2 'simulation.atol: must be > 0, got -1e-10' "$B" --set simulation.atol=-1e-10
+# tolerances in [1e-15, 1e-2] (rtol) and [1e-16, 1e-3] (atol): past the
+# ceilings paper-8r's trajectory is not the model's (atol 1e300 put its head
+# at 3.7e25 m and exited 0)
+sim 2 'simulation.rtol: must be in \[1e-15, 0.01\], got 1$' "$B" --set simulation.rtol=1
+sim 2 'simulation.rtol: must be in \[1e-15, 0.01\], got 0.02' "$B" --set simulation.rtol=0.02
+sim 2 'simulation.rtol: must be in \[1e-15, 0.01\], got 1e-16' "$B" --set simulation.rtol=1e-16
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 0$' "$B" --set simulation.atol=0
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got -1e-10' "$B" --set simulation.atol=-1e-10
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 1e-17' "$B" --set simulation.atol=1e-17
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 1$' "$B" --set simulation.atol=1
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 1e300' "$P" --set simulation.atol=1e300
+run 0 -- simulate "$B" --quiet --set simulation.rtol=1e-2 --set simulation.atol=1e-3 --out "$OUT" ||
+  fail "the largest tolerances should be accepted"
+rm -f "$OUT"
 sim 2 'simulation.output_step: must be > 0, got 0' "$B" --set simulation.output_step=0
 sim 2 'simulation.output_step: must be <= simulation.duration' "$B" --set simulation.output_step=5
 sim 2 'simulation.max_steps: must be >= 1, got 0' "$B" --set simulation.max_steps=0
 sim 2 'simulation.max_step: must be >= 0, got -1' "$B" --set simulation.max_step=-1
-expect 2 'plan.rtol: must be in \[1e-15, 1\), got 2' -- plan "$F" --set plan.rtol=2 --out "$JSON"
-expect 2 'plan.verify_atol: must be > 0, got 0' -- plan "$F" --set plan.verify_atol=0 --out "$JSON"
+expect 2 'plan.rtol: must be in \[1e-15, 0.01\], got 2' -- plan "$F" --set plan.rtol=2 --out "$JSON"
+expect 2 'plan.atol: must be in \[1e-16, 0.001\], got 0.1' -- plan "$F" --set plan.atol=0.1 --out "$JSON"
+expect 2 'plan.verify_rtol: must be in \[1e-15, 0.01\], got 0.5' -- plan "$F" --set plan.verify_rtol=0.5 --out "$JSON"
+expect 2 'plan.verify_atol: must be in \[1e-16, 0.001\], got 0$' -- plan "$F" --set plan.verify_atol=0 --out "$JSON"
+expect 2 'plan.verify_atol: must be in \[1e-16, 0.001\], got 1e300' -- plan "$F" --set plan.verify_atol=1e300 --out "$JSON"
 expect 2 'target.tolerance.position: must be > 0, got 0' -- plan "$F" --set target.tolerance.position=0 --out "$JSON"
 expect 2 'target.tolerance.heading: must be > 0, got -1' -- plan "$F" --set target.tolerance.heading=-1 --out "$JSON"
 
