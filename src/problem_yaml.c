@@ -263,7 +263,8 @@ static const Key SCHEMA[] = {
 
     SECTION("nominal"),
     {KEY("nominal.type", K_ENUM, model.nominal), .names = NOMINAL_NAMES},
-    {KEY("nominal.base", K_REALS, model.base), .count = 2},
+    {KEY("nominal.base", K_REALS, model.base), .count = 2, GE(-RR_MAX_COORDINATE),
+     LE(RR_MAX_COORDINATE)},
     {KEY("nominal.singular_distance", K_REAL, model.singular_distance), GT(0)},
 
     SECTION("friction"),
@@ -291,7 +292,8 @@ static const Key SCHEMA[] = {
     {KEY("gait.phase0", K_REAL, phase0)},
 
     SECTION("initial"),
-    {KEY("initial.head", K_REALS, head), .flags = REQ, .count = 3},
+    {KEY("initial.head", K_REALS, head), .flags = REQ, .count = 3, GE(-RR_MAX_COORDINATE),
+     LE(RR_MAX_COORDINATE)},
     {KEY("initial.nominal_rates", K_ENUM, nominal_rates), .names = RATES_NAMES},
 
     SECTION("simulation"),

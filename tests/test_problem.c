@@ -395,6 +395,11 @@ static BadCase BAD[] = {
      SET(NULL), RR_ERR_INPUT, 7, 14, "gait.amplitude", HAS("not a finite number", ".nan")},
     {"inf", ROBOT GAIT "initial:\n  head: [0, .inf, 0]\n" SIM, SET(NULL), RR_ERR_INPUT, 11, 13,
      "initial.head[1]", HAS("not a finite number", ".inf")},
+    /* finite but absurd: d2 = |head - base| overflowed to inf in every CSV row */
+    {"head_far", ROBOT GAIT "initial:\n  head: [0, 1e300, 0]\n" SIM, SET(NULL), RR_ERR_INPUT, 11,
+     13, "initial.head[1]", HAS("must be in [-1000000, 1000000]", "got 1e300")},
+    {"base_far", VALID "nominal:\n  base: [-2e6, 0]\n", SET(NULL), RR_ERR_INPUT, 15, 10,
+     "nominal.base[0]", HAS("must be in [-1000000, 1000000]", "got -2e6")},
     {"minus_inf", ROBOT "gait:\n  amplitude: 1\n  frequency: -.Inf\n  phase_lag: 2\n" INITIAL SIM,
      SET(NULL), RR_ERR_INPUT, 8, 14, "gait.frequency", HAS("not a finite number")},
     {"overflow", ROBOT GAIT INITIAL "simulation:\n  duration: 1e999\n", SET(NULL), RR_ERR_INPUT,

@@ -12,7 +12,8 @@
  *   robot.links*                             N, integer in [2, RR_MAX_LINKS]
  *   robot.length* robot.mass* robot.inertia* a number > 0, broadcast, or a list of N
  *   nominal.type                             RPR | PPR (default PPR)
- *   nominal.base                             [bx, by] (default [0, 0])
+ *   nominal.base                             [bx, by] (default [0, 0]), each in
+ *                                            [-RR_MAX_COORDINATE, RR_MAX_COORDINATE]
  *   nominal.singular_distance                > 0
  *   friction.model                           viscous | coulomb | none
  *   friction.ct cn mu_t mu_n g               >= 0
@@ -22,12 +23,13 @@
  *   drive.type                               compliant | prescribed
  *   drive.stiffness drive.damping            >= 0, a number (broadcast) or a list of N-1
  *   gait.amplitude* gait.frequency* gait.phase_lag*, gait.offset, gait.phase0
- *   initial.head*                            [x, y, phi]
+ *   initial.head*                            [x, y, phi], each in
+ *                                            [-RR_MAX_COORDINATE, RR_MAX_COORDINATE]
  *   initial.nominal_rates                    zero | momentum-free
  *   simulation.duration*                     > 0
  *   simulation.output_step                   > 0 and <= duration
- *   simulation.rtol                          in [1e-15, 1)
- *   simulation.atol                          > 0
+ *   simulation.rtol                          in [RR_RTOL_MIN, RR_RTOL_MAX] (sim.h)
+ *   simulation.atol                          in [RR_ATOL_MIN, RR_ATOL_MAX]
  *   simulation.method                        bdf | adams
  *   simulation.linear_solver                 structured | dense
  *   simulation.max_steps                     integer >= 1
@@ -57,6 +59,11 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The largest |component| of initial.head and nominal.base (m, and rad for
+ * the heading): a robot of links ~0.1 m 1000 km away is already a typo, and
+ * at 1e300 m the RPR distance d2 overflows to inf. */
+#define RR_MAX_COORDINATE 1e6
 
 typedef enum rr_Expect {
   RR_EXPECT_REACHABLE = 0,  /* a gait within the bounds reaches the target */

@@ -105,8 +105,12 @@ void rr_progress_end(rr_Progress *p);
 
 /* Write the header row of a trajectory CSV for a robot with nj joints. */
 void rr_csv_header(FILE *f, int nj);
-/* Write one row. */
-void rr_csv_row(FILE *f, const rr_Observation *o, int nj);
+/* 0 when every value of the row is finite; else nonzero with err naming the
+ * first column that is not and the time ("column d2 is inf at t = 0 s"). */
+int rr_csv_check(const rr_Observation *o, int nj, char *err, size_t errlen);
+/* Write one row: 0, or RR_EXIT_NUMERIC (nothing written, err as from
+ * rr_csv_check) when a value is not finite: no file holds inf or NaN. */
+int rr_csv_row(FILE *f, const rr_Observation *o, int nj, char *err, size_t errlen);
 
 /* Simulate a problem from its initial state and call back at every output
  * time (the initial time included) with the observation and the integrator
@@ -146,7 +150,8 @@ int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errle
 /* An empty trajectory with the columns of rr_csv_header for nj joints, to fill
  * with rr_trajectory_append (e.g. from a planner's samples). 0 or RR_EXIT_INTERNAL. */
 int rr_trajectory_init(rr_Trajectory *tr, const char *label, int nj);
-/* Append one observation as a row (the columns and order of rr_csv_row). */
+/* Append one observation as a row (the columns and order of rr_csv_row): 0,
+ * RR_EXIT_NUMERIC when a value is not finite, or RR_EXIT_INTERNAL. */
 int rr_trajectory_append(rr_Trajectory *tr, const rr_Observation *o);
 /* Column index of name, or -1. */
 int rr_trajectory_col(const rr_Trajectory *tr, const char *name);

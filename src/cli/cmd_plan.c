@@ -111,14 +111,22 @@ typedef struct Rows {
   FILE *f;               /* the CSV, or NULL */
   rr_Trajectory *tr;     /* the samples for an animation, or NULL */
   int nj;
-  int failed;
+  int failed;            /* an exit code: a row not finite (3) or out of memory (1) */
+  char err[160];
 } Rows;
 
 static int row(const rr_Observation *o, const double *y, void *user) {
   (void)y;
   Rows *w = user;
-  if (w->f) rr_csv_row(w->f, o, w->nj);
-  if (w->tr && rr_trajectory_append(w->tr, o) != 0) w->failed = 1;
+  if (rr_csv_check(o, w->nj, w->err, sizeof w->err)) {
+    w->failed = RR_EXIT_NUMERIC; /* neither file ever holds inf or NaN */
+    return 1;
+  }
+  if (w->f) rr_csv_row(w->f, o, w->nj, NULL, 0);
+  if (w->tr && rr_trajectory_append(w->tr, o) != 0) {
+    w->failed = RR_EXIT_INTERNAL;
+    snprintf(w->err, sizeof w->err, "out of memory");
+  }
   return w->failed;
 }
 
@@ -149,12 +157,16 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
   q.sim.atol = p->plan.verify_atol;
   q.sim.max_steps = 2000000;
   rr_Gait g = rr_plan_result_gait(r);
-  Rows w = {csv ? af.f : NULL, have_tr ? &tr : NULL, rr_model_njoints(m), 0};
+  Rows w = {csv ? af.f : NULL, have_tr ? &tr : NULL, rr_model_njoints(m), 0, ""};
   if (csv) rr_csv_header(af.f, w.nj);
   rr_RunResult res;
   rr_cli_run(&q, m, &g, row, &w, NULL, &res);
   if (res.status != RR_OK || w.failed) {
-    rr_cli_error("plan", "replaying the gait: %s", w.failed ? "out of memory" : res.message);
+    if (w.failed == RR_EXIT_NUMERIC)
+      rr_cli_error("plan", "replaying the gait: the trajectory is not finite: %s; no %s written",
+                   w.err, csv && html ? "trajectory or animation" : csv ? "trajectory" : "animation");
+    else
+      rr_cli_error("plan", "replaying the gait: %s", w.failed ? w.err : res.message);
     code = -1;
   }
   if (!code && csv && rr_atomic_commit(&af, err, sizeof err) != 0) {

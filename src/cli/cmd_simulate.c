@@ -33,12 +33,18 @@ typedef struct Sampler {
   FILE *f;
   int nj;
   long rows;
+  int failed;       /* a row was not finite: nothing more is written */
+  char err[160];    /* which column, at what time */
   double first[3], last[3], com0[2], com1[2], path;
 } Sampler;
 
 static int sample(const rr_Observation *o, const double *y, void *user) {
   (void)y;
   Sampler *s = user;
+  if (rr_csv_row(s->f, o, s->nj, s->err, sizeof s->err) != 0) {
+    s->failed = 1;
+    return 1;
+  }
   if (s->rows == 0) {
     memcpy(s->first, o->pose, sizeof s->first);
     memcpy(s->com0, o->com, sizeof s->com0);
@@ -47,7 +53,6 @@ static int sample(const rr_Observation *o, const double *y, void *user) {
   }
   memcpy(s->last, o->pose, sizeof s->last);
   memcpy(s->com1, o->com, sizeof s->com1);
-  rr_csv_row(s->f, o, s->nj);
   s->rows++;
   return 0;
 }
@@ -115,11 +120,15 @@ int rr_cmd_simulate(int argc, char **argv) {
   rr_RunResult res;
   rr_cli_run(p, m, &g, sample, &s, &prog, &res);
 
-  if (res.status != RR_OK) {
-    rr_cli_error("simulate", "%s: %s", p->source, res.message);
+  if (res.status != RR_OK || s.failed) {
+    if (s.failed)
+      rr_cli_error("simulate", "%s: the trajectory is not finite: %s; no output written",
+                   p->source, s.err);
+    else
+      rr_cli_error("simulate", "%s: %s", p->source, res.message);
     if (out) rr_atomic_abort(&af);
     else fclose(f);
-    code = rr_cli_exit_code(res.status);
+    code = s.failed ? RR_EXIT_NUMERIC : rr_cli_exit_code(res.status);
   } else {
     int bad = out ? rr_atomic_commit(&af, err, sizeof err) : copy_to_stdout(f);
     if (!out) fclose(f);
@@ -128,7 +137,7 @@ int rr_cmd_simulate(int argc, char **argv) {
       code = RR_EXIT_INPUT;
     }
   }
-  if (res.status == RR_OK && !a.quiet && code == RR_EXIT_OK) {
+  if (res.status == RR_OK && !s.failed && !a.quiet && code == RR_EXIT_OK) {
     const rr_SimStats *st = &res.stats;
     fprintf(stderr,
             "rootless simulate: %s (%d links, %s, %s friction, %s drive, %s)\n"

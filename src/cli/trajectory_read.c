@@ -240,9 +240,10 @@ int rr_trajectory_append(rr_Trajectory *tr, const rr_Observation *o) {
   /* format the row exactly as the CSV writer does and read it back */
   char *buf = NULL;
   size_t size = 0;
+  if (rr_csv_check(o, tr->nj, NULL, 0)) return RR_EXIT_NUMERIC;
   FILE *m = open_memstream(&buf, &size);
   if (!m) return RR_EXIT_INTERNAL;
-  rr_csv_row(m, o, tr->nj);
+  rr_csv_row(m, o, tr->nj, NULL, 0);
   if (fclose(m) != 0) {
     free(buf);
     return RR_EXIT_INTERNAL;

@@ -99,6 +99,15 @@ sim 2 'simulation.output_step: .*output steps, more than 1e\+07' "$B" --set simu
 sim 3 'not finite' "$B" --set gait.frequency=1e300
 sim 3 'not positive definite' "$B" --set robot.length=1e200
 
+# a head 1e300 m away was accepted, and d2 = |head - base| was inf in every row
+sim 2 'initial.head\[0\]: must be in \[-1000000, 1000000\], got 1e300' "$P" --set nominal.type=PPR --set 'initial.head=[1e300,0,0]'
+sim 2 'nominal.base\[1\]: must be in \[-1000000, 1000000\], got -1e7' "$B" --set 'nominal.base=[0,-1e7]'
+# the writer's last guard: a value that overflows anyway (ke = qd'Mq/2 with
+# masses of 1e300 kg) fails the run, exit 3, naming the column and time, and
+# no file (nor anything on standard output) holds inf
+sim 3 'not finite: column ke is inf at t = 0 s; no output written' "$B" --set robot.mass=1e300 --set robot.inertia=1e300 --set gait.frequency=1e5
+run 3 -- simulate "$B" --set robot.mass=1e300 --set robot.inertia=1e300 --set gait.frequency=1e5
+if [ -s "$WORK/out" ]; then fail "a non-finite trajectory reached standard output"; fi
 # --- NaN and infinity ---
 sim 2 'gait.amplitude: not a finite number: -.inf' "$B" --set gait.amplitude=-.inf
 sim 2 'robot.length\[1\]: not a finite number: .NaN' "$B" --set 'robot.length=[0.1,.NaN,0.1]'
