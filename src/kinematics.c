@@ -52,13 +52,24 @@ void rr_rpr_from_pose(const rr_Model *m, const double pose[3], double rpr[3]) {
   rpr[2] = pose[2] - rpr[0];
 }
 
+/* d_2 below the singular distance. Only 0 <= d_2 < d_min is the singularity
+ * (the head tip at the base point); d_2 is a distance, so a negative or NaN
+ * one means the integration left the model's valid region instead. */
 static rr_Status singular(const rr_Model *m, char *err, size_t errlen, double dist) {
-  if (err)
+  if (!err) return RR_ERR_SINGULAR;
+  if (dist >= 0)
     snprintf(err, errlen,
              "RPR nominal mechanism singular: the head tip is %.3g m from the base point "
              "(%g, %g), below the singular distance %.3g m; theta_1 is undefined there. "
              "Move nominal.base away from the robot's path or use nominal.type PPR",
              dist, m->base[0], m->base[1], m->dmin);
+  else
+    snprintf(err, errlen,
+             "RPR nominal state left its valid region: d_2 = %.3g m is no distance from "
+             "the base point (those are >= 0): the integration diverged or stepped across "
+             "the base point. "
+             "Tighten simulation.rtol / simulation.atol, or use nominal.type PPR",
+             dist);
   return RR_ERR_SINGULAR;
 }
 

@@ -368,6 +368,16 @@ static void test_rpr_singularity(void **state) {
   double th[7] = {0.3, 0.0, 0.1, 0.1, 0.1, 0.1, 0.1}, M[49];
   assert_int_equal(rr_mass_matrix(m, d, th, M), RR_ERR_SINGULAR);
   assert_non_null(strstr(rr_data_error(d), "singular"));
+  /* a negative d_2 is not the head at the base point: the state left the model */
+  th[1] = -2.05;
+  assert_int_equal(rr_mass_matrix(m, d, th, M), RR_ERR_SINGULAR);
+  assert_null(strstr(rr_data_error(d), "below the singular distance"));
+  assert_non_null(strstr(rr_data_error(d), "d_2 = -2.05 m"));
+  assert_non_null(strstr(rr_data_error(d), "left its valid region"));
+  assert_non_null(strstr(rr_data_error(d), "Tighten simulation.rtol"));
+  th[1] = NAN;
+  assert_int_equal(rr_mass_matrix(m, d, th, M), RR_ERR_SINGULAR);
+  assert_non_null(strstr(rr_data_error(d), "left its valid region"));
   double pose[3] = {-0.3, 0.2, 0.0}, tv[3];
   assert_int_equal(rr_nominal_from_pose(m, pose, NULL, tv), RR_ERR_SINGULAR);
   rr_data_destroy(d);
