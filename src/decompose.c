@@ -131,13 +131,36 @@ rr_Status rr_decompose(const rr_Model *m, rr_Data *d, const double *theta,
   }
   mat3_vec(Si, r, dec->cva);
 
+  dec->spring_form = m->drive == RR_DRIVE_COMPLIANT;
+  memset(dec->prescribed_v, 0, sizeof dec->prescribed_v);
+  memset(dec->eq11_paper, 0, sizeof dec->eq11_paper);
+  memset(dec->Mcr, 0, (size_t)(3 * nj) * sizeof(double));
+  dec->paper_applies = 0;
+  if (!dec->spring_form) {
+    /* K -> infinity: M_cr is unbounded and theta_s - theta_a zero, so Eq.
+     * 10-11 do not apply; the constraint is Eq. 7 with theta_a = theta_s:
+     * theta_v_ddot = M_vv^-1 (tau_vf - c_v - M_va theta_s_ddot) */
+    double Mi[9];
+    if (rru_inv3(dec->Mvv, Mi) != 0) {
+      snprintf(d->err, sizeof d->err, "M_vv is singular");
+      return RR_ERR_SINGULAR;
+    }
+    for (int i = 0; i < 3; i++) {
+      double s = dec->tau_vf[i] - dec->cv[i];
+      for (int j = 0; j < nj; j++) s -= dec->Mva[i * nj + j] * refdd[j];
+      r[i] = s;
+    }
+    mat3_vec(Mi, r, dec->prescribed_v);
+    return RR_OK;
+  }
+
   /* Eq. 10: M_cr = -S^-1 (M_va M_aa^-1) K_a, with M_va M_aa^-1 = X^T */
   const double *K = m->K;
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < nj; j++) {
       double s = 0;
       for (int c = 0; c < 3; c++) s += Si[3 * i + c] * X[j * 3 + c];
-      dec->Mcr[i * nj + j] = m->drive == RR_DRIVE_COMPLIANT ? -s * K[j] : 0.0;
+      dec->Mcr[i * nj + j] = -s * K[j];
     }
 
   /* Eq. 11 as printed: M_cr (theta_s - theta_a) + C_VA term */
@@ -149,7 +172,6 @@ rr_Status rr_decompose(const rr_Model *m, rr_Data *d, const double *theta,
   int undamped = 1;
   for (int j = 0; j < nj; j++)
     if (m->D[j] != 0) undamped = 0;
-  dec->paper_applies = m->drive == RR_DRIVE_COMPLIANT && undamped &&
-                       m->friction.model == RR_FRICTION_NONE;
+  dec->paper_applies = undamped && m->friction.model == RR_FRICTION_NONE;
   return RR_OK;
 }

@@ -81,6 +81,16 @@ static double check(rr_Model *m, unsigned *seed) {
     for (int i = 0; i < 3; i++)
       for (int j = 0; j < 3; j++) assert_true(fabs(dec->S[3 * i + j] - dec->S[3 * j + i]) < 1e-14);
     assert_true(dec->S[0] > 0 && dec->S[4] > 0 && dec->S[8] > 0);
+    if (rr_model_drive(m) == RR_DRIVE_PRESCRIBED) {
+      /* Eq. 10-11's spring form does not apply (K -> infinity); Eq. 7 with
+       * the joints on the reference does, exactly, whatever the friction */
+      assert_false(dec->spring_form);
+      assert_false(dec->paper_applies);
+      double pv = rel(dec->prescribed_v, dec->thetaddot_v);
+      if (!(pv < 1e-10)) fail_msg("prescribed Eq. 7 form differs by %.3g (relative)", pv);
+      continue;
+    }
+    assert_true(dec->spring_form);
     worst_paper = fmax(worst_paper, rel(dec->eq11_paper, dec->thetaddot_v));
   }
   rr_decomposition_destroy(dec);

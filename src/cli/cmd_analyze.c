@@ -21,7 +21,10 @@ static void usage(FILE *f) {
           "  - along the run (every output step) the largest Eq. 7 residual and the\n"
           "    largest differences between Eq. 11 and the forward dynamics.\n"
           "Eq. 11 as printed neglects ground forces and joint damping: it agrees to\n"
-          "round-off only with friction.model none and drive.damping 0.\n\n"
+          "round-off only with friction.model none and drive.damping 0. It does not\n"
+          "apply to drive.type prescribed (K -> infinity: M_cr is unbounded, theta_s -\n"
+          "theta_a zero); there Eq. 7 with the joints on the reference, theta_v_ddot =\n"
+          "M_vv^-1 (tau_vf - c_v - M_va theta_s_ddot), is compared instead.\n\n"
           "options:\n"
           "  --at T            time of the decomposition (s), 0 <= T <= simulation.duration\n"
           "  --set KEY=VALUE   override a problem key (repeatable)\n"
@@ -59,7 +62,8 @@ typedef struct Checks {
   char message[512];
   long samples;
   double eq7, eq11_general, eq11_paper; /* largest relative values */
-  double eq7_t, general_t, paper_t;
+  double eq7_t, general_t, paper_t;      /* eq11_paper, paper_t: the prescribed form
+                                          * for a prescribed drive */
 } Checks;
 
 /* the decomposition of state y at time t */
@@ -93,7 +97,7 @@ static int check_sample(const rr_Observation *o, const double *y, void *user) {
   double r7 = norm(dec->eq7_residual, 3) / scale;
   double acc = norm(dec->thetaddot_v, 3) + 1e-300;
   double rg = diff3(dec->eq11_general, dec->thetaddot_v) / acc;
-  double rp = diff3(dec->eq11_paper, dec->thetaddot_v) / acc;
+  double rp = diff3(dec->spring_form ? dec->eq11_paper : dec->prescribed_v, dec->thetaddot_v) / acc;
   if (r7 > c->eq7) { c->eq7 = r7; c->eq7_t = o->t; }
   if (rg > c->eq11_general) { c->eq11_general = rg; c->general_t = o->t; }
   if (rp > c->eq11_paper) { c->eq11_paper = rp; c->paper_t = o->t; }
@@ -114,16 +118,25 @@ static void print_decomposition(const rr_Decomposition *dec, double t, const dou
   print_matrix("tau_af", dec->tau_af, 1, nj);
   print_matrix("tau_a", dec->tau_a, 1, nj);
   print_matrix("S = M_vv - M_va M_aa^-1 M_av", dec->S, 3, 3);
-  print_matrix("M_cr = -S^-1 M_va M_aa^-1 K_a (Eq. 10)", dec->Mcr, 3, nj);
+  if (dec->spring_form)
+    print_matrix("M_cr = -S^-1 M_va M_aa^-1 K_a (Eq. 10)", dec->Mcr, 3, nj);
+  else
+    printf("  M_cr (Eq. 10): not defined for a prescribed drive (K -> infinity)\n");
   print_matrix("theta_dot^T C_VA theta_dot (Eq. 11)", dec->cva, 1, 3);
   printf("  theta_v_ddot:\n");
   printf("    forward dynamics (Eq. 1)  %14.7e %14.7e %14.7e\n", dec->thetaddot_v[0],
          dec->thetaddot_v[1], dec->thetaddot_v[2]);
   printf("    Eq. 11, general form      %14.7e %14.7e %14.7e\n", dec->eq11_general[0],
          dec->eq11_general[1], dec->eq11_general[2]);
-  printf("    Eq. 11 as printed         %14.7e %14.7e %14.7e%s\n", dec->eq11_paper[0],
-         dec->eq11_paper[1], dec->eq11_paper[2],
-         dec->paper_applies ? "" : "   (neglects tau_f and D here)");
+  if (dec->spring_form)
+    printf("    Eq. 11 as printed         %14.7e %14.7e %14.7e%s\n", dec->eq11_paper[0],
+           dec->eq11_paper[1], dec->eq11_paper[2],
+           dec->paper_applies ? "" : "   (neglects tau_f and D here)");
+  else
+    printf("    Eq. 7, theta_a = theta_s  %14.7e %14.7e %14.7e   (prescribed: M_vv^-1 (tau_vf - "
+           "c_v - M_va theta_s_ddot))\n"
+           "    Eq. 11 as printed         does not apply to a prescribed drive\n",
+           dec->prescribed_v[0], dec->prescribed_v[1], dec->prescribed_v[2]);
   print_matrix("Eq. 7 residual", dec->eq7_residual, 1, 3);
 }
 
@@ -209,9 +222,16 @@ int rr_cmd_analyze(int argc, char **argv) {
   printf("  max |Eq. 7 residual| / |terms|                    %.3e  (t = %g s)\n", c.eq7, c.eq7_t);
   printf("  max |Eq. 11 general - forward| / |theta_v_ddot|    %.3e  (t = %g s)\n",
          c.eq11_general, c.general_t);
-  printf("  max |Eq. 11 as printed - forward| / |theta_v_ddot| %.3e  (t = %g s)%s\n",
-         c.eq11_paper, c.paper_t,
-         c.dec->paper_applies ? "" : "  [a model difference: Eq. 11 omits tau_f and D]");
+  if (c.dec->spring_form)
+    printf("  max |Eq. 11 as printed - forward| / |theta_v_ddot| %.3e  (t = %g s)%s\n",
+           c.eq11_paper, c.paper_t,
+           c.dec->paper_applies ? "" : "  [a model difference: Eq. 11 omits tau_f and D]");
+  else
+    printf("  max |Eq. 7 (theta_a = theta_s) - forward| / |theta_v_ddot| %.3e  (t = %g s)\n"
+           "  Eq. 11 as printed: does not apply to a prescribed drive (its spring term M_cr\n"
+           "  (theta_s - theta_a) is unbounded times zero); Eq. 7 with the joints on the\n"
+           "  reference is compared instead\n",
+           c.eq11_paper, c.paper_t);
 done:
   free(y);
   rr_sim_destroy(sim);

@@ -39,6 +39,14 @@ grep -q "keep me" "$WORK/keep.csv" || fail "a failed run overwrote its --out fil
 # --- analyze ---
 run 0 -- analyze "$P" --at 0.2 --set simulation.duration=0.3 --set friction.model=none
 stdout_has "M_cr"; stdout_has "Schur|S = M_vv"; stdout_has "Eq. 7 residual"; stdout_has "along the run"
+# a prescribed drive: Eq. 11's spring form does not apply (it was printed,
+# 2.2 off, and blamed on tau_f and D with both zero); Eq. 7 with the joints on
+# the reference is compared instead, to round-off
+run 0 -- analyze "$P" --set drive.type=prescribed --set friction.model=none --set simulation.duration=0.3
+stdout_has "Eq. 11 as printed: does not apply to a prescribed drive"
+stdout_has "M_cr \(Eq. 10\): not defined for a prescribed drive"
+stdout_has "max \|Eq. 7 \(theta_a = theta_s\) - forward\| / \|theta_v_ddot\| [0-9.]+e-1[0-9]"
+if grep -q "a model difference" "$WORK/out"; then fail "analyze, prescribed: blames tau_f and D"; fi
 run 2 -- analyze "$P" --at 99; stderr_has "outside the run"
 run 2 -- analyze "$P" --at abc; stderr_has "not a finite number"
 
