@@ -1,6 +1,7 @@
 /* cmd_plan.c: `rootless plan PROBLEM.yaml [--target X,Y,PHI] [--out RESULT.json]
  * [--trajectory FILE.csv] [--warm-start RESULT.json]`: find the gait that
  * takes the head to a target pose, verify it, and report. */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdlib.h>
@@ -90,8 +91,12 @@ static int progress(const rr_PlanProgress *p, void *user) {
 static int write_result(const rr_PlanResult *r, const rr_Problem *p, int partial, const char *out) {
   char err[512] = "writing the result failed";
   if (!out) {
-    if (rr_result_write_json(r, p, partial, stdout) == RR_OK && fflush(stdout) == 0) return 0;
-    rr_cli_error("plan", "writing the result to standard output failed");
+    errno = 0;
+    if (rr_result_write_json(r, p, partial, stdout) == RR_OK && fflush(stdout) == 0 &&
+        !ferror(stdout))
+      return 0;
+    rr_cli_error("plan", "writing standard output failed%s%s", errno ? ": " : "",
+                 errno ? strerror(errno) : "");
     return -1;
   }
   rr_AtomicFile af;
@@ -131,7 +136,10 @@ static int row(const rr_Observation *o, const double *y, void *user) {
 }
 
 /* The verified gait's motion, simulated once more at the verification
- * tolerance: as a trajectory CSV in simulate's columns and/or an animation. */
+ * tolerance: as a trajectory CSV in simulate's columns and/or an animation.
+ * Returns 0 or the exit code: RR_EXIT_INPUT when a file cannot be written
+ * (a missing directory, a full device), RR_EXIT_NUMERIC when the replay
+ * itself fails, RR_EXIT_INTERNAL when out of memory. */
 static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r,
                   const char *csv, const char *html) {
   char err[512];
@@ -140,14 +148,14 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
   int have_tr = 0, code = 0;
   if (csv && rr_atomic_open(&af, csv, err, sizeof err) != 0) {
     rr_cli_error("plan", "--trajectory: %s", err);
-    return -1;
+    return RR_EXIT_INPUT;
   }
   if (html && (rr_atomic_open(&ah, html, err, sizeof err) != 0 ||
                rr_trajectory_init(&tr, p->name[0] ? p->name : p->source, rr_model_njoints(m)) != 0)) {
-    rr_cli_error("plan", "--animate: %s", err);
+    rr_cli_error("plan", "--animate: %s", ah.f ? "out of memory" : err);
     if (csv) rr_atomic_abort(&af);
     if (ah.f) rr_atomic_abort(&ah);
-    return -1;
+    return ah.f ? RR_EXIT_INTERNAL : RR_EXIT_INPUT;
   }
   have_tr = html != NULL;
   rr_Problem q = *p;
@@ -167,11 +175,11 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
                    w.err, csv && html ? "trajectory or animation" : csv ? "trajectory" : "animation");
     else
       rr_cli_error("plan", "replaying the gait: %s", w.failed ? w.err : res.message);
-    code = -1;
+    code = w.failed ? w.failed : rr_cli_exit_code(res.status);
   }
   if (!code && csv && rr_atomic_commit(&af, err, sizeof err) != 0) {
     rr_cli_error("plan", "--trajectory: %s", err);
-    code = -1;
+    code = RR_EXIT_INPUT;
   }
   if (!code && html) {
     /* the target as the plan saw it; a free position component shows no target */
@@ -181,7 +189,7 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
     if (rr_animate_write(ah.f, &tr, p->length, &t, p->name[0] ? p->name : p->source) != 0 ||
         rr_atomic_commit(&ah, err, sizeof err) != 0) {
       rr_cli_error("plan", "--animate: %s", err);
-      code = -1;
+      code = RR_EXIT_INPUT;
     }
   }
   if (csv && code) rr_atomic_abort(&af);
@@ -337,9 +345,13 @@ int rr_cmd_plan(int argc, char **argv) {
   if (!quiet) summary(&r, p);
   code = r.status == RR_PLAN_REACHED ? RR_EXIT_OK : RR_EXIT_NUMERIC;
   if (write_result(&r, p, 0, pa.out) != 0) code = RR_EXIT_INPUT;
-  if ((pa.trajectory || pa.animate) && r.status != RR_PLAN_FAILED &&
-      replay(p, m, &r, pa.trajectory, pa.animate) != 0)
-    code = code ? code : RR_EXIT_NUMERIC;
+  if ((pa.trajectory || pa.animate) && r.status != RR_PLAN_FAILED) {
+    /* an unwritable file is bad input (2) whatever the plan's outcome, as for
+     * --out; a replay that fails numerically is a numerical failure (3) */
+    int rc = replay(p, m, &r, pa.trajectory, pa.animate);
+    if (rc == RR_EXIT_INPUT) code = RR_EXIT_INPUT;
+    else if (rc) code = code ? code : rc;
+  }
 done:
   rr_plan_result_free(&r);
   rr_plan_result_free(&warm);

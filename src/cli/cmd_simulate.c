@@ -1,4 +1,5 @@
 /* cmd_simulate.c: `rootless simulate PROBLEM.yaml [--set K=V]... [--out FILE.csv]` */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdlib.h>
@@ -60,6 +61,7 @@ static int sample(const rr_Observation *o, const double *y, void *user) {
 static int copy_to_stdout(FILE *f) {
   char buf[1 << 15];
   size_t k;
+  errno = 0;
   rewind(f);
   while ((k = fread(buf, 1, sizeof buf, f)) > 0)
     if (fwrite(buf, 1, k, stdout) != k) return -1;
@@ -133,7 +135,8 @@ int rr_cmd_simulate(int argc, char **argv) {
     int bad = out ? rr_atomic_commit(&af, err, sizeof err) : copy_to_stdout(f);
     if (!out) fclose(f);
     if (bad) {
-      rr_cli_error("simulate", "%s", out ? err : "writing standard output failed");
+      if (out) rr_cli_error("simulate", "%s", err);
+      else rr_cli_error("simulate", "writing standard output failed: %s", strerror(errno));
       code = RR_EXIT_INPUT;
     }
   }

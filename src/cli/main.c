@@ -1,4 +1,5 @@
 /* main.c: `rootless COMMAND ...`: dispatch to one file per subcommand. */
+#include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
@@ -57,6 +58,20 @@ static void usage(FILE *f) {
           "The model is described in docs/MODEL.md; problem keys in README.md.\n");
 }
 
+/* Whatever a command printed to standard output (analyze's report, library
+ * query and info, --help) must have reached it: a full disk or a closed pipe
+ * is an unusable output, exit 2, never a silent 0. */
+static int stdout_checked(const char *cmd, int code) {
+  errno = 0;
+  /* a command that failed has said why (simulate and plan check their own
+   * writes to standard output) */
+  if (fflush(stdout) == 0 && !ferror(stdout)) return code;
+  if (code != RR_EXIT_OK) return code;
+  fprintf(stderr, "rootless%s%s: writing standard output failed%s%s\n", cmd ? " " : "",
+          cmd ? cmd : "", errno ? ": " : "", errno ? strerror(errno) : "");
+  return RR_EXIT_INPUT;
+}
+
 int main(int argc, char **argv) {
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
@@ -72,14 +87,15 @@ int main(int argc, char **argv) {
   }
   if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
     usage(stdout);
-    return RR_EXIT_OK;
+    return stdout_checked(NULL, RR_EXIT_OK);
   }
   if (!strcmp(argv[1], "--version")) {
     printf("rootless %s\n", ROOTLESS_VERSION);
-    return RR_EXIT_OK;
+    return stdout_checked(NULL, RR_EXIT_OK);
   }
   for (int i = 0; i < NCOMMANDS; i++)
-    if (!strcmp(argv[1], commands[i].name)) return commands[i].fn(argc - 1, argv + 1);
+    if (!strcmp(argv[1], commands[i].name))
+      return stdout_checked(commands[i].name, commands[i].fn(argc - 1, argv + 1));
   fprintf(stderr, "rootless: unknown command '%s' (try rootless --help)\n", argv[1]);
   return RR_EXIT_INPUT;
 }

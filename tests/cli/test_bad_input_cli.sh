@@ -196,6 +196,27 @@ fi
 if [ -c /dev/full ]; then
   run 2 -- simulate "$B" --quiet --out /dev/full; stderr_has "writing '/dev/full' failed: No space left"
   [ -c /dev/full ] || fail "--out /dev/full replaced the device node"
+  # plan's --trajectory on a full device is a write failure (2), not a
+  # numerical one (it exited 3)
+  run 2 -- plan "$F" --quiet --out "$JSON" --trajectory /dev/full
+  stderr_has "--trajectory: writing '/dev/full' failed: No space left"
+  rm -f "$JSON"
+  # standard output on a full device: every command says so and exits 2
+  # (analyze exited 0 in silence)
+  full() {
+    local pat=$1; shift
+    CHECKS=$((CHECKS + 1)); LAST="rootless $* >/dev/full"
+    "$ROOTLESS" "$@" >/dev/full 2>"$WORK/err"
+    local got=$?
+    [ "$got" = 2 ] || fail "$LAST: exit $got, expected 2"
+    stderr_has "$pat: writing standard output failed: No space left"
+  }
+  full 'rootless analyze' analyze "$B" --quiet
+  full 'rootless simulate' simulate "$B" --quiet
+  full 'rootless plan' plan "$F" --quiet
+  full 'rootless library' library --help
+  full 'rootless' --help
+  full 'rootless' --version
 fi
 # devices and links are written in place, never renamed over
 run 0 -- simulate "$B" --quiet --out /dev/null
