@@ -631,6 +631,12 @@ rr_Status rr_sim_advance(rr_Sim *s, double tout, double *y) {
     char *name = CVodeGetReturnFlagName(f);
     rr_Status st = s->rhs_status != RR_OK ? s->rhs_status : RR_ERR_INTEGRATOR;
     if (st == RR_ERR_NONFINITE) st = RR_ERR_INTEGRATOR;
+    if (st == RR_ERR_INTERRUPTED) {
+      /* asked to stop: not a CVODES failure, whatever flag it returns */
+      snprintf(s->err, sizeof s->err, "interrupted at t = %.6g s", (double)tret);
+      free(name);
+      return st;
+    }
     snprintf(s->err, sizeof s->err, "integration stopped at t = %.9g s (asked for %.9g s): %s%s%s%s%s",
              (double)tret, tout, name ? name : "CV_UNKNOWN", s->rhs_err[0] ? ": " : "",
              s->rhs_err, s->cv_err[0] ? " [" : "", s->cv_err[0] ? s->cv_err : "");

@@ -126,6 +126,8 @@ int rr_cmd_simulate(int argc, char **argv) {
     if (s.failed)
       rr_cli_error("simulate", "%s: the trajectory is not finite: %s; no output written",
                    p->source, s.err);
+    else if (res.status == RR_ERR_INTERRUPTED)
+      rr_cli_error("simulate", "%s; no output written", res.message);
     else
       rr_cli_error("simulate", "%s: %s", p->source, res.message);
     if (out) rr_atomic_abort(&af);

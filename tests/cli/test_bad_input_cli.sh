@@ -266,7 +266,7 @@ interrupt() {
   local got=$?
   [ "$got" = 130 ] || fail "$LAST: exit $got, expected 130; stderr: $(tail -c 300 "$WORK/err")"
 }
-long_sim() { echo simulate "$P" --set simulation.duration=100000 --out "$OUT"; }
+long_sim() { echo simulate "$P" --set simulation.duration=100000 --quiet --out "$OUT"; }
 # simulate's summary is not shown on a pipe, so wait for the temporary file
 sig_sim() {
   local sig=$1
@@ -280,7 +280,10 @@ sig_sim() {
   wait "$pid"
   local got=$?
   [ "$got" = 130 ] || fail "$LAST: exit $got, expected 130"
-  stderr_has "interrupted"
+  # one clean line, not CVODES' "CV_RHSFUNC_FAIL: interrupted [... unrecoverable ...]"
+  stderr_has "^rootless simulate: interrupted at t = [0-9.e+]+ s; no output written$"
+  [ "$(wc -l <"$WORK/err")" = 1 ] || fail "$LAST: more than one line on stderr: $(head -c 400 "$WORK/err")"
+  if grep -q "CV_\|unrecoverable" "$WORK/err"; then fail "$LAST: CVODES' failure text shown"; fi
   no_file "$OUT"
 }
 sig_sim INT
