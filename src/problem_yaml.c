@@ -1075,6 +1075,21 @@ static void link_model(rr_Problem *p) {
     axis_resolved(p, a, &p->library.axis[a].from, &p->library.axis[a].to);
 }
 
+/* A library check's message, "KEY: reason" when it names a key: reported at
+ * that key's line and column (or its override), else at the file. */
+static rr_Status report_check(Loader *L, const char *fallback_key, const char *msg) {
+  const char *colon = strstr(msg, ": ");
+  if (colon && (size_t)(colon - msg) < PATH_LEN) {
+    char key[PATH_LEN];
+    snprintf(key, sizeof key, "%.*s", (int)(colon - msg), msg);
+    int i = find_key(key);
+    if (i >= 0 && SCHEMA[i].kind != K_SECTION)
+      return report(L, RR_ERR_INPUT, locate_key(L, (size_t)i), SCHEMA[i].path, "%s%s", colon + 2,
+                    L->keyn[i] ? "" : " (the default)");
+  }
+  return report(L, RR_ERR_INPUT, NOWHERE, fallback_key, "%s", msg);
+}
+
 /* The library's own checks, so that nothing the schema missed slips through. */
 static rr_Status library_checks(Loader *L) {
   char msg[256] = "";
@@ -1082,13 +1097,12 @@ static rr_Status library_checks(Loader *L) {
   if (!m) return report(L, RR_ERR_INPUT, NOWHERE, "", "model: %s", msg);
   rr_model_destroy(m);
   if (rr_sim_options_check(&L->p->sim, msg, (int)sizeof msg) != RR_OK)
-    return report(L, RR_ERR_INPUT, NOWHERE, "", "%s", msg);
+    return report_check(L, "", msg);
   if (rr_plan_options_check(&L->p->plan, NULL, msg, (int)sizeof msg) != RR_OK)
-    return report(L, RR_ERR_INPUT, NOWHERE, "plan", "%s", msg);
+    return report_check(L, "plan", msg);
   rr_Gait g;
   rr_problem_gait(L->p, &g);
-  if (rr_gait_check(&g, msg, (int)sizeof msg) != RR_OK)
-    return report(L, RR_ERR_INPUT, NOWHERE, "", "%s", msg);
+  if (rr_gait_check(&g, msg, (int)sizeof msg) != RR_OK) return report_check(L, "", msg);
   char key[64] = "library";
   if (L->p->library.kind != RR_LIBRARY_NONE &&
       rr_library_spec_check(L->p, key, sizeof key, msg, (int)sizeof msg) != RR_OK) {

@@ -32,10 +32,23 @@ rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, int errlen) {
   if (!(o->output_step > 0) || !isfinite(o->output_step))
     return bad(err, errlen, "simulation.output_step: must be a finite number > 0");
   if (o->duration / o->output_step > RR_MAX_OUTPUT_STEPS) {
-    char msg[160];
-    snprintf(msg, sizeof msg,
-             "simulation.output_step: duration / output_step = %.3g output steps, more than %.0e",
-             o->duration / o->output_step, RR_MAX_OUTPUT_STEPS);
+    /* Too many rows: blame an output step finer than the default, else the
+     * duration (1e308 s is too long at any sensible step; duration /
+     * output_step may be inf, which is no count to print). */
+    char msg[200];
+    const double ratio = o->duration / o->output_step;
+    if (o->output_step < rr_default_sim_options().output_step)
+      snprintf(msg, sizeof msg,
+               "simulation.output_step: %.3g s over simulation.duration %.3g s is %.3g output "
+               "steps, more than %.0e (use output_step >= %.3g s)",
+               o->output_step, o->duration, ratio, RR_MAX_OUTPUT_STEPS,
+               o->duration / RR_MAX_OUTPUT_STEPS);
+    else
+      snprintf(msg, sizeof msg,
+               "simulation.duration: %.3g s at simulation.output_step %.3g s is more than %.0e "
+               "output steps (at this step, at most %.3g s)",
+               o->duration, o->output_step, RR_MAX_OUTPUT_STEPS,
+               o->output_step * RR_MAX_OUTPUT_STEPS);
     return bad(err, errlen, msg);
   }
   if (!(o->rtol >= RR_RTOL_MIN && o->rtol <= RR_RTOL_MAX)) {

@@ -441,6 +441,12 @@ static BadCase BAD[] = {
      "simulation.atol", HAS("must be in [1e-16, 0.001]", "got 1e300")},
     {"verify_atol_above_ceiling", VALID "plan:\n  verify_atol: 0.01\n", SET(NULL), RR_ERR_INPUT,
      15, 16, "plan.verify_atol", HAS("must be in [1e-16, 0.001]")},
+    /* too many output steps: at the key to blame (it had no line, and a huge
+     * duration blamed output_step with "inf output steps") */
+    {"output_steps_fine", ROBOT GAIT INITIAL SIM "  output_step: 1e-9\n", SET(NULL), RR_ERR_INPUT,
+     14, 16, "simulation.output_step", HAS("1e+09 output steps", "more than 1e+07")},
+    {"output_steps_long", ROBOT GAIT INITIAL "simulation:\n  duration: 1e308\n", SET(NULL),
+     RR_ERR_INPUT, 13, 13, "simulation.duration", HAS("more than 1e+07 output steps", "at most 1e+05 s")},
     {"duration_zero", ROBOT GAIT INITIAL "simulation:\n  duration: 0\n", SET(NULL), RR_ERR_INPUT,
      13, 13, "simulation.duration", HAS("must be > 0")},
     {"duration_negative", ROBOT GAIT INITIAL "simulation:\n  duration: -2\n", SET(NULL),

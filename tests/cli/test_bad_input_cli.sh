@@ -95,7 +95,20 @@ sim 2 "robot.links takes a value, not keys" "$B" --set robot.links.count=3
 # --- huge numbers ---
 sim 2 'robot.links: integer out of range' "$B" --set robot.links=99999999999999999999
 sim 2 'robot.mass: not a finite number: 1e999 is out of range' "$B" --set robot.mass=1e999
-sim 2 'simulation.output_step: .*output steps, more than 1e\+07' "$B" --set simulation.duration=1e300
+# too many output steps: the key at fault, at its place (it blamed output_step
+# with "inf output steps", at no line)
+sim 2 'set simulation.duration=1e300: simulation.duration: 1e\+300 s at simulation.output_step 0.01 s is more than 1e\+07 output steps' "$B" --set simulation.duration=1e300
+{ head -3 "$B"; printf 'simulation:\n  duration: 1e308\n'; } >"$WORK/long.yaml"
+sim 2 'long.yaml:5:13: simulation.duration: 1e\+308 s at .* more than 1e\+07 output steps \(at this step, at most 1e\+05 s\)$' "$WORK/long.yaml"
+problem fine.yaml <<'Y'
+robot: {links: 3, length: 0.1, mass: 0.1, inertia: 0.1}
+gait: {amplitude: 0.5, frequency: 3.0, phase_lag: 2.0}
+initial: {head: [0, 0, 0]}
+simulation:
+  duration: 10
+  output_step: 1e-9
+Y
+sim 2 'fine.yaml:6:16: simulation.output_step: 1e-09 s over simulation.duration 10 s is 1e\+10 output steps, more than 1e\+07' "$WORK/fine.yaml"
 sim 3 'not finite' "$B" --set gait.frequency=1e300
 sim 3 'not positive definite' "$B" --set robot.length=1e200
 
