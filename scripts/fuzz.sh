@@ -30,7 +30,7 @@ for target in problem result library; do
   mkdir -p "$corpus"
   case $target in
     problem)
-      for f in problems/*.yaml tests/data/problems/*.yaml; do
+      for f in problems/*.yaml problems/bench/*.yaml problems/library/*.yaml tests/data/problems/*.yaml; do
         cp "$f" "$corpus/$(echo "$f" | tr / -)"
       done ;;
     result) cp tests/fuzz/seeds/result/*.json "$corpus/" ;;
