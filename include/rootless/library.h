@@ -51,7 +51,7 @@
  * either pose is left out.
  *
  * The database (SQLite, WAL journal, synchronous FULL) is described with its
- * tables in README.md ("Gait libraries") and at the top of src/library_db.c. */
+ * tables in README.md ("`rootless library`") and at the top of src/library_db.c. */
 #ifndef ROOTLESS_LIBRARY_H
 #define ROOTLESS_LIBRARY_H
 

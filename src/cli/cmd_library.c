@@ -19,8 +19,12 @@ static void usage(FILE *f) {
           "       rootless library info --db FILE.db\n\n"
           "Gait libraries: tables of what gaits do (kind motion: the motion per gait cycle\n"
           "over a grid of gait parameters) or of plans to target poses (kind targets), kept\n"
-          "in SQLite. `rootless library SUBCOMMAND --help` for each; README.md (Gait\n"
-          "libraries) for the spec format, the schema and the metrics.\n");
+          "in SQLite. `rootless library SUBCOMMAND --help` for each; README.md\n"
+          "(`rootless library`) for the spec format, the schema and the metrics.\n\n"
+          "exit codes: 0 ok, 1 internal error (a database write failed), 2 bad input\n"
+          "(usage, a spec, a file that is not a library or one of another spec, an\n"
+          "unusable output path), 3 build: entries left undone because their worker died,\n"
+          "130 interrupted (build: run again to resume)\n");
 }
 
 /* --- shared bits ---------------------------------------------------------------------- */
@@ -105,7 +109,9 @@ static void query_usage(FILE *f) {
           "  d = sqrt(dx^2 + dy^2 + (RHO dphi)^2)\n"
           "with dphi wrapped to [-pi, pi] for poses, and RHO (m/rad) by default L/sqrt(12),\n"
           "L the robot's length. --reached: only entries whose plan reached its target.\n"
-          "One line per entry on standard output, nearest first, after a header line.\n");
+          "One line per entry on standard output, nearest first, after a header line.\n\n"
+          "exit codes: 0 ok, 2 bad input (usage, a file that is not a library, a query\n"
+          "of the wrong kind)\n");
 }
 
 typedef struct QueryArgs {
@@ -228,10 +234,12 @@ static void export_usage(FILE *f) {
   fprintf(f,
           "usage: rootless library export --db FILE.db [--csv FILE.csv] [--spec FILE.yaml]\n\n"
           "--csv: every entry, a header row and one row per entry in grid order, every\n"
-          "column of the library's table (README.md, Gait libraries); an empty cell for a\n"
+          "column of the library's table (README.md, `rootless library`); an empty cell for a\n"
           "missing value. --spec: the resolved spec the library was built for (build with\n"
           "it to resume a build elsewhere). `-` is standard output. Files are written whole\n"
-          "or not at all.\n");
+          "or not at all.\n\n"
+          "exit codes: 0 ok, 2 bad input (usage, a file that is not a library, an unusable\n"
+          "output path or standard output)\n");
 }
 
 typedef struct ExportArgs {
@@ -299,7 +307,8 @@ static int cmd_export(int argc, char **argv) {
 static void info_usage(FILE *f) {
   fprintf(f, "usage: rootless library info --db FILE.db\n\n"
              "What a library is: its kind, grid, robot, how many entries it holds by status,\n"
-             "and its spec and robot hashes.\n");
+             "and its spec and robot hashes.\n\n"
+             "exit codes: 0 ok, 2 bad input (usage, a file that is not a library)\n");
 }
 
 static int info_opt(int val, const char *arg, void *user) {

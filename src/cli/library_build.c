@@ -583,7 +583,7 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
   if ((*spec)->library.kind == RR_LIBRARY_NONE) {
     rr_cli_error("library build",
                  "%s: not a library spec: it needs a library: section with kind motion or targets "
-                 "(see README.md, Gait libraries)",
+                 "(see README.md, `rootless library`)",
                  (*spec)->source);
     return RR_EXIT_INPUT;
   }

@@ -50,9 +50,12 @@ static void usage(FILE *f) {
   fprintf(f,
           "\nexit codes:\n"
           "  0    success\n"
-          "  1    internal error (out of memory, a bug)\n"
-          "  2    bad input: usage, problem file (FILE:LINE:COL: key: reason), unusable output path\n"
-          "  3    numerical failure: integrator, singularity, solver; target not reached\n"
+          "  1    internal error (out of memory, a bug), or a helper program missing or\n"
+          "       failing (gnuplot for plot)\n"
+          "  2    bad input: usage, problem file (FILE:LINE:COL: key: reason), unusable output\n"
+          "       path or standard output\n"
+          "  3    numerical failure: integrator, singularity, non-finite output, solver;\n"
+          "       target not reached\n"
           "  130  interrupted (SIGINT, SIGTERM); no output file is left behind, but for\n"
           "       plan's best finished start, written marked \"partial\": true\n\n"
           "The model is described in docs/MODEL.md; problem keys in README.md.\n");

@@ -12,6 +12,18 @@ run 0 -- --help; stdout_has "simulate"; stdout_has "exit codes"
 run 0 -- --version; stdout_has "^rootless [0-9]+\.[0-9]+"
 run 0 -- simulate --help; stdout_has "usage: rootless simulate"
 run 0 -- analyze --help; stdout_has "usage: rootless analyze"
+# the exit codes agree: --help, every command's --help and README's table
+run 0 -- --help; stdout_has "1 +internal error.*helper program missing"; stdout_has "gnuplot"
+stdout_has "target not reached"
+for c in simulate analyze plan bench library plot animate "library build" "library query" \
+  "library export" "library info"; do
+  run 0 -- $c --help; stdout_has "exit codes: "
+done
+run 0 -- library --help; stdout_has 'README.md\s*$|\(`rootless library`\)'
+if grep -q "Gait libraries)" "$WORK/out"; then fail "library --help names a README section that is not there"; fi
+grep -q '^### `rootless library`' "$SRC/README.md" || fail "README has no rootless library section"
+grep -Eq '^\| 1 \|.*gnuplot' "$SRC/README.md" || fail "README exit code 1 lacks gnuplot"
+grep -Eq '^\| 3 \|.*target not reached' "$SRC/README.md" || fail "README exit code 3 lacks target not reached"
 run 2 -- frobnicate; stderr_has "unknown command"
 run 2 -- simulate; stderr_has "no problem file"
 run 2 -- simulate "$P" --bogus; stderr_has "unknown option"
