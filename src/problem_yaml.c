@@ -263,7 +263,8 @@ static const Key SCHEMA[] = {
 
     SECTION("nominal"),
     {KEY("nominal.type", K_ENUM, model.nominal), .names = NOMINAL_NAMES},
-    {KEY("nominal.base", K_REALS, model.base), .count = 2},
+    {KEY("nominal.base", K_REALS, model.base), .count = 2, GE(-RR_MAX_COORDINATE),
+     LE(RR_MAX_COORDINATE)},
     {KEY("nominal.singular_distance", K_REAL, model.singular_distance), GT(0)},
 
     SECTION("friction"),
@@ -291,14 +292,15 @@ static const Key SCHEMA[] = {
     {KEY("gait.phase0", K_REAL, phase0)},
 
     SECTION("initial"),
-    {KEY("initial.head", K_REALS, head), .flags = REQ, .count = 3},
+    {KEY("initial.head", K_REALS, head), .flags = REQ, .count = 3, GE(-RR_MAX_COORDINATE),
+     LE(RR_MAX_COORDINATE)},
     {KEY("initial.nominal_rates", K_ENUM, nominal_rates), .names = RATES_NAMES},
 
     SECTION("simulation"),
     {KEY("simulation.duration", K_REAL, sim.duration), .flags = REQ, GT(0)},
     {KEY("simulation.output_step", K_REAL, sim.output_step), GT(0), .check = check_output_step},
-    {KEY("simulation.rtol", K_REAL, sim.rtol), GE(1e-15), LT(1)},
-    {KEY("simulation.atol", K_REAL, sim.atol), GT(0)},
+    {KEY("simulation.rtol", K_REAL, sim.rtol), GE(RR_RTOL_MIN), LE(RR_RTOL_MAX)},
+    {KEY("simulation.atol", K_REAL, sim.atol), GE(RR_ATOL_MIN), LE(RR_ATOL_MAX)},
     {KEY("simulation.method", K_ENUM, sim.method), .names = METHOD_NAMES},
     {KEY("simulation.linear_solver", K_ENUM, sim.linear_solver), .names = LINSOL_NAMES},
     {KEY("simulation.max_steps", K_LONG, sim.max_steps), GE(1)},
@@ -331,10 +333,10 @@ static const Key SCHEMA[] = {
     {KEY("plan.torque_limit", K_REAL, plan.torque_limit), GE(0)},
     {KEY("plan.starts", K_INT, plan.starts), GE(1), LE(256)},
     {KEY("plan.derivative_check", K_BOOL, plan.derivative_check)},
-    {KEY("plan.rtol", K_REAL, plan.rtol), GE(1e-15), LT(1)},
-    {KEY("plan.atol", K_REAL, plan.atol), GT(0)},
-    {KEY("plan.verify_rtol", K_REAL, plan.verify_rtol), GE(1e-15), LT(1)},
-    {KEY("plan.verify_atol", K_REAL, plan.verify_atol), GT(0)},
+    {KEY("plan.rtol", K_REAL, plan.rtol), GE(RR_RTOL_MIN), LE(RR_RTOL_MAX)},
+    {KEY("plan.atol", K_REAL, plan.atol), GE(RR_ATOL_MIN), LE(RR_ATOL_MAX)},
+    {KEY("plan.verify_rtol", K_REAL, plan.verify_rtol), GE(RR_RTOL_MIN), LE(RR_RTOL_MAX)},
+    {KEY("plan.verify_atol", K_REAL, plan.verify_atol), GE(RR_ATOL_MIN), LE(RR_ATOL_MAX)},
     {KEY("plan.sens_errcon", K_BOOL, plan.sens_errcon)},
     {KEY("plan.derivatives", K_ENUM, plan.derivatives), .names = DERIV_NAMES},
     {KEY("plan.energy_smoothing", K_REAL, plan.energy_smoothing), GT(0)},
@@ -1073,6 +1075,21 @@ static void link_model(rr_Problem *p) {
     axis_resolved(p, a, &p->library.axis[a].from, &p->library.axis[a].to);
 }
 
+/* A library check's message, "KEY: reason" when it names a key: reported at
+ * that key's line and column (or its override), else at the file. */
+static rr_Status report_check(Loader *L, const char *fallback_key, const char *msg) {
+  const char *colon = strstr(msg, ": ");
+  if (colon && (size_t)(colon - msg) < PATH_LEN) {
+    char key[PATH_LEN];
+    snprintf(key, sizeof key, "%.*s", (int)(colon - msg), msg);
+    int i = find_key(key);
+    if (i >= 0 && SCHEMA[i].kind != K_SECTION)
+      return report(L, RR_ERR_INPUT, locate_key(L, (size_t)i), SCHEMA[i].path, "%s%s", colon + 2,
+                    L->keyn[i] ? "" : " (the default)");
+  }
+  return report(L, RR_ERR_INPUT, NOWHERE, fallback_key, "%s", msg);
+}
+
 /* The library's own checks, so that nothing the schema missed slips through. */
 static rr_Status library_checks(Loader *L) {
   char msg[256] = "";
@@ -1080,13 +1097,12 @@ static rr_Status library_checks(Loader *L) {
   if (!m) return report(L, RR_ERR_INPUT, NOWHERE, "", "model: %s", msg);
   rr_model_destroy(m);
   if (rr_sim_options_check(&L->p->sim, msg, (int)sizeof msg) != RR_OK)
-    return report(L, RR_ERR_INPUT, NOWHERE, "", "%s", msg);
+    return report_check(L, "", msg);
   if (rr_plan_options_check(&L->p->plan, NULL, msg, (int)sizeof msg) != RR_OK)
-    return report(L, RR_ERR_INPUT, NOWHERE, "plan", "%s", msg);
+    return report_check(L, "plan", msg);
   rr_Gait g;
   rr_problem_gait(L->p, &g);
-  if (rr_gait_check(&g, msg, (int)sizeof msg) != RR_OK)
-    return report(L, RR_ERR_INPUT, NOWHERE, "", "%s", msg);
+  if (rr_gait_check(&g, msg, (int)sizeof msg) != RR_OK) return report_check(L, "", msg);
   char key[64] = "library";
   if (L->p->library.kind != RR_LIBRARY_NONE &&
       rr_library_spec_check(L->p, key, sizeof key, msg, (int)sizeof msg) != RR_OK) {

@@ -95,10 +95,32 @@ sim 2 "robot.links takes a value, not keys" "$B" --set robot.links.count=3
 # --- huge numbers ---
 sim 2 'robot.links: integer out of range' "$B" --set robot.links=99999999999999999999
 sim 2 'robot.mass: not a finite number: 1e999 is out of range' "$B" --set robot.mass=1e999
-sim 2 'simulation.output_step: .*output steps, more than 1e\+07' "$B" --set simulation.duration=1e300
+# too many output steps: the key at fault, at its place (it blamed output_step
+# with "inf output steps", at no line)
+sim 2 'set simulation.duration=1e300: simulation.duration: 1e\+300 s at simulation.output_step 0.01 s is more than 1e\+07 output steps' "$B" --set simulation.duration=1e300
+{ head -3 "$B"; printf 'simulation:\n  duration: 1e308\n'; } >"$WORK/long.yaml"
+sim 2 'long.yaml:5:13: simulation.duration: 1e\+308 s at .* more than 1e\+07 output steps \(at this step, at most 1e\+05 s\)$' "$WORK/long.yaml"
+problem fine.yaml <<'Y'
+robot: {links: 3, length: 0.1, mass: 0.1, inertia: 0.1}
+gait: {amplitude: 0.5, frequency: 3.0, phase_lag: 2.0}
+initial: {head: [0, 0, 0]}
+simulation:
+  duration: 10
+  output_step: 1e-9
+Y
+sim 2 'fine.yaml:6:16: simulation.output_step: 1e-09 s over simulation.duration 10 s is 1e\+10 output steps, more than 1e\+07' "$WORK/fine.yaml"
 sim 3 'not finite' "$B" --set gait.frequency=1e300
 sim 3 'not positive definite' "$B" --set robot.length=1e200
 
+# a head 1e300 m away was accepted, and d2 = |head - base| was inf in every row
+sim 2 'initial.head\[0\]: must be in \[-1000000, 1000000\], got 1e300' "$P" --set nominal.type=PPR --set 'initial.head=[1e300,0,0]'
+sim 2 'nominal.base\[1\]: must be in \[-1000000, 1000000\], got -1e7' "$B" --set 'nominal.base=[0,-1e7]'
+# the writer's last guard: a value that overflows anyway (ke = qd'Mq/2 with
+# masses of 1e300 kg) fails the run, exit 3, naming the column and time, and
+# no file (nor anything on standard output) holds inf
+sim 3 'not finite: column ke is inf at t = 0 s; no output written' "$B" --set robot.mass=1e300 --set robot.inertia=1e300 --set gait.frequency=1e5
+run 3 -- simulate "$B" --set robot.mass=1e300 --set robot.inertia=1e300 --set gait.frequency=1e5
+if [ -s "$WORK/out" ]; then fail "a non-finite trajectory reached standard output"; fi
 # --- NaN and infinity ---
 sim 2 'gait.amplitude: not a finite number: -.inf' "$B" --set gait.amplitude=-.inf
 sim 2 'robot.length\[1\]: not a finite number: .NaN' "$B" --set 'robot.length=[0.1,.NaN,0.1]'
@@ -120,16 +142,29 @@ sim 2 'drive.damping: must be >= 0, got -1' "$B" --set drive.damping=-1
 sim 2 'nominal.singular_distance: must be > 0, got 0' "$B" --set nominal.singular_distance=0
 
 # --- tolerances and steps out of range ---
-sim 2 'simulation.rtol: must be in \[1e-15, 1\), got 1$' "$B" --set simulation.rtol=1
-sim 2 'simulation.rtol: must be in \[1e-15, 1\), got 1e-16' "$B" --set simulation.rtol=1e-16
-sim 2 'simulation.atol: must be > 0, got 0' "$B" --set simulation.atol=0
-sim 2 'simulation.atol: must be > 0, got -1e-10' "$B" --set simulation.atol=-1e-10
+# tolerances in [1e-15, 1e-2] (rtol) and [1e-16, 1e-3] (atol): past the
+# ceilings paper-8r's trajectory is not the model's (atol 1e300 put its head
+# at 3.7e25 m and exited 0)
+sim 2 'simulation.rtol: must be in \[1e-15, 0.01\], got 1$' "$B" --set simulation.rtol=1
+sim 2 'simulation.rtol: must be in \[1e-15, 0.01\], got 0.02' "$B" --set simulation.rtol=0.02
+sim 2 'simulation.rtol: must be in \[1e-15, 0.01\], got 1e-16' "$B" --set simulation.rtol=1e-16
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 0$' "$B" --set simulation.atol=0
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got -1e-10' "$B" --set simulation.atol=-1e-10
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 1e-17' "$B" --set simulation.atol=1e-17
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 1$' "$B" --set simulation.atol=1
+sim 2 'simulation.atol: must be in \[1e-16, 0.001\], got 1e300' "$P" --set simulation.atol=1e300
+run 0 -- simulate "$B" --quiet --set simulation.rtol=1e-2 --set simulation.atol=1e-3 --out "$OUT" ||
+  fail "the largest tolerances should be accepted"
+rm -f "$OUT"
 sim 2 'simulation.output_step: must be > 0, got 0' "$B" --set simulation.output_step=0
 sim 2 'simulation.output_step: must be <= simulation.duration' "$B" --set simulation.output_step=5
 sim 2 'simulation.max_steps: must be >= 1, got 0' "$B" --set simulation.max_steps=0
 sim 2 'simulation.max_step: must be >= 0, got -1' "$B" --set simulation.max_step=-1
-expect 2 'plan.rtol: must be in \[1e-15, 1\), got 2' -- plan "$F" --set plan.rtol=2 --out "$JSON"
-expect 2 'plan.verify_atol: must be > 0, got 0' -- plan "$F" --set plan.verify_atol=0 --out "$JSON"
+expect 2 'plan.rtol: must be in \[1e-15, 0.01\], got 2' -- plan "$F" --set plan.rtol=2 --out "$JSON"
+expect 2 'plan.atol: must be in \[1e-16, 0.001\], got 0.1' -- plan "$F" --set plan.atol=0.1 --out "$JSON"
+expect 2 'plan.verify_rtol: must be in \[1e-15, 0.01\], got 0.5' -- plan "$F" --set plan.verify_rtol=0.5 --out "$JSON"
+expect 2 'plan.verify_atol: must be in \[1e-16, 0.001\], got 0$' -- plan "$F" --set plan.verify_atol=0 --out "$JSON"
+expect 2 'plan.verify_atol: must be in \[1e-16, 0.001\], got 1e300' -- plan "$F" --set plan.verify_atol=1e300 --out "$JSON"
 expect 2 'target.tolerance.position: must be > 0, got 0' -- plan "$F" --set target.tolerance.position=0 --out "$JSON"
 expect 2 'target.tolerance.heading: must be > 0, got -1' -- plan "$F" --set target.tolerance.heading=-1 --out "$JSON"
 
@@ -174,6 +209,27 @@ fi
 if [ -c /dev/full ]; then
   run 2 -- simulate "$B" --quiet --out /dev/full; stderr_has "writing '/dev/full' failed: No space left"
   [ -c /dev/full ] || fail "--out /dev/full replaced the device node"
+  # plan's --trajectory on a full device is a write failure (2), not a
+  # numerical one (it exited 3)
+  run 2 -- plan "$F" --quiet --out "$JSON" --trajectory /dev/full
+  stderr_has "--trajectory: writing '/dev/full' failed: No space left"
+  rm -f "$JSON"
+  # standard output on a full device: every command says so and exits 2
+  # (analyze exited 0 in silence)
+  full() {
+    local pat=$1; shift
+    CHECKS=$((CHECKS + 1)); LAST="rootless $* >/dev/full"
+    "$ROOTLESS" "$@" >/dev/full 2>"$WORK/err"
+    local got=$?
+    [ "$got" = 2 ] || fail "$LAST: exit $got, expected 2"
+    stderr_has "$pat: writing standard output failed: No space left"
+  }
+  full 'rootless analyze' analyze "$B" --quiet
+  full 'rootless simulate' simulate "$B" --quiet
+  full 'rootless plan' plan "$F" --quiet
+  full 'rootless library' library --help
+  full 'rootless' --help
+  full 'rootless' --version
 fi
 # devices and links are written in place, never renamed over
 run 0 -- simulate "$B" --quiet --out /dev/null
@@ -223,7 +279,7 @@ interrupt() {
   local got=$?
   [ "$got" = 130 ] || fail "$LAST: exit $got, expected 130; stderr: $(tail -c 300 "$WORK/err")"
 }
-long_sim() { echo simulate "$P" --set simulation.duration=100000 --out "$OUT"; }
+long_sim() { echo simulate "$P" --set simulation.duration=100000 --quiet --out "$OUT"; }
 # simulate's summary is not shown on a pipe, so wait for the temporary file
 sig_sim() {
   local sig=$1
@@ -237,7 +293,10 @@ sig_sim() {
   wait "$pid"
   local got=$?
   [ "$got" = 130 ] || fail "$LAST: exit $got, expected 130"
-  stderr_has "interrupted"
+  # one clean line, not CVODES' "CV_RHSFUNC_FAIL: interrupted [... unrecoverable ...]"
+  stderr_has "^rootless simulate: interrupted at t = [0-9.e+]+ s; no output written$"
+  [ "$(wc -l <"$WORK/err")" = 1 ] || fail "$LAST: more than one line on stderr: $(head -c 400 "$WORK/err")"
+  if grep -q "CV_\|unrecoverable" "$WORK/err"; then fail "$LAST: CVODES' failure text shown"; fi
   no_file "$OUT"
 }
 sig_sim INT

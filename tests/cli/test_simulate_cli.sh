@@ -12,6 +12,18 @@ run 0 -- --help; stdout_has "simulate"; stdout_has "exit codes"
 run 0 -- --version; stdout_has "^rootless [0-9]+\.[0-9]+"
 run 0 -- simulate --help; stdout_has "usage: rootless simulate"
 run 0 -- analyze --help; stdout_has "usage: rootless analyze"
+# the exit codes agree: --help, every command's --help and README's table
+run 0 -- --help; stdout_has "1 +internal error.*helper program missing"; stdout_has "gnuplot"
+stdout_has "target not reached"
+for c in simulate analyze plan bench library plot animate "library build" "library query" \
+  "library export" "library info"; do
+  run 0 -- $c --help; stdout_has "exit codes: "
+done
+run 0 -- library --help; stdout_has 'README.md\s*$|\(`rootless library`\)'
+if grep -q "Gait libraries)" "$WORK/out"; then fail "library --help names a README section that is not there"; fi
+grep -q '^### `rootless library`' "$SRC/README.md" || fail "README has no rootless library section"
+grep -Eq '^\| 1 \|.*gnuplot' "$SRC/README.md" || fail "README exit code 1 lacks gnuplot"
+grep -Eq '^\| 3 \|.*target not reached' "$SRC/README.md" || fail "README exit code 3 lacks target not reached"
 run 2 -- frobnicate; stderr_has "unknown command"
 run 2 -- simulate; stderr_has "no problem file"
 run 2 -- simulate "$P" --bogus; stderr_has "unknown option"
@@ -39,6 +51,14 @@ grep -q "keep me" "$WORK/keep.csv" || fail "a failed run overwrote its --out fil
 # --- analyze ---
 run 0 -- analyze "$P" --at 0.2 --set simulation.duration=0.3 --set friction.model=none
 stdout_has "M_cr"; stdout_has "Schur|S = M_vv"; stdout_has "Eq. 7 residual"; stdout_has "along the run"
+# a prescribed drive: Eq. 11's spring form does not apply (it was printed,
+# 2.2 off, and blamed on tau_f and D with both zero); Eq. 7 with the joints on
+# the reference is compared instead, to round-off
+run 0 -- analyze "$P" --set drive.type=prescribed --set friction.model=none --set simulation.duration=0.3
+stdout_has "Eq. 11 as printed: does not apply to a prescribed drive"
+stdout_has "M_cr \(Eq. 10\): not defined for a prescribed drive"
+stdout_has "max \|Eq. 7 \(theta_a = theta_s\) - forward\| / \|theta_v_ddot\| [0-9.]+e-1[0-9]"
+if grep -q "a model difference" "$WORK/out"; then fail "analyze, prescribed: blames tau_f and D"; fi
 run 2 -- analyze "$P" --at 99; stderr_has "outside the run"
 run 2 -- analyze "$P" --at abc; stderr_has "not a finite number"
 
