@@ -21,6 +21,7 @@ typedef struct rr_BenchProblem {
   int links;
   int nparams;            /* gait variables (4 per node, and T when free) */
   int ok;                 /* loaded and checked; skipped otherwise */
+  char *error;            /* why it was skipped (owned; NULL when ok) */
   int ordinal;            /* 1-based among the problems that run */
 } rr_BenchProblem;
 

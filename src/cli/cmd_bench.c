@@ -5,6 +5,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -26,8 +27,9 @@ static void usage(FILE *f) {
           DEFAULT_DIR ") with every solver, each plan in a process of its own, and write\n"
           "DIR/bench.csv (one row per problem and solver) and DIR/summary.md (success rates,\n"
           "medians, ratios to Ipopt). A problem that does not load is reported by name and\n"
-          "skipped; the rest still run. Each run's plan result and messages are kept in\n"
-          "DIR/runs/.\n\n"
+          "skipped; the rest still run. When none loads (a mistyped path, a --set that\n"
+          "fails for every problem) nothing runs and nothing in DIR is touched. Each run's\n"
+          "plan result and messages are kept in DIR/runs/.\n\n"
           "options:\n"
           "  --solvers LIST     comma-separated (default: all): ipopt, nlopt:cobyla, nlopt:bobyqa,\n"
           "                     nlopt:neldermead, nlopt:sbplx, nlopt:direct, nlopt:crs2, nlopt:isres\n"
@@ -40,7 +42,8 @@ static void usage(FILE *f) {
           "  --quiet            no progress and no per-run lines on standard error\n"
           "  --help             this text\n\n"
           "exit codes: 0 every problem ran, 1 a worker crashed, 2 bad usage or a problem that\n"
-          "did not load (the others still ran), 130 interrupted (no output written)\n");
+          "did not load (the others still ran; none loaded: nothing written), 130 interrupted\n"
+          "(no output written)\n");
 }
 
 typedef struct BenchArgs {
@@ -216,12 +219,24 @@ static char *stem_of(const char *path) {
   return s;
 }
 
+/* why bp is skipped, kept until every problem has been tried (see report_skips) */
+static void skip(rr_BenchProblem *bp, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void skip(rr_BenchProblem *bp, const char *fmt, ...) {
+  char msg[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  free(bp->error);
+  bp->error = strdup(msg);
+}
+
 /* load and check one problem for every solver; 0 when it can run */
 static int check_problem(rr_Bench *b, rr_BenchProblem *bp) {
   rr_Problem *p = NULL;
   rr_ProblemError perr;
   if (rr_problem_load(bp->path, b->sets, b->nsets, &p, &perr) != RR_OK) {
-    rr_cli_error("bench", "skipping %s: %s", bp->name, perr.message);
+    skip(bp, "%s", perr.message);
     return -1;
   }
   char err[512];
@@ -229,7 +244,7 @@ static int check_problem(rr_Bench *b, rr_BenchProblem *bp) {
     rr_PlanOptions o = p->plan;
     snprintf(o.solver, sizeof o.solver, "%s", b->solvers[s]);
     if (rr_plan_options_check(&o, &p->target, err, sizeof err) != RR_OK) {
-      rr_cli_error("bench", "skipping %s: %s: %s", bp->name, bp->path, err);
+      skip(bp, "%s: %s", bp->path, err);
       rr_problem_free(p);
       return -1;
     }
@@ -259,10 +274,9 @@ static int load_problems(rr_Bench *b, char **paths, int n) {
     paths[i] = NULL;
     bp->name = stem_of(bp->path);
     if (!bp->name) return -1;
-    for (int j = 0; j < i; j++)
+    for (int j = 0; j < i && bp->ok == 0; j++)
       if (!strcmp(b->problems[j].name, bp->name)) {
-        rr_cli_error("bench", "skipping %s: another problem is named %s (%s)", bp->path, bp->name,
-                     b->problems[j].path);
+        skip(bp, "another problem is named %s (%s)", bp->name, b->problems[j].path);
         bp->ok = -1;
       }
     if (bp->ok == 0) bp->ok = check_problem(b, bp) == 0;
@@ -271,6 +285,30 @@ static int load_problems(rr_Bench *b, char **paths, int n) {
     if (bp->ok) bp->ordinal = ++b->nrunnable;
   }
   return bad;
+}
+
+/* Say why each skipped problem was skipped. An override that fails the same
+ * way for every problem ("--set plan.bogus=1: plan.bogus: unknown key") is
+ * bad usage, not a bad problem set: it is reported once. Returns 0, or -1
+ * when nothing can run (then nothing is to be written). */
+static int report_skips(const rr_Bench *b) {
+  const char *first = b->nproblems > 0 ? b->problems[0].error : NULL;
+  int same = b->nrunnable == 0 && first && !strncmp(first, "--set ", 6);
+  for (int i = 1; same && i < b->nproblems; i++)
+    same = b->problems[i].error && !strcmp(b->problems[i].error, first);
+  if (same) {
+    rr_cli_error("bench", "%s (the same for every problem; nothing run, nothing written)", first);
+    return -1;
+  }
+  for (int i = 0; i < b->nproblems; i++)
+    if (!b->problems[i].ok)
+      rr_cli_error("bench", "skipping %s: %s", b->problems[i].name,
+                   b->problems[i].error ? b->problems[i].error : "out of memory");
+  if (b->nrunnable == 0) {
+    rr_cli_error("bench", "no problem loaded: nothing run, and nothing written to %s", b->out);
+    return -1;
+  }
+  return 0;
 }
 
 static int make_runs(rr_Bench *b) {
@@ -331,6 +369,7 @@ static void bench_free(rr_Bench *b) {
     free(b->problems[p].path);
     free(b->problems[p].name);
     free(b->problems[p].description);
+    free(b->problems[p].error);
   }
   free(b->problems);
   free(b->runs);
@@ -363,6 +402,9 @@ static int run_bench(rr_Bench *b, const BenchArgs *a, int argc, char **argv) {
   for (int i = 0; i < n; i++) free(paths[i]);
   free(paths);
   if (skipped < 0 || make_runs(b) != 0) return RR_EXIT_INTERNAL;
+  /* nothing loaded (a mistyped path, a bad --set): the output directory,
+   * which may hold a committed bench, is left as it is */
+  if (report_skips(b) != 0) return RR_EXIT_INPUT;
   if (code == RR_EXIT_INPUT) skipped++; /* a directory that could not be read */
   if (prepare_out(b) != 0) return RR_EXIT_INPUT;
   command_line(b, argc, argv);

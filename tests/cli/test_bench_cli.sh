@@ -13,7 +13,11 @@ field() { awk -F, -v p="$2" -v s="$3" -v f="$4" '$1 == p && $2 == s { print $f }
 
 # --- the whole directory, every solver: the malformed file skipped by name -------
 cp "$DATA"/*.yaml "$WORK/"
+# the outputs replace earlier ones by rename: a hard link to the old file keeps it
+mkdir -p "$WORK/res" && echo old >"$WORK/old.csv" && ln "$WORK/old.csv" "$WORK/res/bench.csv"
 run 2 -- bench "$WORK" --jobs 2 --out "$WORK/res"
+[ "$(cat "$WORK/old.csv")" = old ] || fail "bench.csv was written in place, not by rename"
+ls "$WORK/res"/*.tmp.* >/dev/null 2>&1 && fail "temporary files left in the output directory"
 stderr_has "skipping broken: .*broken.yaml:[0-9]+:[0-9]+: simulation.durration: unknown key"
 stderr_has "1 problem file did not load and was skipped"
 stderr_has "\[16/16\] problem  2 of 2"
@@ -65,6 +69,33 @@ run 0 -- bench "$DATA/unreachable.yaml" --solvers nlopt:isres --timeout 0.5 --ou
   --set plan.nlopt.maxeval=1000000
 [ "$(field "$WORK/slow/bench.csv" unreachable nlopt:isres 3)" = failed ] || fail "a timed-out run is not failed"
 stderr_has "timed out after"
+
+# --- nothing loads: nothing run, nothing written, earlier results untouched -------
+mkdir -p "$WORK/kept/runs"
+echo committed >"$WORK/kept/bench.csv"
+echo committed >"$WORK/kept/summary.md"
+kept() {
+  [ "$(cat "$WORK/kept/bench.csv")" = committed ] || fail "$LAST: bench.csv overwritten"
+  [ "$(cat "$WORK/kept/summary.md")" = committed ] || fail "$LAST: summary.md overwritten"
+  [ -z "$(ls -A "$WORK/kept/runs")" ] || fail "$LAST: wrote into runs/"
+}
+run 2 -- bench "$SRC/problems/bnch" --out "$WORK/kept"
+stderr_has "skipping bnch: .*bnch: cannot open"
+stderr_has "no problem loaded: nothing run, and nothing written"
+kept
+run 2 -- bench /nonexistent --out "$WORK/kept"
+stderr_has "no problem loaded"
+kept
+run 2 -- bench /nonexistent --out "$WORK/never"
+[ -e "$WORK/never" ] && fail "$LAST: made the output directory"
+# an override that fails for every problem is one usage error, not n skips
+run 2 -- bench "$DATA/reach.yaml" "$DATA/unreachable.yaml" --set plan.bogus=1 --out "$WORK/kept"
+stderr_has "^rootless bench: --set plan.bogus=1: plan.bogus: unknown key 'bogus'.*same for every problem"
+grep -q skipping "$WORK/err" && fail "$LAST: a bad --set reported as skipped problems"
+[ "$(wc -l <"$WORK/err")" = 1 ] || fail "$LAST: expected one line: $(head -c 400 "$WORK/err")"
+kept
+run 2 -- bench "$DATA" --set plan.bogus=1 --out "$WORK/kept"
+kept
 
 # --- bad input ----------------------------------------------------------------------
 run 2 -- bench "$DATA" --solvers ipopt,nlopt:simplex --out "$WORK/bad"
