@@ -112,12 +112,27 @@ static int parse(int argc, char **argv, BenchArgs *a, rr_Bench *b) {
   return -1;
 }
 
-/* --solvers into b->solvers, each checked by the planner's own option check */
+/* --solvers into b->solvers, each checked by the planner's own option check;
+ * an empty name (ipopt,,nlopt:cobyla or a trailing comma) or one given twice
+ * is an error, not silently dropped */
 static int parse_solvers(const char *list, rr_Bench *b) {
-  char buf[1024], *save = NULL, err[512];
+  char buf[1024], err[512];
+  if (strlen(list) >= sizeof buf) {
+    rr_cli_error("bench", "--solvers: the list is too long");
+    return -1;
+  }
   snprintf(buf, sizeof buf, "%s", list);
-  for (char *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+  int k = 0;
+  for (char *next = buf, *t; next; k++) {
+    t = next;
+    next = strchr(t, ',');
+    if (next) *next++ = '\0';
     while (*t == ' ') t++;
+    for (size_t n = strlen(t); n > 0 && t[n - 1] == ' '; n--) t[n - 1] = '\0';
+    if (!*t) {
+      rr_cli_error("bench", "--solvers: solver %d of '%s' is empty", k + 1, list);
+      return -1;
+    }
     rr_PlanOptions o = rr_default_plan_options();
     if (strlen(t) >= sizeof o.solver || b->nsolvers == RR_BENCH_MAX_SOLVERS) {
       rr_cli_error("bench", "--solvers: '%.40s' is too long, or too many solvers", t);
@@ -134,10 +149,6 @@ static int parse_solvers(const char *list, rr_Bench *b) {
         return -1;
       }
     snprintf(b->solvers[b->nsolvers++], sizeof b->solvers[0], "%s", t);
-  }
-  if (b->nsolvers == 0) {
-    rr_cli_error("bench", "--solvers: no solver given");
-    return -1;
   }
   return 0;
 }

@@ -101,6 +101,16 @@ kept
 run 2 -- bench "$DATA" --solvers ipopt,nlopt:simplex --out "$WORK/bad"
 stderr_has "unknown solver 'nlopt:simplex'"
 no_file "$WORK/bad/bench.csv"
+for list in "ipopt,,nlopt:cobyla" "ipopt," ",ipopt" "" " " "ipopt, ,nlopt:cobyla"; do
+  run 2 -- bench "$DATA" --solvers "$list" --out "$WORK/bad"
+  stderr_has "--solvers: solver [0-9]+ of '.*' is empty"
+  no_file "$WORK/bad/bench.csv"
+done
+for list in "ipopt,ipopt" "nlopt:cobyla,ipopt, nlopt:cobyla"; do
+  run 2 -- bench "$DATA" --solvers "$list" --out "$WORK/bad"
+  stderr_has "--solvers: '.*' given twice"
+  no_file "$WORK/bad/bench.csv"
+done
 run 2 -- bench "$WORK/no-such-dir" --out "$WORK/bad"
 run 2 -- bench "$DATA" --repeat 0 --out "$WORK/bad"
 run 2 -- bench "$DATA" --jobs x --out "$WORK/bad"
