@@ -167,16 +167,25 @@ static void announce(const rr_Bench *b, const rr_BenchRun *r, int done, rr_Progr
           b->solvers[r->solver], r->status, r->wall_time, rep, r->note[0] ? "  " : "", r->note);
 }
 
+/* the progress line: runs finished of the total, how many are running now,
+ * and the longest-running one (finished and running are counted apart:
+ * "run 3 of 4" at 75% read as if the third were still going) */
 static void show_progress(const rr_Bench *b, int done, rr_Progress *pg) {
-  int current = -1;
-  for (int i = 0; i < b->nruns && current < 0; i++)
-    if (b->runs[i].state != RR_RUN_DONE) current = i;
-  char detail[200] = "";
-  if (current >= 0) {
-    const rr_BenchRun *r = &b->runs[current];
-    snprintf(detail, sizeof detail, "run %d of %d, problem %d of %d (%s)", done, b->nruns,
-             b->problems[r->problem].ordinal, b->nrunnable, b->problems[r->problem].name);
-  }
+  const rr_BenchRun *oldest = NULL;
+  int running = 0;
+  for (int i = 0; i < b->nruns; i++)
+    if (b->runs[i].state == RR_RUN_RUNNING) {
+      running++;
+      if (!oldest || b->runs[i].started < oldest->started) oldest = &b->runs[i];
+    }
+  char detail[256];
+  int at = snprintf(detail, sizeof detail, "%d of %d runs finished, %d running", done, b->nruns,
+                    running);
+  if (oldest && at > 0 && (size_t)at < sizeof detail)
+    snprintf(detail + at, sizeof detail - (size_t)at, " (%s%s: problem %d of %d, %s %s)",
+             running > 1 ? "longest " : "", running > 1 ? "running" : "now",
+             b->problems[oldest->problem].ordinal, b->nrunnable, b->problems[oldest->problem].name,
+             b->solvers[oldest->solver]);
   rr_progress_update(pg, (double)done / (b->nruns > 0 ? b->nruns : 1), detail);
 }
 

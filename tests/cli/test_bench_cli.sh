@@ -97,6 +97,18 @@ kept
 run 2 -- bench "$DATA" --set plan.bogus=1 --out "$WORK/kept"
 kept
 
+# --- the progress line on a terminal: finished and running counted apart ----------
+# (script(1) gives the bench a pseudo-terminal; the line shows after 1 s)
+if command -v script >/dev/null 2>&1; then
+  CHECKS=$((CHECKS + 1))
+  script -qec "'$ROOTLESS' bench '$DATA/reach.yaml' --solvers ipopt,nlopt:cobyla,nlopt:bobyqa,nlopt:isres \
+    --timeout 2 --set plan.nlopt.maxeval=1000000 --out '$WORK/tty'" /dev/null >"$WORK/tty.txt" 2>&1
+  tr '\r' '\n' <"$WORK/tty.txt" >"$WORK/tty.lines"
+  grep -q '75\.0%  3 of 4 runs finished, 1 running (now: problem 1 of 1, reach nlopt:isres)' "$WORK/tty.lines" ||
+    fail "progress line: $(grep '%' "$WORK/tty.lines" | tail -1)"
+  grep -Eq 'run [0-9]+ of [0-9]+,' "$WORK/tty.lines" && fail "progress line still says 'run N of M'"
+fi
+
 # --- bad input ----------------------------------------------------------------------
 run 2 -- bench "$DATA" --solvers ipopt,nlopt:simplex --out "$WORK/bad"
 stderr_has "unknown solver 'nlopt:simplex'"
