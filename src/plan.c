@@ -164,6 +164,34 @@ void rr__plan_errors(const rr_Target *t, const double reached[3], double *pos, d
   *head = isnan(t->pose[2]) ? 0 : wrap(reached[2] - t->pose[2]);
 }
 
+/* joint torques at (t, y): the compliant drive's, or for the prescribed drive
+ * the torques that hold the joints on the reference (as in the trajectory
+ * CSV, rr_observe); ref holds 3 nj, acc 3 */
+static rr_Status torques_at(const rr_Model *m, rr_Data *d, const rr_Gait *g, double t,
+                            const double *y, double *ref, double *acc, double *tau) {
+  const int nj = rr_model_njoints(m), n = nj + 3;
+  rr_gait_reference(g, t, nj, ref, ref + nj, ref + 2 * nj);
+  if (rr_model_drive(m) == RR_DRIVE_COMPLIANT) {
+    rr_drive_torques(m, y + 3, y + n + 3, ref, ref + nj, tau);
+    return RR_OK;
+  }
+  return rr_forward_dynamics_prescribed(m, d, y, y + 3, ref, ref + nj, ref + 2 * nj, acc, tau);
+}
+
+static rr_Status peak_torque(const rr_Model *m, rr_Data *d, const rr_Gait *g, double t,
+                             const double *y, double *work, rr_PlanResult *r) {
+  const int nj = rr_model_njoints(m);
+  double *tau = work + 3 * nj + 3;
+  rr_Status st = torques_at(m, d, g, t, y, work, work + 3 * nj, tau);
+  for (int j = 0; j < nj && st == RR_OK; j++)
+    if (fabs(tau[j]) > r->peak_torque || r->peak_torque_joint == 0) {
+      r->peak_torque = fabs(tau[j]);
+      r->peak_torque_time = t;
+      r->peak_torque_joint = j + 1;
+    }
+  return st;
+}
+
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
                           int errlen) {
@@ -175,9 +203,12 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   rr_Sim *sim = rr_sim_create(m, &so, err, errlen);
   rr_Data *d = rr_data_create(m);
   const int nx = rr_model_nstates(m), nj = rr_model_njoints(m);
-  double *y = malloc((size_t)(nx + 3 + nj) * sizeof(double)), *th = y ? y + nx : NULL;
+  double *y = malloc((size_t)(nx + 3 + nj + 4 * nj + 3) * sizeof(double)), *th = y ? y + nx : NULL;
+  double *work = y ? th + 3 + nj : NULL;
   rr_Status st = (sim && d && y) ? RR_OK : RR_ERR_MEMORY;
   rr_Gait g = rr_plan_result_gait(r);
+  r->peak_torque = r->peak_torque_time = 0.0;
+  r->peak_torque_joint = 0;
   if (st == RR_OK)
     st = rr_initial_state(m, &g, 0.0, prob->head, prob->nominal_rates, y, err, errlen);
   if (st == RR_OK) {
@@ -185,7 +216,17 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
     st = rr_sim_set_energy_smoothing(sim, opt->energy_smoothing);
   }
   if (st == RR_OK) st = rr_sim_reset(sim, 0.0, y, &g);
-  if (st == RR_OK) st = rr_sim_advance(sim, r->horizon, y);
+  /* the torques along the way, sampled finer than the trajectory CSV's
+   * default output step: the torque limit is a constraint at the nodes only */
+  double T = r->horizon;
+  long samples = RR_PLAN_TORQUE_SAMPLES;
+  if (T / RR_PLAN_TORQUE_STEP > (double)samples) samples = (long)ceil(T / RR_PLAN_TORQUE_STEP);
+  if (st == RR_OK) st = peak_torque(m, d, &g, 0.0, y, work, r);
+  for (long i = 1; i <= samples && st == RR_OK; i++) {
+    double t = i == samples ? T : T * (double)i / (double)samples;
+    st = rr_sim_advance(sim, t, y);
+    if (st == RR_OK) st = peak_torque(m, d, &g, t, y, work, r);
+  }
   if (st != RR_OK && sim && err && err[0] == '\0') snprintf(err, (size_t)errlen, "%s", rr_sim_error(sim));
   if (st == RR_OK) {
     memcpy(th, y, 3 * sizeof(double));
@@ -215,6 +256,10 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   rr_data_destroy(d);
   rr_sim_destroy(sim);
   return st;
+}
+
+int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r) {
+  return opt->torque_limit > 0 && r->peak_torque > opt->torque_limit * (1.0 + RR_PLAN_TORQUE_SLACK);
 }
 
 int rr__plan_within(const rr_PlanProblem *prob, const rr_PlanResult *r) {
@@ -416,15 +461,29 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     snprintf(r->message, sizeof r->message, "the verification run of the returned gait failed: %.400s", verr);
     return RR_OK;
   }
-  if (rr__plan_within(prob, r)) {
+  int over = rr__plan_torque_exceeded(opt, r);
+  if (rr__plan_within(prob, r) && !over) {
     r->status = RR_PLAN_REACHED;
     snprintf(r->message, sizeof r->message, "verified within the tolerance (Ipopt: %s)", out.status);
+  } else if (over && rr__plan_within(prob, r)) {
+    r->status = RR_PLAN_NOT_REACHED;
+    snprintf(r->message, sizeof r->message,
+             "the verified pose is within the tolerance, but the torque limit %.4g N m holds only "
+             "at the shooting nodes: between them |tau_%d| peaks at %.4g N m at t = %.4g s; more "
+             "plan.segments put nodes there (Ipopt: %s)",
+             opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time, out.status);
   } else {
     r->status = out.code == 2 /* Infeasible_Problem_Detected */ ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
     snprintf(r->message, sizeof r->message,
              "the verified pose misses the target by %.3g m and %.3g rad (Ipopt: %s%s%.300s)",
              r->err_position, r->err_heading, out.status, out.eval_error[0] ? "; last failed evaluation: " : "",
              out.eval_error);
+    size_t at = strlen(r->message);
+    if (over && at < sizeof r->message)
+      snprintf(r->message + at, sizeof r->message - at,
+               "; the torque limit %.4g N m, kept at the nodes, is exceeded between them: |tau_%d| "
+               "peaks at %.4g N m at t = %.4g s",
+               opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time);
   }
   return RR_OK;
 }

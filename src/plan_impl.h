@@ -10,10 +10,13 @@ int rr__plan_threads(const rr_PlanOptions *o);
 void rr__plan_guess(const rr_PlanProblem *prob, const rr_PlanOptions *o, int k,
                     rr_GaitParams *out);
 /* Simulate r's gait over r->horizon at the verification tolerance; fill
- * r->head, com, reached, errors and the objective, and count the work. */
+ * r->head, com, reached, errors, the objective and the peak joint torque
+ * (sampled along the way), and count the work. */
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
                           int errlen);
+/* does r's verified peak torque exceed plan.torque_limit (beyond the slack)? */
+int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r);
 /* position and heading errors of a reached pose (free components ignored) */
 void rr__plan_errors(const rr_Target *t, const double reached[3], double *pos, double *head);
 int rr__plan_within(const rr_PlanProblem *prob, const rr_PlanResult *r);

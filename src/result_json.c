@@ -110,13 +110,23 @@ rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int 
   add_number(ob, "value", r->objective);
   add_number(ob, "solver_value", r->solver_objective);
   add_number(o, "iterations", r->iterations);
-  add_number(o, "simulations", r->simulations);
+  /* horizon equivalents are sums of segment shares (1/S, or t/T when the
+   * horizon is free): rounded to 1e-6 so 637 is not 637.00000000007636 */
+  add_number(o, "simulations", round(r->simulations * 1e6) / 1e6);
   add_number(o, "rhs_evaluations", (double)r->rhs_evaluations);
   add_number(o, "wall_time_s", r->wall_time);
   cJSON *st = cJSON_AddObjectToObject(o, "starts");
   add_number(st, "run", r->starts);
   add_number(st, "best", r->start);
   if (r->jacobian_check >= 0) add_number(o, "derivative_check", r->jacobian_check);
+  if (r->peak_torque_joint > 0) {
+    /* over the verified trajectory, not only at the nodes (rootless/plan.h) */
+    cJSON *pt = cJSON_AddObjectToObject(o, "peak_torque");
+    add_number(pt, "value", r->peak_torque);
+    add_number(pt, "t", r->peak_torque_time);
+    add_number(pt, "joint", r->peak_torque_joint);
+    if (p && p->plan.torque_limit > 0) add_number(pt, "limit", p->plan.torque_limit);
+  }
   if (p) {
     char *pj = rr_problem_to_json(p);
     cJSON *pp = pj ? cJSON_Parse(pj) : NULL;

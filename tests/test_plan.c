@@ -73,6 +73,28 @@ static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
   rr_sim_destroy(sim);
 }
 
+/* the largest |tau_j| of gait p->gait over [0, T], sampled every dt
+ * independently of the planner: a compliant 5-link robot (10 states) */
+static double peak_torque_of(const rr_PlanProblem *p, double T, double dt) {
+  rr_SimOptions so = rr_default_sim_options();
+  so.rtol = 1e-10;
+  so.atol = 1e-12;
+  char err[256];
+  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
+  rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
+  double y[14], ref[4], refd[4], tau[4], peak = 0;
+  assert_int_equal(rr_initial_state(p->model, &g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
+  assert_int_equal(rr_sim_reset(sim, 0, y, &g), RR_OK);
+  for (double t = 0; t <= T + 1e-12; t += dt) {
+    if (t > 0) assert_int_equal(rr_sim_advance(sim, t, y), RR_OK);
+    rr_gait_reference(&g, t, 4, ref, refd, NULL);
+    rr_drive_torques(p->model, y + 3, y + 7 + 3, ref, refd, tau);
+    for (int j = 0; j < 4; j++) peak = fmax(peak, fabs(tau[j]));
+  }
+  rr_sim_destroy(sim);
+  return peak;
+}
+
 static void check_derivatives(rr_PlanProblem *p, rr_PlanOptions *o, const char *what) {
   rr_PlanResult r;
   char err[512];
@@ -161,6 +183,28 @@ static void test_reaches_target(void **state) {
   assert_true(hypot(again[0] - p.target.pose[0], again[1] - p.target.pose[1]) <= p.target.tol_position);
   assert_true(fabs(again[0] - r.head[0]) < 1e-8 && fabs(again[1] - r.head[1]) < 1e-8);
   assert_true(r.iterations > 0 && r.simulations > 0 && r.rhs_evaluations > 0);
+  /* the verification's peak |tau_j| is the trajectory's, not the last node's */
+  double peak = peak_torque_of(&q, r.horizon, 1e-3);
+  assert_true(r.peak_torque_joint >= 1 && r.peak_torque_joint <= 4);
+  assert_true(r.peak_torque_time >= 0 && r.peak_torque_time <= r.horizon);
+  if (!(fabs(r.peak_torque - peak) <= 1e-3 * peak))
+    fail_msg("peak torque %.9g, sampled independently %.9g", r.peak_torque, peak);
+  rr_plan_result_free(&r);
+
+  /* a torque limit the end node meets but the motion does not: the node
+   * constraint holds at T only (one segment), so the plan must not count */
+  p.gait.amplitude = 0.4;
+  p.gait.phase_lag = -0.8;
+  o.torque_limit = 0.9 * peak;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  /* (it finds a gait that reaches with the end torque within the limit,
+   * peaking at 0.0197 N m against 0.0177 at t = 0.18 s) */
+  if (r.status == RR_PLAN_REACHED)
+    fail_msg("reached with |tau| %.6g against the limit %.6g: %s", r.peak_torque, o.torque_limit, r.message);
+  assert_true(r.peak_torque > o.torque_limit * (1 + RR_PLAN_TORQUE_SLACK));
+  assert_true(r.err_position <= p.target.tol_position && r.err_heading <= p.target.tol_heading);
+  assert_non_null(strstr(r.message, "holds only at the shooting nodes"));
+  assert_non_null(strstr(r.message, "plan.segments"));
   rr_plan_result_free(&r);
   rr_model_destroy(m);
 }
@@ -226,6 +270,10 @@ static void test_result_round_trip(void **state) {
   r.horizon = 2;
   r.status = RR_PLAN_NOT_REACHED;
   r.err_position = 0.25;
+  r.simulations = 637.00000000007636; /* a sum of segment shares */
+  r.peak_torque = 0.25;
+  r.peak_torque_time = 3.5;
+  r.peak_torque_joint = 4;
   snprintf(r.solver, sizeof r.solver, "ipopt");
   FILE *f = tmpfile();
   assert_int_equal(rr_result_write_json(&r, NULL, 0, f), RR_OK);
@@ -234,6 +282,10 @@ static void test_result_round_trip(void **state) {
   char *text = calloc((size_t)len + 1, 1);
   assert_int_equal(fread(text, 1, (size_t)len, f), (size_t)len);
   fclose(f);
+  /* horizon equivalents without the summation's noise; the peak torque kept */
+  if (!strstr(text, "\"simulations\":\t637,")) fail_msg("simulations written as: %.80s", strstr(text, "\"simulations\""));
+  assert_non_null(strstr(text, "\"peak_torque\":\t{"));
+  assert_non_null(strstr(text, "\"joint\":\t4"));
   rr_PlanResult back;
   char err[256];
   assert_int_equal(rr_result_parse_json(text, "mem", &back, err, sizeof err), RR_OK);

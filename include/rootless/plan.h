@@ -91,7 +91,8 @@ typedef struct rr_PlanOptions {
   rr_Terminal terminal;
   double bounds[4][2];     /* [lo, hi] of (A, omega, beta, gamma) */
   double joint_limit;      /* q_max (rad) */
-  double torque_limit;     /* |tau_j| at the nodes (N m); 0: none */
+  double torque_limit;     /* |tau_j| at the nodes (N m), checked between them by the
+                              verification (RR_PLAN_TORQUE_SLACK); 0: none */
   int starts;              /* deterministic initial guesses, the best verified kept */
   int derivative_check;    /* compare the constraint Jacobian with central differences */
   double rtol, atol;       /* integrator tolerances while iterating */
@@ -116,9 +117,19 @@ rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 ra
 rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
                                 int errlen);
 
+/* The torque limit is a constraint at the shooting nodes only. The
+ * verification samples |tau_j| over the whole verified trajectory (at
+ * RR_PLAN_TORQUE_SAMPLES evenly spaced times or every RR_PLAN_TORQUE_STEP s,
+ * whichever is finer) and a plan whose peak exceeds plan.torque_limit by more
+ * than this relative slack is not reached, whatever its pose. */
+#define RR_PLAN_TORQUE_SLACK 1e-3
+#define RR_PLAN_TORQUE_SAMPLES 2000
+#define RR_PLAN_TORQUE_STEP 0.005
+
 typedef enum rr_PlanStatus {
   RR_PLAN_REACHED = 0,     /* verified pose within the tolerance */
-  RR_PLAN_NOT_REACHED = 1, /* the solver stopped; the verified pose misses the target */
+  RR_PLAN_NOT_REACHED = 1, /* the solver stopped; the verified pose misses the target,
+                              or the torque limit is exceeded between the nodes */
   RR_PLAN_INFEASIBLE = 2,  /* the solver proved the constraints inconsistent, and it misses */
   RR_PLAN_FAILED = 3       /* a numerical failure stopped the plan */
 } rr_PlanStatus;
@@ -152,6 +163,9 @@ typedef struct rr_PlanResult {
   int start;                /* which initial guess gave this result (0-based) */
   int starts;               /* how many were run */
   double jacobian_check;    /* largest relative Jacobian error (derivative_check), else -1 */
+  double peak_torque;       /* the largest |tau_j| over the verified trajectory (N m) */
+  double peak_torque_time;  /* when (s) */
+  int peak_torque_joint;    /* and at which joint (1-based; 0 when there is none) */
 } rr_PlanResult;
 
 void rr_plan_result_free(rr_PlanResult *r); /* frees the arrays, not r */

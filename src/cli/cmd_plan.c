@@ -211,6 +211,12 @@ static void summary(const rr_PlanResult *r, const rr_Problem *p) {
                                                                    : "none",
           r->horizon, r->solver, r->solver_status, r->iterations, r->start + 1, r->starts,
           r->simulations, r->rhs_evaluations, r->wall_time);
+  if (r->peak_torque_joint > 0) {
+    fprintf(stderr, "  torque        peak |tau_%d| = %.4g N m at t = %.4g s", r->peak_torque_joint,
+            r->peak_torque, r->peak_torque_time);
+    if (p->plan.torque_limit > 0) fprintf(stderr, " (limit %.4g N m)", p->plan.torque_limit);
+    fputc('\n', stderr);
+  }
   if (r->jacobian_check >= 0)
     fprintf(stderr, "  derivatives   largest relative Jacobian error vs central differences %.2e\n",
             r->jacobian_check);

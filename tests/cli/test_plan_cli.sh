@@ -36,6 +36,9 @@ for key in solver target reached error gait horizon objective iterations simulat
   grep -q "\"$key\":" "$R" || fail "result lacks \"$key\""
 done
 grep -qi 'nan' "$R" && fail "NaN in the result"
+# horizon equivalents are sums of segment shares: written without summation noise
+grep -Eq '"simulations":[[:space:]]*[0-9]+(\.[0-9]{1,6})?,' "$R" || fail "simulations: $(grep '"simulations"' "$R")"
+grep -q '"peak_torque":' "$R" || fail "result lacks \"peak_torque\""
 [ -s "$WORK/turn.csv" ] || fail "no trajectory"
 grep -q '<canvas' "$WORK/turn.html" || fail "no animation"
 
@@ -55,6 +58,21 @@ run 0 -- plan "$P" --warm-start "$R" --out "$WORK/warm.json"
 [ "$(json "$WORK/warm.json" status)" = reached ] || fail "warm start: $(json "$WORK/warm.json" status)"
 [ "$(json "$WORK/warm.json" iterations)" -le "$(json "$R" iterations)" ] \
   || fail "warm start took more iterations than the cold start"
+
+# --- the torque limit is kept at the nodes only (one segment: at T); the verification
+# checks the whole trajectory, so a plan over the limit between nodes is not reached
+F="$SRC/problems/forward.yaml"
+run 3 -- plan "$F" --set plan.torque_limit=0.22 --out "$WORK/torque.json" --trajectory "$WORK/torque.csv"
+[ "$(json "$WORK/torque.json" status)" = not_reached ] || fail "torque over the limit: status $(json "$WORK/torque.json" status)"
+stderr_has "torque limit 0.22 N m holds only at the shooting nodes: between them \|tau_[0-9]+\| peaks at 0\.2[0-9]* N m at t = [0-9.]+ s; more plan.segments"
+stderr_has "torque +peak \|tau_[0-9]+\| = 0\.2[0-9]* N m at t = [0-9.]+ s \(limit 0.22 N m\)"
+pk=$(awk '/"peak_torque":/ { on = 1 } on && /"value":/ { gsub(/[^0-9.e+-]/, "", $2); print $2; exit }' "$WORK/torque.json")
+# the peak agrees with the torques of the trajectory CSV (its output step is coarser)
+csvpk=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /^tau/) t[i] = 1; next }
+  { for (i in t) { v = $i < 0 ? -$i : $i; if (v > m) m = v } } END { print m }' "$WORK/torque.csv")
+awk -v a="$pk" -v b="$csvpk" 'BEGIN { exit !(a > 0.22 * 1.001 && b <= a * (1 + 1e-6) && b >= a * 0.99) }' ||
+  fail "peak_torque $pk against the trajectory's $csvpk"
+run 0 -- plan "$F" --set plan.torque_limit=0.3 --out "$WORK/torque-ok.json" --quiet
 
 # --- an unreachable target: exit 3, a reason, and the result still written ---
 run 3 -- plan "$P" --target 5,5,0 --set plan.ipopt.max_iter=40 --out "$WORK/far.json"
