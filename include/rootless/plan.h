@@ -130,7 +130,8 @@ typedef enum rr_PlanStatus {
   RR_PLAN_REACHED = 0,     /* verified pose within the tolerance */
   RR_PLAN_NOT_REACHED = 1, /* the solver stopped; the verified pose misses the target,
                               or the torque limit is exceeded between the nodes */
-  RR_PLAN_INFEASIBLE = 2,  /* the solver proved the constraints inconsistent, and it misses */
+  RR_PLAN_INFEASIBLE = 2,  /* Ipopt stopped at a point of local infeasibility (a local
+                              verdict, not a proof), and the verified pose misses */
   RR_PLAN_FAILED = 3       /* a numerical failure stopped the plan */
 } rr_PlanStatus;
 const char *rr_plan_status_str(rr_PlanStatus s); /* "reached", "not_reached", ... */
