@@ -57,17 +57,25 @@ static rr_PlanOptions quick_options(void) {
   return o;
 }
 
-/* the end head pose of the problem's own gait over the horizon */
-static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
+/* a tight simulation of the problem's own gait g, started at t = 0 in y
+ * (the 5-link robot: 14 states at most) */
+static rr_Sim *start_sim(const rr_PlanProblem *p, const rr_Gait *g, double *y) {
   rr_SimOptions so = rr_default_sim_options();
   so.rtol = 1e-10;
   so.atol = 1e-12;
   char err[256];
   rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
+  assert_non_null(sim);
+  assert_int_equal(rr_initial_state(p->model, g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
+  assert_int_equal(rr_sim_reset(sim, 0, y, g), RR_OK);
+  return sim;
+}
+
+/* the end head pose of the problem's own gait over the horizon */
+static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
   rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
   double y[14];
-  assert_int_equal(rr_initial_state(p->model, &g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
-  assert_int_equal(rr_sim_reset(sim, 0, y, &g), RR_OK);
+  rr_Sim *sim = start_sim(p, &g, y);
   assert_int_equal(rr_sim_advance(sim, T, y), RR_OK);
   rr_head_pose(p->model, y, pose);
   rr_sim_destroy(sim);
@@ -76,15 +84,9 @@ static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
 /* the largest |tau_j| of gait p->gait over [0, T], sampled every dt
  * independently of the planner: a compliant 5-link robot (10 states) */
 static double peak_torque_of(const rr_PlanProblem *p, double T, double dt) {
-  rr_SimOptions so = rr_default_sim_options();
-  so.rtol = 1e-10;
-  so.atol = 1e-12;
-  char err[256];
-  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
   rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
   double y[14], ref[4], refd[4], tau[4], peak = 0;
-  assert_int_equal(rr_initial_state(p->model, &g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
-  assert_int_equal(rr_sim_reset(sim, 0, y, &g), RR_OK);
+  rr_Sim *sim = start_sim(p, &g, y);
   for (double t = 0; t <= T + 1e-12; t += dt) {
     if (t > 0) assert_int_equal(rr_sim_advance(sim, t, y), RR_OK);
     rr_gait_reference(&g, t, 4, ref, refd, NULL);
