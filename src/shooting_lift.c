@@ -50,7 +50,7 @@ static void lift_map(rr_Shooting *sh, const double *z, double *out, double sign,
     if (!deriv) continue;
     const int npl = g->npl;
     double *Di = sh->D + (size_t)(i - 1) * 2 * nj * nd;
-    memset(Di, 0, (size_t)(2 * nj * nd) * sizeof(double));
+    memset(Di, 0, 2 * (size_t)nj * (size_t)nd * sizeof(double));
     rr_gait_reference_dp(&g->gait, g->t0, nj, dth, dth + nj * npl, NULL, NULL, NULL);
     for (int jj = 0; jj < 2 * nj; jj++)
       for (int l = 0; l < npl; l++) Di[jj * nd + l] = dth[jj * npl + l];
@@ -75,13 +75,13 @@ int rr__shooting_lift_create(rr_Shooting *sh) {
   const int S = sh->S, nj = sh->nj, nlim = (S - 1) * nj, nabs = sh->nnz0 + nlim;
   sh->ndep = sh->maxl + 1;
   const int nd = sh->ndep;
-  sh->dep = malloc((size_t)((S - 1) * nd) * sizeof(int));
-  sh->D = calloc((size_t)((S - 1) * 2 * nj * nd), sizeof(double));
-  sh->za = calloc((size_t)(2 * sh->nvar), sizeof(double));
+  sh->dep = malloc((size_t)(S - 1) * (size_t)nd * sizeof(int));
+  sh->D = calloc((size_t)(S - 1) * 2 * (size_t)nj * (size_t)nd, sizeof(double));
+  sh->za = calloc(2 * (size_t)sh->nvar, sizeof(double));
   sh->ja = calloc((size_t)nabs, sizeof(double));
-  sh->lw = calloc((size_t)(3 * nj + 2 * nj * sh->maxl), sizeof(double));
-  int *arow = malloc((size_t)(2 * nabs) * sizeof(int)), *acol = arow ? arow + nabs : NULL;
-  int *byrow = malloc((size_t)(nabs + sh->ncon + 1 + sh->nvar) * sizeof(int));
+  sh->lw = calloc((size_t)nj * (3 + 2 * (size_t)sh->maxl), sizeof(double));
+  int *arow = malloc(2 * (size_t)nabs * sizeof(int)), *acol = arow ? arow + nabs : NULL;
+  int *byrow = malloc(((size_t)nabs + (size_t)sh->ncon + 1 + (size_t)sh->nvar) * sizeof(int));
   sh->pos0 = malloc((size_t)nabs * sizeof(int));
   if (!sh->dep || !sh->D || !sh->za || !sh->ja || !sh->lw || !arow || !byrow || !sh->pos0) {
     free(arow);
@@ -154,8 +154,8 @@ int rr__shooting_lift_create(rr_Shooting *sh) {
       }
     }
     if (pass == 0) {
-      sh->lrow = malloc((size_t)(2 * nnz) * sizeof(int));
-      sh->prod_src = malloc((size_t)(3 * (nprod > 0 ? nprod : 1)) * sizeof(int));
+      sh->lrow = malloc(2 * (size_t)(nnz > 0 ? nnz : 1) * sizeof(int));
+      sh->prod_src = malloc(3 * (size_t)(nprod > 0 ? nprod : 1) * sizeof(int));
       if (!sh->lrow || !sh->prod_src) break;
       sh->lcol = sh->lrow + nnz;
       sh->prod_pos = sh->prod_src + nprod;
