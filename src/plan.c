@@ -234,7 +234,17 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
     double t = i == samples ? T : T * (double)i / (double)samples;
     st = rr_sim_advance(sim, t, y);
     if (st == RR_OK) st = peak_torque(m, d, &g, t, y, work, r);
+    /* max_steps bounds each advance; the whole run gets the same bound */
+    rr_SimStats ss;
+    rr_sim_stats(sim, &ss);
+    if (st == RR_OK && ss.steps > so.max_steps) {
+      if (err)
+        snprintf(err, (size_t)errlen, "the verification run took more than %ld steps by t = %.6g s",
+                 so.max_steps, t);
+      st = RR_ERR_INTEGRATOR;
+    }
   }
+  if (st != RR_OK) r->peak_torque = r->peak_torque_time = 0.0, r->peak_torque_joint = 0;
   if (st != RR_OK && sim && err && err[0] == '\0') snprintf(err, (size_t)errlen, "%s", rr_sim_error(sim));
   if (st == RR_OK) {
     memcpy(th, y, 3 * sizeof(double));
@@ -475,11 +485,18 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     snprintf(r->message, sizeof r->message, "verified within the tolerance (Ipopt: %s)", out.status);
   } else if (over && rr__plan_within(prob, r)) {
     r->status = RR_PLAN_NOT_REACHED;
+    /* more segments help where nodes can go, not in the start-up transient
+     * of the initial state (the first 1% of the horizon) */
+    int early = r->peak_torque_time < 0.01 * r->horizon;
     snprintf(r->message, sizeof r->message,
              "the verified pose is within the tolerance, but the torque limit %.4g N m holds only "
-             "at the shooting nodes: between them |tau_%d| peaks at %.4g N m at t = %.4g s; more "
-             "plan.segments put nodes there (Ipopt: %s)",
-             opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time, out.status);
+             "at the shooting nodes: between them |tau_%d| peaks at %.4g N m at t = %.4g s; %s "
+             "(Ipopt: %s)",
+             opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time,
+             early ? "that is in the start-up transient of the initial state, which more "
+                     "plan.segments do not reach"
+                   : "more plan.segments put nodes there",
+             out.status);
   } else {
     r->status = out.code == 2 /* Infeasible_Problem_Detected */ ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
     snprintf(r->message, sizeof r->message,

@@ -76,22 +76,19 @@ static rr_Status initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, dou
   if (sh->prob.nominal_rates == RR_RATES_ZERO) {
     /* joints on theta_s(0), rates theta_s_dot(0): the gait's own derivatives */
     if (!sh->compliant) return RR_OK; /* the prescribed state holds no joint */
-    double *dth = malloc((size_t)(2 * nj * npl) * sizeof(double));
-    if (!dth) return RR_ERR_MEMORY;
+    double *dth = sh->wk;
     rr_gait_reference_dp(g, 0.0, nj, dth, dth + nj * npl, NULL, NULL, NULL);
     for (int l = 0; l < npl; l++)
       for (int j = 0; j < nj; j++) {
         dydp[l * nx + 3 + j] = dth[j * npl + l];
         dydp[l * nx + n + 3 + j] = dth[nj * npl + j * npl + l];
       }
-    free(dth);
     return RR_OK;
   }
   /* momentum-free nominal rates depend on M at the initial shape: central
    * differences of this algebraic map (no integration, error ~1e-10) */
-  double *yp = malloc((size_t)(2 * nx) * sizeof(double)), *ym = yp ? yp + nx : NULL;
+  double *yp = sh->wk, *ym = yp + nx;
   rr_GaitParams gp[2];
-  if (!yp) return RR_ERR_MEMORY;
   rr_Gait gg = *g;
   memcpy(gp, g->params, (size_t)g->nnodes * sizeof(rr_GaitParams));
   gg.params = gp;
@@ -106,7 +103,6 @@ static rr_Status initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, dou
     *x = x0;
     for (int k = 0; k < nx && st == RR_OK; k++) dydp[l * nx + k] = (yp[k] - ym[k]) / (2 * h);
   }
-  free(yp);
   return st;
 }
 
@@ -248,15 +244,13 @@ static rr_Status terminal_pose(rr_Shooting *sh, const double *z, const double *s
   }
   /* prescribed: the joints are theta_s(T; p) */
   int npl = last->npl;
-  double *dref = malloc((size_t)(nj * npl) * sizeof(double));
-  if (!dref) return RR_ERR_MEMORY;
+  double *dref = sh->wk;
   rr_gait_reference_dp(&last->gait, horizon(sh, z), nj, dref, NULL, NULL, NULL, NULL);
   for (int l = 0; l < npl; l++)
     for (int j = 0; j < nj; j++) {
       Jp[0 * npl + l] += dcom[3 + j] * dref[j * npl + l];
       Jp[1 * npl + l] += dcomy[3 + j] * dref[j * npl + l];
     }
-  free(dref);
   return RR_OK;
 }
 
@@ -295,7 +289,10 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->r_torque = sh->r_qend + (sh->compliant ? sh->nj : 0);
   int ntorque = (sh->compliant && opt->torque_limit > 0) ? sh->S * sh->nj : 0;
   sh->ncon0 = sh->r_torque + ntorque;
-  sh->lift = sh->compliant && sh->S > 1;
+  /* the lift (shooting_lift.c), but not with a free horizon: there a step in
+   * T slides every lifted node along the reference's oscillation, and Ipopt
+   * lost plans it had reached (results/BENCHMARKS.md) */
+  sh->lift = sh->compliant && sh->S > 1 && !sh->time_free;
   sh->ncon = sh->ncon0 + (sh->lift ? (sh->S - 1) * sh->nj : 0);
 
   sh->nthreads = threads < 1 ? 1 : threads;
@@ -307,7 +304,18 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->differences = opt->derivatives == RR_DERIVATIVES_DIFFERENCES;
   sh->zd = calloc((size_t)sh->nvar, sizeof(double));
   sh->x0dp = calloc((size_t)sh->maxl * (size_t)sh->nx, sizeof(double));
-  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd) goto oom;
+  {
+    /* evaluation scratch: wk for the initial state's and the terminal pose's
+     * derivatives and the node torques (used one at a time), wk_walk for the
+     * Jacobian walk (which calls the terminal pose) */
+    const size_t nxs = (size_t)sh->nx, nj = (size_t)sh->nj, ml = (size_t)sh->maxl;
+    size_t nwk = 2 * nj * ml;
+    if (nwk < 2 * nxs) nwk = 2 * nxs;
+    if (nwk < 3 * nj) nwk = 3 * nj;
+    sh->wk = calloc(nwk + 5 * nxs + 5 * ml + 2 * nj * ml + 3 * nj, sizeof(double));
+    sh->wk_walk = sh->wk ? sh->wk + nwk : NULL;
+  }
+  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd || !sh->wk) goto oom;
   const size_t nx = (size_t)sh->nx, ml = (size_t)sh->maxl, nd = nx + ml;
   const size_t ng = (size_t)(sh->K > 2 ? sh->K : 2);
   for (int i = 0; i < sh->S; i++) {
@@ -377,6 +385,7 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->pos0);
   free(sh->prod_src);
   free(sh->lw);
+  free(sh->wk);
   free(sh);
 }
 
@@ -564,10 +573,8 @@ rr_Status rr__shooting_constraints_abs(rr_Shooting *sh, const double *z, double 
   }
   for (int j = 0; j < sh->r_torque - sh->r_qend; j++) g[sh->r_qend + j] = yend[3 + j];
   if (sh->ncon0 > sh->r_torque) {
-    double *ref = malloc((size_t)(3 * sh->nj) * sizeof(double));
-    if (!ref) return RR_ERR_MEMORY;
+    double *ref = sh->wk;
     for (int i = 1; i <= S; i++) node_torques(sh, z, i, g + sh->r_torque + (i - 1) * sh->nj, ref);
-    free(ref);
   }
   return RR_OK;
 }
@@ -634,9 +641,7 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   const Segment *last = &sh->seg[S - 1];
   /* scratch: c (nx), cp (npl), the terminal Jacobians, the reference at T */
   const int ml = sh->maxl;
-  double *c = malloc((size_t)(2 * nx + 2 * ml + 3 * nx + 3 * ml + 2 * nj * ml + 3 * nj) *
-                     sizeof(double));
-  if (!c) return RR_ERR_MEMORY;
+  double *c = sh->wk_walk;
   double *cp = c + nx, *J = cp + 2 * ml, *Jp = J + 3 * nx, *dref = Jp + 3 * ml;
   double *ref = dref + 2 * nj * ml;
   (void)n;
@@ -717,7 +722,6 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
       }
     }
   }
-  free(c);
   return st;
 }
 

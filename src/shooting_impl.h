@@ -64,7 +64,7 @@ struct rr_Shooting {
   char err[768];
   /* node joints relative to the reference (see "the lift" below) */
   int lift;                /* compliant multiple shooting: the node joints are lifted */
-  int ndep;                /* columns of a node's reference derivative: maxl + (T) */
+  int ndep;                /* columns of a node's reference derivative: maxl */
   int *dep;                /* ((S-1) x ndep) the z column of each (-1: none) */
   double *D;               /* ((S-1) x 2nj x ndep) d (theta_s, theta_s_dot)(t_i) / d dep */
   double *za;              /* (nvar) the absolute z of the last lift */
@@ -75,6 +75,7 @@ struct rr_Shooting {
   int nprod;               /* chain-rule products: */
   int *prod_src, *prod_pos, *prod_d; /* absolute entry, lifted place, index in D */
   double *lw;              /* (3 nj + 2 nj maxl) reference scratch */
+  double *wk, *wk_walk;    /* evaluation scratch (rr_shooting_create says what for) */
 };
 
 /* the layout of z (shooting.h) */

@@ -18,8 +18,10 @@
  * reference, z_abs = z + (theta_s, theta_s_dot)(t_i) on those entries; every
  * value and derivative above is of z_abs, and the chain rule
  * J = J_abs (I + D) maps the derivatives, D holding the reference's
- * derivatives by the gait variables (and T) of the node's segment. The
- * joint limit |q_j| <= q_max at a node, a bound on z_abs, becomes a row. */
+ * derivatives by the gait variables of the node's segment. The joint
+ * limit |q_j| <= q_max at a node, a bound on z_abs, becomes a row. Not
+ * lifted: a free horizon (shooting.c says why), a prescribed drive (its
+ * state holds no joint) and single shooting (no node states). */
 
 static int lifted_joint(const rr_Shooting *sh, int c, int *node, int *jj) {
   if (!sh->lift || c < sh->is0) return 0;
@@ -37,11 +39,11 @@ static void lift_map(rr_Shooting *sh, const double *z, double *out, double sign,
   const int nj = sh->nj, n = sh->n, S = sh->S, nd = sh->ndep;
   if (out != z) memcpy(out, z, (size_t)sh->nvar * sizeof(double));
   if (!sh->lift) return;
-  double *th = sh->lw, *thd = th + nj, *thdd = thd + nj, *dth = thdd + nj;
+  double *th = sh->lw, *thd = th + nj, *dth = thd + nj;
   for (int i = 1; i < S; i++) {
     Segment *g = &sh->seg[i];
     rr__shooting_seg_gait(sh, i, z); /* the gait variables are the same in z and z_abs */
-    rr_gait_reference(&g->gait, g->t0, nj, th, thd, thdd);
+    rr_gait_reference(&g->gait, g->t0, nj, th, thd, NULL);
     double *s = out + state_var(sh, i);
     for (int j = 0; j < nj; j++) {
       s[3 + j] += sign * th[j];
@@ -54,14 +56,6 @@ static void lift_map(rr_Shooting *sh, const double *z, double *out, double sign,
     rr_gait_reference_dp(&g->gait, g->t0, nj, dth, dth + nj * npl, NULL, NULL, NULL);
     for (int jj = 0; jj < 2 * nj; jj++)
       for (int l = 0; l < npl; l++) Di[jj * nd + l] = dth[jj * npl + l];
-    /* t_i = i T / S: a constant gait's reference moves with T; a schedule's
-     * is its node's parameters and phase at t_i whatever T (the smoothstep's
-     * rate vanishes at the nodes) */
-    if (sh->iT >= 0 && !sh->schedule)
-      for (int j = 0; j < nj; j++) {
-        Di[j * nd + nd - 1] = thd[j] * i / S;
-        Di[(nj + j) * nd + nd - 1] = thdd[j] * i / S;
-      }
   }
 }
 
@@ -73,7 +67,7 @@ static const double *lift_abs(rr_Shooting *sh, const double *z, int deriv) {
 
 int rr__shooting_lift_create(rr_Shooting *sh) {
   const int S = sh->S, nj = sh->nj, nlim = (S - 1) * nj, nabs = sh->nnz0 + nlim;
-  sh->ndep = sh->maxl + 1;
+  sh->ndep = sh->maxl; /* the horizon is fixed: the reference at t_i moves with the gait only */
   const int nd = sh->ndep;
   sh->dep = malloc((size_t)(S - 1) * (size_t)nd * sizeof(int));
   sh->D = calloc((size_t)(S - 1) * 2 * (size_t)nj * (size_t)nd, sizeof(double));
@@ -93,7 +87,6 @@ int rr__shooting_lift_create(rr_Shooting *sh) {
     const Segment *g = &sh->seg[i];
     int *d = sh->dep + (i - 1) * nd;
     for (int l = 0; l < nd; l++) d[l] = l < g->npl ? g->map[l] : -1;
-    d[nd - 1] = sh->iT >= 0 && !sh->schedule ? sh->iT : -1;
   }
   /* the absolute entries, then the limit rows: q_j(abs) at node i */
   rr__shooting_structure_abs(sh, arow, acol);

@@ -355,7 +355,7 @@ int rr_cmd_plan(int argc, char **argv) {
     /* an unwritable file is bad input (2) whatever the plan's outcome, as for
      * --out; a replay that fails numerically is a numerical failure (3) */
     int rc = replay(p, m, &r, pa.trajectory, pa.animate);
-    if (rc == RR_EXIT_INPUT) code = RR_EXIT_INPUT;
+    if (rc == RR_EXIT_INPUT || rc == RR_EXIT_INTERRUPTED) code = rc;
     else if (rc) code = code ? code : rc;
   }
 done:

@@ -74,6 +74,11 @@ awk -v a="$pk" -v b="$csvpk" 'BEGIN { exit !(a > 0.22 * 1.001 && b <= a * (1 + 1
   fail "peak_torque $pk against the trajectory's $csvpk"
 run 0 -- plan "$F" --set plan.torque_limit=0.3 --out "$WORK/torque-ok.json" --quiet
 
+# --- multiple shooting with a free horizon (node joints not lifted there: lifted, Ipopt
+# lost this plan at 200 iterations) and with a fixed one (lifted) both reach
+run 0 -- plan "$F" --set plan.segments=3 --set plan.objective=time --out "$WORK/ms-time.json" --quiet
+run 0 -- plan "$F" --set plan.segments=3 --set plan.ipopt.max_iter=100 --out "$WORK/ms-effort.json" --quiet
+
 # --- an unreachable target: exit 3, a reason, and the result still written ---
 run 3 -- plan "$P" --target 5,5,0 --set plan.ipopt.max_iter=40 --out "$WORK/far.json"
 stderr_has "misses the target"
