@@ -295,12 +295,15 @@ static double halton(int k, int base) {
   return r;
 }
 
-/* start k: the problem's gait (or the warm start) for k = 0, then a Halton
- * sequence over the bounds, each kept within |A| + |gamma| <= q_max */
+/* start k: the problem's gait for k = 0, then a Halton sequence over the
+ * bounds, each kept within |A| + |gamma| <= q_max. With a warm start, the
+ * warm gait is start 0 (the callers' business) and everything moves one on:
+ * start 1 is the problem's gait, so that a far warm start has a fallback. */
 void rr__plan_guess(const rr_PlanProblem *prob, const rr_PlanOptions *o, int k,
                     rr_GaitParams *out) {
   double p[4] = {prob->gait.amplitude, prob->gait.frequency, prob->gait.phase_lag, prob->gait.offset};
   static const int bases[4] = {2, 3, 5, 7};
+  if (prob->warm_params && k > 0) k--;
   if (k > 0)
     for (int d = 0; d < 4; d++)
       p[d] = o->bounds[d][0] + (o->bounds[d][1] - o->bounds[d][0]) * halton(k, bases[d]);

@@ -161,6 +161,50 @@ static void test_derivatives(void **state) {
   rr_model_destroy(m);
 }
 
+/* the objective at iteration 0 of each start (the guess's own value) */
+typedef struct FirstObjectives {
+  double obj[8];
+} FirstObjectives;
+
+static int record_first(const rr_PlanProgress *pr, void *user) {
+  FirstObjectives *f = user;
+  if (pr->iteration == 0 && pr->start >= 0 && pr->start < 8) f->obj[pr->start] = pr->objective;
+  return 0;
+}
+
+/* A warm start is start 0 and moves the rest one on: start 1 is then the
+ * problem's own gait (a fallback when the warm gait is far off), start 2
+ * the first Halton guess. Compared by each start's objective at its guess. */
+static void test_warm_start_order(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  end_pose(&p, o.horizon, p.target.pose);
+  rr_SolverOption none = {"max_iter", RR_OPT_INTEGER, 0, 0, ""};
+  o.ipopt.n = 1;
+  o.ipopt.items = &none;
+  o.threads = 1; /* one process: every start's progress reaches the callback */
+  o.starts = 2;
+  FirstObjectives cold = {{0}}, warm = {{0}};
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, record_first, &cold, NULL, &r, err, sizeof err), RR_OK);
+  rr_plan_result_free(&r);
+  rr_GaitParams far = {0.05, 0.5, 1.5, -0.4};
+  p.warm_params = &far;
+  p.warm_nnodes = 1;
+  o.starts = 3;
+  assert_int_equal(rr_plan(&p, &o, record_first, &warm, NULL, &r, err, sizeof err), RR_OK);
+  rr_plan_result_free(&r);
+  int first = cold.obj[0] != 0 ? 0 : 1; /* progress counts starts from 0 or 1 */
+  assert_true(cold.obj[first] > 0 && cold.obj[first + 1] > 0 && warm.obj[first] > 0);
+  assert_true(fabs(warm.obj[first] - cold.obj[first]) > 1e-6 * cold.obj[first]);
+  assert_true(fabs(warm.obj[first + 1] - cold.obj[first]) <= 1e-12 * cold.obj[first]);
+  assert_true(fabs(warm.obj[first + 2] - cold.obj[first + 1]) <= 1e-12 * cold.obj[first + 1]);
+  rr_model_destroy(m);
+}
+
 static void test_reaches_target(void **state) {
   (void)state;
   rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
@@ -313,7 +357,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_derivatives),      cmocka_unit_test(test_reaches_target),
       cmocka_unit_test(test_unreachable),      cmocka_unit_test(test_bad_options),
-      cmocka_unit_test(test_result_round_trip),
+      cmocka_unit_test(test_result_round_trip), cmocka_unit_test(test_warm_start_order),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
