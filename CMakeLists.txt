@@ -156,6 +156,9 @@ install(EXPORT rootlessTargets NAMESPACE rootless::
 configure_file(cmake/rootlessConfig.cmake.in rootlessConfig.cmake @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootlessConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rootless)
+# the .pc finds its prefix from where it lies (pkg-config's pcfiledir), so
+# `cmake --install --prefix DIR` anywhere gives a working file
+file(RELATIVE_PATH ROOTLESS_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 configure_file(cmake/rootless.pc.in rootless.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootless.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

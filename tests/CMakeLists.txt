@@ -36,6 +36,11 @@ rr_add_cli_test(test_bad_input_cli)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
 rr_add_cli_test(test_gallery_files)
+# an installed librootless used by another project (not with sanitizers: the
+# consumer would need their runtime too)
+if(NOT ROOTLESS_SANITIZE AND NOT ROOTLESS_FUZZ)
+  rr_add_cli_test(test_install)
+endif()
 
 # Figures and animations: plot needs gnuplot, animate's browser check needs
 # chromium and png_probe (libpng); each test is skipped (exit 77) without them.
