@@ -1250,6 +1250,37 @@ typedef struct Expansion {
   struct fy_document *doc;
 } Expansion;
 
+/* Two anchors of one name: YAML lets the later shadow the earlier for the
+ * aliases after it, which the expansion bound below (it finds an alias's
+ * node by name) would miscount, so that a document it passes could still
+ * expand exponentially (found by fuzz_problem). A problem file has no use
+ * for shadowed anchors: they are refused. */
+static rr_Status duplicate_anchors(Loader *L) {
+  void *it = NULL;
+  struct fy_anchor *a;
+  int count = 0;
+  while ((a = fy_document_anchor_iterate(L->doc, &it))) {
+    if (++count > MAX_ANCHORS)
+      return fail_at(L, fy_anchor_node(a), NULL, "", "more than %d anchors", MAX_ANCHORS);
+    size_t la = 0;
+    const char *ta = fy_anchor_get_text(a, &la);
+    void *jt = NULL;
+    struct fy_anchor *b;
+    while (ta && (b = fy_document_anchor_iterate(L->doc, &jt)) && b != a) {
+      size_t lb = 0;
+      const char *tb = fy_anchor_get_text(b, &lb);
+      if (tb && la == lb && memcmp(ta, tb, la) == 0) {
+        Where first = locate(fy_anchor_node(b), NULL);
+        return fail_at(L, fy_anchor_node(a), NULL, "",
+                       "anchor &%.*s is defined twice (first at line %d): give each anchor "
+                       "its own name",
+                       (int)(la < 64 ? la : 64), ta, first.line);
+      }
+    }
+  }
+  return RR_OK;
+}
+
 static double expanded_size(Expansion *x, struct fy_node *n, int depth) {
   if (!n || depth > 1000) return 1; /* libfyaml reports what is wrong there */
   if (fy_node_is_alias(n)) {
@@ -1318,6 +1349,7 @@ static rr_Status parse_document(Loader *L) {
                    "the document must be a mapping of sections (robot:, gait:, ...), got %s",
                    describe(L->root, got, sizeof got));
   rr_Status st = duplicates(L, L->root, "");
+  if (!st) st = duplicate_anchors(L);
   if (st) return st;
   Expansion *x = calloc(1, sizeof *x);
   if (!x) return no_memory(L);

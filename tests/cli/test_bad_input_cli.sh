@@ -57,6 +57,10 @@ sim 2 'alias.yaml:1:[0-9]+: .*alias' "$WORK/alias.yaml"
   done
 } >"$WORK/laughs.yaml"
 sim 2 'laughs.yaml:1:1: aliases expand .* more than 100000 nodes' "$WORK/laughs.yaml"
+# ... and with an anchor shadowed by a later one of the same name, which the
+# expansion bound (by name) would miscount (a fuzz_problem find)
+printf 'a0: &a0 [x, x]\na1: &a1 [*a0, *a0]\na2: &a0 [*a1, *a1]\n' >"$WORK/shadow.yaml"
+sim 2 'shadow.yaml:3:9: anchor &a0 is defined twice \(first at line 1\)' "$WORK/shadow.yaml"
 
 # --- empty files: whitespace, a comment, a bare document marker ---
 printf '  \n\n   \n' >"$WORK/blank.yaml"
