@@ -625,6 +625,8 @@ static int diag_count(struct fy_diag *d) {
 /* The 1-based start of a node. Scalars carry a token; for collections the
  * public API's only route to a position is a node report, so one is made
  * into a throw-away collecting diag; failing that, the first child's. */
+static const Origin *origin_of(struct fy_node *n);
+
 static int position(struct fy_node *n, int *line, int *column) {
   if (!n) return 0;
   if (fy_node_is_scalar(n)) {
@@ -638,7 +640,17 @@ static int position(struct fy_node *n, int *line, int *column) {
     *column = m->column + (quoted && m->column > 0 ? 0 : 1);
     return 1;
   }
-  struct fy_diag *d = quiet_diag();
+  /* a mapping an override appended to spans two inputs, and libfyaml's
+   * report on it can crash (a null key first and a --set after it: found by
+   * fuzz_problem): such a mapping is placed by its first key instead */
+  int mixed = 0;
+  if (fy_node_is_mapping(n)) {
+    void *pit = NULL;
+    struct fy_node_pair *pp;
+    while (!mixed && (pp = fy_node_mapping_iterate(n, &pit)))
+      mixed = origin_of(fy_node_pair_key(pp)) || origin_of(fy_node_pair_value(pp));
+  }
+  struct fy_diag *d = mixed ? NULL : quiet_diag();
   struct fy_diag_error *e = NULL;
   if (d) {
     fy_diag_node_report(d, n, FYET_ERROR, "%s", "position");
@@ -1420,9 +1432,29 @@ static rr_Status check_override_key(Loader *L, Where w, const char *key) {
   }
 }
 
+/* Mark n and everything in it as coming from override o. Keys of a mapping
+ * have no parent to find the mark through, and a node of an override has no
+ * place in the file (asking libfyaml for one crashes it: found by
+ * fuzz_problem), so every node carries it. 0 if a mark could not be set. */
+static int mark_tree(struct fy_node *n, Origin *o) {
+  if (!n) return 1;
+  if (fy_node_set_meta(n, o) != 0) return 0;
+  void *it = NULL;
+  if (fy_node_is_mapping(n)) {
+    struct fy_node_pair *pr;
+    while ((pr = fy_node_mapping_iterate(n, &it)))
+      if (!mark_tree(fy_node_pair_key(pr), o) || !mark_tree(fy_node_pair_value(pr), o)) return 0;
+  } else if (fy_node_is_sequence(n)) {
+    struct fy_node *item;
+    while ((item = fy_node_sequence_iterate(n, &it)))
+      if (!mark_tree(item, o)) return 0;
+  }
+  return 1;
+}
+
 /* n marked as coming from override o (NULL if n is NULL or cannot be marked) */
 static struct fy_node *marked(struct fy_node *n, Origin *o) {
-  if (n && fy_node_set_meta(n, o) != 0) {
+  if (n && !mark_tree(n, o)) {
     fy_node_free(n);
     n = NULL;
   }

@@ -61,6 +61,9 @@ sim 2 'laughs.yaml:1:1: aliases expand .* more than 100000 nodes' "$WORK/laughs.
 # expansion bound (by name) would miscount (a fuzz_problem find)
 printf 'a0: &a0 [x, x]\na1: &a1 [*a0, *a0]\na2: &a0 [*a1, *a1]\n' >"$WORK/shadow.yaml"
 sim 2 'shadow.yaml:3:9: anchor &a0 is defined twice \(first at line 1\)' "$WORK/shadow.yaml"
+# a null key, then any --set: libfyaml crashed placing the mapping (a fuzz find)
+printf ':   we\n' >"$WORK/nullkey.yaml"
+sim 2 'nullkey.yaml: keys must be names, got null' "$WORK/nullkey.yaml" --set robot.links=3
 
 # --- empty files: whitespace, a comment, a bare document marker ---
 printf '  \n\n   \n' >"$WORK/blank.yaml"
