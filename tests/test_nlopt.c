@@ -15,25 +15,15 @@
 
 #include "rootless/dynamics.h"
 #include "rootless/plan.h"
+#include "test_util.h"
 
 static const char *ALGS[] = {"cobyla", "bobyqa", "neldermead", "sbplx", "direct", "crs2", "isres"};
 #define NALGS ((int)(sizeof ALGS / sizeof ALGS[0]))
 
-/* 5 uniform-rod links with prescribed joints on viscous ground: ~1 ms a run */
+/* the small robot of test_util.h with prescribed joints: ~1 ms a run */
 static rr_Model *robot(void) {
-  static const double l[5] = {0.1, 0.1, 0.1, 0.1, 0.1}, m[5] = {0.1, 0.1, 0.1, 0.1, 0.1};
-  static const double J[5] = {8.3e-5, 8.3e-5, 8.3e-5, 8.3e-5, 8.3e-5};
-  rr_ModelDef def = rr_default_model_def();
-  def.nlinks = 5;
-  def.length = l;
-  def.mass = m;
-  def.inertia = J;
-  def.nominal = RR_NOMINAL_PPR;
-  def.drive = RR_DRIVE_PRESCRIBED;
-  def.friction.ct = 0.1;
-  def.friction.cn = 1.0;
   char err[256];
-  rr_Model *mod = rr_model_create(&def, err, sizeof err);
+  rr_Model *mod = tu_rod_robot(RR_DRIVE_PRESCRIBED, NULL, NULL, err, sizeof err);
   if (!mod) fail_msg("%s", err);
   return mod;
 }

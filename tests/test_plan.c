@@ -14,25 +14,13 @@
 #include "rootless/dynamics.h"
 #include "rootless/plan.h"
 #include "rootless/result.h"
+#include "test_util.h"
 
-/* a small, quick robot: 5 uniform-rod links, damped joints, viscous ground */
+/* the small robot of test_util.h with soft, damped joints */
 static rr_Model *small_robot(rr_DriveType drive) {
-  static const double l[5] = {0.1, 0.1, 0.1, 0.1, 0.1}, m[5] = {0.1, 0.1, 0.1, 0.1, 0.1};
-  static const double J[5] = {8.3e-5, 8.3e-5, 8.3e-5, 8.3e-5, 8.3e-5};
   static const double K[4] = {50, 50, 50, 50}, D[4] = {0.05, 0.05, 0.05, 0.05};
-  rr_ModelDef def = rr_default_model_def();
-  def.nlinks = 5;
-  def.length = l;
-  def.mass = m;
-  def.inertia = J;
-  def.stiffness = K;
-  def.damping = D;
-  def.nominal = RR_NOMINAL_PPR;
-  def.drive = drive;
-  def.friction.ct = 0.1;
-  def.friction.cn = 1.0;
   char err[256];
-  rr_Model *mod = rr_model_create(&def, err, sizeof err);
+  rr_Model *mod = tu_rod_robot(drive, K, D, err, sizeof err);
   if (!mod) fail_msg("%s", err);
   return mod;
 }
