@@ -106,7 +106,14 @@ static int read_full(int fd, void *buf, size_t n) {
 
 /* --- workers ------------------------------------------------------------------------------ */
 
-void rr_library_reply(rr_LibraryWorker *w, long idx, rr_Reply *r) {
+void rr_library_reply(rr_LibraryWorker *w, const char *werr, long idx, rr_Reply *r) {
+  if (!w) {
+    memset(r, 0, sizeof *r);
+    r->idx = idx;
+    r->code = RR_REPLY_ERROR;
+    snprintf(r->err, sizeof r->err, "cannot make a worker: %s", werr);
+    return;
+  }
   r->idx = idx;
   r->err[0] = '\0';
   rr_Status st = rr_library_compute(w, idx, &rr_cli_interrupted, &r->e, r->err, (int)sizeof r->err);
@@ -123,14 +130,7 @@ static void worker_loop(const rr_Problem *spec, int tfd, int rfd) {
   rr_Reply *r = calloc(1, sizeof *r); /* every byte defined: it goes through a pipe or MPI whole */
   long idx;
   while (r && read_full(tfd, &idx, sizeof idx) == 0 && idx >= 0) {
-    if (w) {
-      rr_library_reply(w, idx, r);
-    } else {
-      memset(r, 0, sizeof *r);
-      r->idx = idx;
-      r->code = RR_REPLY_ERROR;
-      snprintf(r->err, sizeof r->err, "cannot make a worker: %s", err);
-    }
+    rr_library_reply(w, err, idx, r);
     if (write_full(rfd, r, sizeof *r) != 0) break;
   }
   free(r);

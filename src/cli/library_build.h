@@ -22,8 +22,9 @@ typedef struct rr_Reply {
   rr_LibraryEntry e;
 } rr_Reply;
 
-/* Compute one task into a reply (a worker's whole job). */
-void rr_library_reply(rr_LibraryWorker *w, long idx, rr_Reply *r);
+/* Compute one task into a reply (a worker's whole job); with no worker w
+ * (its creation failed, werr saying why) the reply is that error. */
+void rr_library_reply(rr_LibraryWorker *w, const char *werr, long idx, rr_Reply *r);
 
 /* Build on this process (rank 0 under MPI): the local workers and, with
  * nranks > 1, the remote ranks. Returns the exit code. */

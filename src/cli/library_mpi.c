@@ -89,14 +89,7 @@ int rr_mpi_serve(const rr_Problem *spec) {
   long idx;
   while (r && PMPI_Recv(&idx, 1, MPI_LONG, 0, TAG_TASK, MPI_COMM_WORLD, MPI_STATUS_IGNORE) == MPI_SUCCESS &&
          idx >= 0) {
-    if (w) {
-      rr_library_reply(w, idx, r);
-    } else {
-      memset(r, 0, sizeof *r);
-      r->idx = idx;
-      r->code = RR_REPLY_ERROR;
-      snprintf(r->err, sizeof r->err, "cannot make a worker: %s", err);
-    }
+    rr_library_reply(w, err, idx, r);
     if (PMPI_Send(r, (int)sizeof *r, MPI_BYTE, 0, TAG_REPLY, MPI_COMM_WORLD) != MPI_SUCCESS) {
       code = RR_EXIT_INTERNAL;
       break;
