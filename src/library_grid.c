@@ -282,20 +282,21 @@ void rr__library_hash_text(const char *yaml, rr__SpecPart part, char out[17]) {
   snprintf(out, 17, "%016llx", (unsigned long long)h);
 }
 
-rr_Status rr_library_spec_hash(const rr_Problem *spec, char out[17]) {
+/* the hash of one part of the spec's resolved text */
+static rr_Status part_hash(const rr_Problem *spec, rr__SpecPart part, char out[17]) {
   char *y = rr__library_yaml(spec, NULL);
   if (!y) return RR_ERR_MEMORY;
-  rr__library_hash_text(y, RR_SPEC_ENTRIES, out);
+  rr__library_hash_text(y, part, out);
   free(y);
   return RR_OK;
 }
 
+rr_Status rr_library_spec_hash(const rr_Problem *spec, char out[17]) {
+  return part_hash(spec, RR_SPEC_ENTRIES, out);
+}
+
 rr_Status rr_library_robot_hash(const rr_Problem *spec, char out[17]) {
-  char *y = rr__library_yaml(spec, NULL);
-  if (!y) return RR_ERR_MEMORY;
-  rr__library_hash_text(y, RR_SPEC_ROBOT, out);
-  free(y);
-  return RR_OK;
+  return part_hash(spec, RR_SPEC_ROBOT, out);
 }
 
 int rr__library_compare(const char *a, const char *b, rr__SpecPart part, const char *label_a,
