@@ -74,7 +74,7 @@ struct rr_Shooting {
   int *pos0;               /* (nnz0 + nlim) each absolute entry's place in it */
   int nprod;               /* chain-rule products: */
   int *prod_src, *prod_pos, *prod_d; /* absolute entry, lifted place, index in D */
-  double *lw;              /* (3 nj + 2 nj maxl) reference scratch */
+  double *lw;              /* (2 nj + 2 nj maxl) reference scratch */
   double *wk, *wk_walk;    /* evaluation scratch (rr_shooting_create says what for) */
 };
 
