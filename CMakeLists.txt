@@ -68,7 +68,13 @@ add_library(rootless
   src/sim_cvodes.c
   src/linsol_structured.c
   src/sundials_fast.c
-  src/problem_yaml.c
+  src/read_bounded.c
+  src/problem_schema.c
+  src/problem_grid.c
+  src/problem_doc.c
+  src/problem_override.c
+  src/problem_read.c
+  src/problem_write.c
   src/shooting.c
   src/shooting_lift.c
   src/solve_ipopt.c

@@ -253,16 +253,6 @@ static rr_Status check_library(rr_Library *L) {
     st = RR_ERR_INPUT;
   }
   if (st == RR_OK) {
-    rr__library_hash_text(spec, RR_SPEC_ENTRIES, got);
-    if (strcmp(got, hash) != 0) {
-      snprintf(L->err, sizeof L->err,
-               "%s: the stored spec does not match its hash (%.20s, the spec hashes to %s): the "
-               "database was altered",
-               L->path, hash, got);
-      st = RR_ERR_INPUT;
-    }
-  }
-  if (st == RR_OK) {
     char name[1100];
     snprintf(name, sizeof name, "%s (stored spec)", L->path);
     rr_ProblemError pe;
@@ -271,6 +261,15 @@ static rr_Status check_library(rr_Library *L) {
       snprintf(L->err, sizeof L->err, "the stored spec does not load: %s", pe.message);
       st = ps == RR_ERR_MEMORY ? ps : RR_ERR_INPUT;
     }
+  }
+  /* the hash of the stored spec as read back, over the schema's rows */
+  if (st == RR_OK) st = rr__problem_hash(L->spec, RR_SPEC_ENTRIES, got);
+  if (st == RR_OK && strcmp(got, hash) != 0) {
+    snprintf(L->err, sizeof L->err,
+             "%s: the stored spec does not match its hash (%.20s, the spec hashes to %s): the "
+             "database was altered",
+             L->path, hash, got);
+    st = RR_ERR_INPUT;
   }
   if (st == RR_OK && L->spec->library.kind == RR_LIBRARY_NONE) {
     snprintf(L->err, sizeof L->err, "%s: the stored spec is not a library spec (library.kind none)", L->path);
@@ -329,10 +328,10 @@ rr_Status rr_library_open(const char *path, rr_Library **out, char *err, int err
 /* a new library's schema, meta and spec, in one transaction */
 static rr_Status create_schema(rr_Library *L, const rr_Problem *spec, const char *yaml) {
   char hash[17], robot[17], buf[64];
-  rr__library_hash_text(yaml, RR_SPEC_ENTRIES, hash);
-  rr__library_hash_text(yaml, RR_SPEC_ROBOT, robot);
   char *json = rr_problem_to_json(spec);
-  if (!json) {
+  if (!json || rr__problem_hash(spec, RR_SPEC_ENTRIES, hash) != RR_OK ||
+      rr__problem_hash(spec, RR_SPEC_ROBOT, robot) != RR_OK) {
+    free(json);
     snprintf(L->err, sizeof L->err, "out of memory");
     return RR_ERR_MEMORY;
   }
@@ -371,29 +370,28 @@ static rr_Status create_schema(rr_Library *L, const rr_Problem *spec, const char
 }
 
 /* the stored spec, re-read by the current schema, against the new one */
-static rr_Status same_spec(rr_Library *L, const char *yaml, const rr_Problem *spec) {
-  char *stored = rr__library_yaml(L->spec, NULL);
-  if (!stored) {
-    snprintf(L->err, sizeof L->err, "out of memory");
-    return RR_ERR_MEMORY;
-  }
+static rr_Status same_spec(rr_Library *L, const rr_Problem *spec) {
   char why[512];
   const char *src = spec->source ? spec->source : "the spec";
   rr_Status st = RR_OK;
-  if (rr__library_compare(stored, yaml, RR_SPEC_ROBOT, L->path, src, why, sizeof why)) {
+  int robot = rr__problem_diff(L->spec, spec, RR_SPEC_ROBOT, L->path, src, why, sizeof why);
+  int entries = robot ? 0 : rr__problem_diff(L->spec, spec, RR_SPEC_ENTRIES, L->path, src, why, sizeof why);
+  if (robot < 0 || entries < 0) {
+    snprintf(L->err, sizeof L->err, "out of memory");
+    st = RR_ERR_MEMORY;
+  } else if (robot) {
     snprintf(L->err, sizeof L->err,
              "%s is a library of another robot (%s); build it into a new --db, or with the spec "
              "stored in it (rootless library export --db %s --spec FILE.yaml)",
              L->path, why, L->path);
     st = RR_ERR_INPUT;
-  } else if (rr__library_compare(stored, yaml, RR_SPEC_ENTRIES, L->path, src, why, sizeof why)) {
+  } else if (entries) {
     snprintf(L->err, sizeof L->err,
              "%s is a library of another spec (%s); build it into a new --db, or with the spec "
              "stored in it (rootless library export --db %s --spec FILE.yaml)",
              L->path, why, L->path);
     st = RR_ERR_INPUT;
   }
-  free(stored);
   return st;
 }
 
@@ -423,7 +421,7 @@ rr_Status rr_library_create(const char *path, const rr_Problem *spec, rr_Library
     snprintf(msg, sizeof msg, "%.300s: %.60s: %.600s", spec->source ? spec->source : "spec", key, L->err);
     snprintf(L->err, sizeof L->err, "%s", msg);
   }
-  char *yaml = st == RR_OK ? rr__library_yaml(spec, NULL) : NULL;
+  char *yaml = st == RR_OK ? rr__problem_yaml(spec, NULL) : NULL;
   if (st == RR_OK && !yaml) {
     snprintf(L->err, sizeof L->err, "out of memory");
     st = RR_ERR_MEMORY;
@@ -447,7 +445,7 @@ rr_Status rr_library_create(const char *path, const rr_Problem *spec, rr_Library
     }
   }
   if (st == RR_OK) st = check_library(L);
-  if (st == RR_OK) st = same_spec(L, yaml, spec);
+  if (st == RR_OK) st = same_spec(L, spec);
   /* durable commits: the WAL is synced at every one (per connection) */
   if (st == RR_OK && (exec(L, "PRAGMA journal_mode = WAL") != SQLITE_OK ||
                       exec(L, "PRAGMA synchronous = FULL") != SQLITE_OK))
@@ -1003,18 +1001,11 @@ rr_Status rr_library_validate(const char *path, char *err, int errlen) {
 }
 
 int rr_library_same_robot(const rr_Library *L, const rr_Problem *p, char *why, int whylen) {
-  char *a = rr__library_yaml(L->spec, NULL), *b = rr__library_yaml(p, NULL), dummy[8];
+  char dummy[8];
   if (!why || whylen <= 0) {
     why = dummy;
     whylen = (int)sizeof dummy;
   }
-  int same = 0;
-  if (!a || !b)
-    snprintf(why, (size_t)whylen, "out of memory");
-  else
-    same = !rr__library_compare(a, b, RR_SPEC_ROBOT, L->path, p->source ? p->source : "the problem",
-                                why, (size_t)whylen);
-  free(a);
-  free(b);
-  return same;
+  return rr__problem_diff(L->spec, p, RR_SPEC_ROBOT, L->path, p->source ? p->source : "the problem",
+                          why, (size_t)whylen) == 0;
 }

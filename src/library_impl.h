@@ -4,25 +4,11 @@
 
 #include <stddef.h>
 
+#include "problem_spec.h"
 #include "rootless/library.h"
 
-/* Which lines of a resolved spec take part in a comparison. */
-typedef enum rr__SpecPart {
-  RR_SPEC_ENTRIES = 0, /* what the kind's entries depend on (rr_library_spec_hash) */
-  RR_SPEC_ROBOT = 1    /* the physical robot: the robot, friction and drive sections */
-} rr__SpecPart;
-
-/* The resolved spec as YAML text (malloc'd, NUL-terminated), or NULL. */
-char *rr__library_yaml(const rr_Problem *spec, size_t *len);
-
-/* FNV-1a 64 of the lines of YAML text in part, as 16 hex digits. */
-void rr__library_hash_text(const char *yaml, rr__SpecPart part, char out[17]);
-
-/* Compare two resolved YAML texts over part. 0 when equal; otherwise 1 with
- * the dotted key of the first line that differs and its two values in why
- * ("robot.links: 9 in A, 5 in B" with the labels given). */
-int rr__library_compare(const char *a, const char *b, rr__SpecPart part, const char *label_a,
-                        const char *label_b, char *why, size_t whylen);
+/* The spec as text, its hashes and comparisons: problem_spec.h
+ * (rr__problem_yaml, rr__problem_hash, rr__problem_diff over a part). */
 
 /* Wrap an angle to [-pi, pi]. */
 double rr__library_wrap(double a);
