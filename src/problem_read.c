@@ -17,6 +17,7 @@
 
 #include "problem_impl.h"
 #include "read_bounded.h"
+#include "solve_ipopt.h"
 
 #define NOWHERE rr__nowhere
 
@@ -314,7 +315,18 @@ static rr_Status read_options(Loader *L, const Key *k, struct fy_node *n, struct
     }
     out->n++;
   }
-  return RR_OK;
+  /* plan.ipopt: refused (files, printing) or checked by Ipopt, silently */
+  int bad = -1;
+  char why[256];
+  if (strcmp(k->path, "plan.ipopt") != 0 || !rr__ipopt_options_check(out, &bad, why, sizeof why))
+    return RR_OK;
+  if (bad < 0) return rr__no_memory(L);
+  it = NULL;
+  for (int j = 0; (pr = fy_node_mapping_iterate(n, &it)); j++)
+    if (j == bad) break;
+  snprintf(path, sizeof path, "%s.%s", k->path, out->items[bad].name);
+  return rr__fail_at(L, pr ? fy_node_pair_value(pr) : n, pr ? fy_node_pair_key(pr) : fb, path, "%s",
+                     why);
 }
 
 /* ---- lists ----------------------------------------------------------------- */
@@ -491,7 +503,6 @@ static rr_Status new_problem(Loader *L) {
 static rr_Status read_file(Loader *L) {
   char why[160];
   rr_Status st = rr__read_bounded(L->path, RR_READ_CAP, NULL, &L->text, &L->len, why, sizeof why);
-  if (st == RR_ERR_INPUT) return rr__report(L, st, NOWHERE, "", "%s: not a problem file", why);
   return st ? rr__report(L, st, NOWHERE, "", "%s", why) : RR_OK;
 }
 

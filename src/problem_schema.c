@@ -469,3 +469,43 @@ const char *rr__enum_name(const Key *k, int v) {
     if (e->value == v) return e->name;
   return "?";
 }
+
+/* ---- warnings: angles in degrees by mistake --------------------------------- */
+
+int rr_angle_suspicious(const char *key, double value, char *msg, size_t len) {
+  const double two_pi = 6.283185307179586;
+  if (!(fabs(value) > two_pi)) return 0; /* NaN too */
+  if (msg && len > 0)
+    snprintf(msg, len, "%s: %.15g rad is beyond 2 pi: given in degrees?", key ? key : "", value);
+  return 1;
+}
+
+int rr_problem_warnings(const rr_Problem *p, void (*warn)(void *user, const char *msg),
+                        void *user) {
+  char msg[320], path[PATH_LEN];
+  int n = 0;
+  if (!p) return 0;
+  for (size_t i = 0; i < NKEYS; i++) {
+    const Key *k = &SCHEMA[i];
+    if (!k->angle || ((k->flags & LIB) && p->library.kind == RR_LIBRARY_NONE)) continue;
+    const double *v = rr__cfield(p, k);
+    int count = k->kind == K_REALS ? rr__list_count(k, p) : 1;
+    for (int j = k->angle == ANGLE_THIRD ? 2 : 0; j < count; j++) {
+      if (k->kind == K_REALS)
+        snprintf(path, sizeof path, "%s[%d]", k->path, j);
+      else
+        snprintf(path, sizeof path, "%s", k->path);
+      if (rr_angle_suspicious(path, v[j], msg, sizeof msg) && ++n && warn) warn(user, msg);
+    }
+  }
+  double reach = fabs(p->gait.amplitude) + fabs(p->gait.offset);
+  if (reach > p->plan.joint_limit && !rr_angle_suspicious("", p->gait.amplitude, NULL, 0)) {
+    snprintf(msg, sizeof msg,
+             "gait.amplitude: %.15g rad (+ |gait.offset| %.15g) swings the joints beyond "
+             "plan.joint_limit = %.15g rad (an angle in degrees?)",
+             p->gait.amplitude, fabs(p->gait.offset), p->plan.joint_limit);
+    n++;
+    if (warn) warn(user, msg);
+  }
+  return n;
+}

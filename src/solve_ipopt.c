@@ -151,6 +151,113 @@ static int set_str(IpoptProblem p, const char *key, const char *v) {
   return AddIpoptStrOption(p, k, s);
 }
 
+/* Options refused in plan.ipopt: they write or read files, or print to the
+ * standard output the CLI writes results to, all outside the outputs the
+ * user named (issue 12). Names by prefix or suffix catch the solver
+ * packages' own (ma57_print_level, pardiso_msglvl, ...). */
+static const char *refused_option(const rr_SolverOption *o) {
+  static const char *const names[] = {"output_file", "option_file_name",
+                                      "print_options_documentation", "print_user_options",
+                                      "print_level", "file_print_level", "print_info_string",
+                                      "print_timing_statistics", "print_frequency_iter",
+                                      "print_frequency_time", "print_options_latex_mode",
+                                      "derivative_test_print_all", "inf_pr_output", "sb",
+                                      "suppress_all_output"};
+  static const char *const suffixes[] = {"_file", "_file_name", "_print_level", "_msglvl", "lib"};
+  const char *n = o->name;
+  size_t len = strlen(n);
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+    if (strcmp(n, names[i]) == 0 || strncmp(n, "print_", 6) == 0)
+      return "Ipopt would read or write a file, or print, outside what rootless is given";
+  for (size_t i = 0; i < sizeof suffixes / sizeof suffixes[0]; i++) {
+    size_t k = strlen(suffixes[i]);
+    if (len >= k && strcmp(n + len - k, suffixes[i]) == 0)
+      return "Ipopt would read or write a file, or print, outside what rootless is given";
+  }
+  /* values that make Ipopt load a shared library from the library path */
+  int str = o->type == RR_OPT_STRING;
+  if (strcmp(n, "linear_solver") == 0 && (!str || strcmp(o->string, "mumps") != 0))
+    return "only mumps, built in (the others load a shared library at run time)";
+  if (strcmp(n, "linear_system_scaling") == 0 && str && strcmp(o->string, "mc19") == 0)
+    return "mc19 loads HSL, a shared library, at run time";
+  if (strcmp(n, "nlp_scaling_method") == 0 && str && strcmp(o->string, "equilibration-based") == 0)
+    return "equilibration-based loads HSL, a shared library, at run time";
+  return NULL;
+}
+
+/* the throwaway problem of rr__ipopt_options_check: min x^2 on [-1, 1] */
+static Bool tf(Index n, Number *x, Bool new_x, Number *f, UserDataPtr u) {
+  (void)n, (void)new_x, (void)u;
+  *f = x[0] * x[0];
+  return TRUE;
+}
+static Bool tgradf(Index n, Number *x, Bool new_x, Number *g, UserDataPtr u) {
+  (void)n, (void)new_x, (void)u;
+  g[0] = 2 * x[0];
+  return TRUE;
+}
+static Bool tg(Index n, Number *x, Bool new_x, Index m, Number *g, UserDataPtr u) {
+  (void)n, (void)x, (void)new_x, (void)m, (void)g, (void)u;
+  return TRUE;
+}
+static Bool tjac(Index n, Number *x, Bool new_x, Index m, Index nele, Index *r, Index *c,
+                 Number *v, UserDataPtr u) {
+  (void)n, (void)x, (void)new_x, (void)m, (void)nele, (void)r, (void)c, (void)v, (void)u;
+  return TRUE;
+}
+static Bool th(Index n, Number *x, Bool new_x, Number of, Index m, Number *l, Bool new_l,
+               Index nele, Index *r, Index *c, Number *v, UserDataPtr u) {
+  (void)n, (void)x, (void)new_x, (void)m, (void)l, (void)new_l, (void)nele, (void)u;
+  if (r) {
+    r[0] = c[0] = 0;
+  } else {
+    v[0] = 2 * of;
+  }
+  return TRUE;
+}
+
+static int set_option(IpoptProblem p, const rr_SolverOption *s) {
+  return s->type == RR_OPT_NUMBER    ? set_num(p, s->name, s->number)
+         : s->type == RR_OPT_INTEGER ? (set_int(p, s->name, s->integer) ||
+                                        set_num(p, s->name, (double)s->integer))
+                                     : set_str(p, s->name, s->string);
+}
+
+int rr__ipopt_options_check(const rr_SolverOptions *opts, int *bad, char *msg, size_t len) {
+  *bad = -1;
+  for (int i = 0; i < opts->n; i++) {
+    const char *why = refused_option(&opts->items[i]);
+    if (why) {
+      *bad = i;
+      snprintf(msg, len, "refused: %s", why);
+      return 1;
+    }
+  }
+  if (opts->n == 0) return 0;
+  /* Ipopt prints a rejected option's documentation through its console
+   * journal, at set time; the journal's level follows print_level only
+   * once a solve has initialised the application: so one silent solve of
+   * a one-variable problem first */
+  Number lo = -1, hi = 1, x = 0.5;
+  IpoptProblem p = CreateIpoptProblem(1, &lo, &hi, 0, NULL, NULL, 0, 1, 0, tf, tg, tgradf, tjac, th);
+  if (!p) {
+    snprintf(msg, len, "out of memory");
+    return 1;
+  }
+  set_str(p, "option_file_name", "");
+  set_str(p, "sb", "yes");
+  set_int(p, "print_level", 0);
+  set_int(p, "max_iter", 0);
+  IpoptSolve(p, &x, NULL, NULL, NULL, NULL, NULL, NULL);
+  for (int i = 0; i < opts->n && *bad < 0; i++)
+    if (!set_option(p, &opts->items[i])) *bad = i;
+  FreeIpoptProblem(p);
+  if (*bad < 0) return 0;
+  snprintf(msg, len, "not accepted by Ipopt: no such option, a value of the wrong type, or out "
+                     "of its range (see Ipopt's options reference)");
+  return 1;
+}
+
 static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, char *err,
                          int errlen) {
   /* our defaults first, the problem file's plan.ipopt over them */
@@ -170,11 +277,7 @@ static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, c
   set_int(p, "max_iter", 200);
   for (int i = 0; i < o->ipopt.n; i++) {
     const rr_SolverOption *s = &o->ipopt.items[i];
-    int ok = s->type == RR_OPT_NUMBER    ? set_num(p, s->name, s->number)
-             : s->type == RR_OPT_INTEGER ? (set_int(p, s->name, s->integer) ||
-                                            set_num(p, s->name, (double)s->integer))
-                                         : set_str(p, s->name, s->string);
-    if (!ok) {
+    if (!set_option(p, s)) {
       snprintf(err, (size_t)errlen,
                "plan.ipopt.%s: Ipopt does not accept this option or value (see Ipopt's "
                "options reference)",

@@ -23,4 +23,15 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
                          const volatile sig_atomic_t *interrupt, rr_IpoptOutcome *out,
                          char *err, int errlen);
 
+/* Check solver options as plan.ipopt gives them, without solving and with
+ * nothing printed: options that name files or print (output_file,
+ * option_file_name, print_level, print_options_documentation, ...) or that
+ * load a shared library (linear_solver other than mumps, HSL's mc19
+ * scalings) are refused; the rest are set on a throwaway Ipopt problem whose
+ * output is silenced first, so an unknown name or a bad value is told
+ * without Ipopt's documentation. 0 when all are fine; else 1 with the index
+ * of the first bad one in *bad and the reason in msg ("not accepted by
+ * Ipopt: unknown option, or a value out of its range"). */
+int rr__ipopt_options_check(const rr_SolverOptions *opts, int *bad, char *msg, size_t len);
+
 #endif

@@ -177,6 +177,18 @@ char *rr_problem_to_json(const rr_Problem *p);
 /* The problem's constant gait: *out points at p->gait, so p must outlive it. */
 rr_Status rr_problem_gait(const rr_Problem *p, rr_Gait *out);
 
+/* Is an angle (rad) beyond 2 pi in magnitude, as one given in degrees by
+ * mistake would be? 1 and "KEY: VALUE rad is beyond 2 pi: given in degrees?"
+ * in msg (len bytes; may be NULL), else 0. NaN (a free component) is not. */
+int rr_angle_suspicious(const char *key, double value, char *msg, size_t len);
+
+/* The warnings of a loaded problem, one call of warn(user, message) each
+ * (warn may be NULL), their number returned: every angle key (rad, the
+ * schema's; a pose's phi) beyond 2 pi, and gait.amplitude + |gait.offset|
+ * beyond plan.joint_limit. Warnings, not errors: the problem still runs. */
+int rr_problem_warnings(const rr_Problem *p, void (*warn)(void *user, const char *msg),
+                        void *user);
+
 #ifdef __cplusplus
 }
 #endif

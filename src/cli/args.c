@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "cli/cli.h"
+#include "read_bounded.h"
 
 void rr_cli_error(const char *cmd, const char *fmt, ...) {
   va_list ap;
@@ -27,6 +28,33 @@ int rr_cli_exit_code(rr_Status st) {
   }
 }
 
+rr_Status rr_cli_problem_load(const char *path, const char *const *sets, int nsets,
+                              rr_Problem **out, rr_ProblemError *perr) {
+  char *text = NULL, why[256];
+  size_t len = 0;
+  rr_Status st = rr__read_bounded(path, RR_READ_CAP, &rr_cli_interrupted, &text, &len, why, sizeof why);
+  if (st != RR_OK) {
+    *out = NULL;
+    memset(perr, 0, sizeof *perr);
+    snprintf(perr->message, sizeof perr->message, "%.200s: %.250s", path, why);
+    return st;
+  }
+  st = rr_problem_parse(text, len, path, sets, nsets, out, perr);
+  free(text);
+  return st;
+}
+
+typedef struct Warn {
+  const char *cmd, *skip;
+} Warn;
+
+static void print_warning(void *user, const char *msg) {
+  const Warn *w = user;
+  size_t n = w->skip ? strlen(w->skip) : 0;
+  if (n && strncmp(msg, w->skip, n) == 0 && msg[n] == ':') return;
+  fprintf(stderr, "rootless %s: warning: %s\n", w->cmd, msg);
+}
+
 rr_Problem *rr_cli_load_problem(const char *cmd, const rr_CommonArgs *args, int *exit_code) {
   rr_Problem *p = NULL;
   rr_ProblemError perr;
@@ -35,12 +63,14 @@ rr_Problem *rr_cli_load_problem(const char *cmd, const rr_CommonArgs *args, int 
     *exit_code = RR_EXIT_INPUT;
     return NULL;
   }
-  rr_Status st = rr_problem_load(args->problem, args->sets, args->nsets, &p, &perr);
+  rr_Status st = rr_cli_problem_load(args->problem, args->sets, args->nsets, &p, &perr);
   if (st != RR_OK) {
     fprintf(stderr, "rootless %s: %s\n", cmd, perr.message);
     *exit_code = rr_cli_exit_code(st);
     return NULL;
   }
+  Warn w = {cmd, args->warned};
+  rr_problem_warnings(p, print_warning, &w);
   *exit_code = RR_EXIT_OK;
   return p;
 }

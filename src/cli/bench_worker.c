@@ -102,7 +102,7 @@ int rr_bench_worker(int argc, char **argv) {
   char solver_set[96];
   snprintf(solver_set, sizeof solver_set, "plan.solver=\"%.60s\"", w.solver);
   w.sets[w.nsets++] = solver_set;
-  rr_CommonArgs a = {w.problem, w.sets, w.nsets, 1};
+  rr_CommonArgs a = {w.problem, w.sets, w.nsets, 1, NULL};
   rr_Problem *p = rr_cli_load_problem("bench", &a, &code);
   if (p) {
     code = plan_and_report(p, &w);

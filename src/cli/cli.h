@@ -41,6 +41,7 @@ typedef struct rr_CommonArgs {
   const char **sets;      /* --set KEY=VALUE, in order (argv storage) */
   int nsets;
   int quiet;              /* --quiet */
+  const char *warned;     /* a key whose warnings the command gives itself (--target's phi) */
 } rr_CommonArgs;
 
 /* Parse a subcommand's arguments: one positional PROBLEM.yaml and the
@@ -58,8 +59,13 @@ void rr_cli_args_free(rr_CommonArgs *a);
 void rr_cli_error(const char *cmd, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 /* Load the problem named in args; prints the diagnostic and returns NULL on
- * failure with *exit_code set. */
+ * failure with *exit_code set. Prints the problem's warnings (angles that
+ * look like degrees: rr_problem_warnings) as "rootless CMD: warning: ...". */
 rr_Problem *rr_cli_load_problem(const char *cmd, const rr_CommonArgs *args, int *exit_code);
+/* rr_problem_load, reading the file bounded (64 MiB) and interruptibly
+ * (rr_cli_interrupted: RR_ERR_INTERRUPTED). */
+rr_Status rr_cli_problem_load(const char *path, const char *const *sets, int nsets,
+                              rr_Problem **out, rr_ProblemError *perr);
 /* Exit code for a library status. */
 int rr_cli_exit_code(rr_Status st);
 /* Parse a finite double from a whole string; 0 on success. */

@@ -246,7 +246,7 @@ static void skip(rr_BenchProblem *bp, const char *fmt, ...) {
 static int check_problem(rr_Bench *b, rr_BenchProblem *bp) {
   rr_Problem *p = NULL;
   rr_ProblemError perr;
-  if (rr_problem_load(bp->path, b->sets, b->nsets, &p, &perr) != RR_OK) {
+  if (rr_cli_problem_load(bp->path, b->sets, b->nsets, &p, &perr) != RR_OK) {
     skip(bp, "%s", perr.message);
     return -1;
   }

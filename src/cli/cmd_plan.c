@@ -65,7 +65,7 @@ static int on_opt(int val, const char *arg, void *user) {
 
 /* --target X,Y,PHI -> the override target.pose=[X,Y,PHI] */
 static int target_override(const char *spec, char *out, size_t len) {
-  char buf[200], *save = NULL;
+  char buf[200], warn[128], *save = NULL;
   double v;
   if (strlen(spec) >= sizeof buf) return -1;
   snprintf(buf, sizeof buf, "%s", spec);
@@ -74,6 +74,8 @@ static int target_override(const char *spec, char *out, size_t len) {
   for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save), n++) {
     while (*tok == ' ') tok++;
     if (strcmp(tok, "free") != 0 && rr_cli_parse_double(tok, &v) != 0) return -1;
+    if (n == 2 && strcmp(tok, "free") != 0 && rr_angle_suspicious("--target PHI", v, warn, sizeof warn))
+      fprintf(stderr, "rootless plan: warning: %s\n", warn);
     at += (size_t)snprintf(out + at, at < len ? len - at : 0, "%s%s", n ? "," : "", tok);
   }
   snprintf(out + at, at < len ? len - at : 0, "]");
@@ -267,6 +269,7 @@ int rr_cmd_plan(int argc, char **argv) {
       return RR_EXIT_INPUT;
     }
     a.sets[a.nsets++] = pa.target_set;
+    a.warned = "target.pose[2]"; /* told above, as --target's */
   }
   if (pa.solver) {
     /* quoted, a YAML flow scalar; the loader checks the name */

@@ -55,7 +55,7 @@ int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, int nlinks, int r
   } else {
     rr_Problem *p = NULL;
     rr_ProblemError perr;
-    rr_Status st = rr_problem_load(o->problem, o->sets, o->nsets, &p, &perr);
+    rr_Status st = rr_cli_problem_load(o->problem, o->sets, o->nsets, &p, &perr);
     if (st != RR_OK) {
       fprintf(stderr, "rootless %s: --problem: %s\n", cmd, perr.message);
       free(len);
