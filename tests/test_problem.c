@@ -1,4 +1,4 @@
-/* test_problem.c: the problem-file loader (src/problem_yaml.c): values and
+/* test_problem.c: the problem-file loader (src/problem_*.c): values and
  * defaults, broadcasting, every class of bad input with its position,
  * --set overrides, and the round trip through rr_problem_write_yaml. */
 #define _POSIX_C_SOURCE 200809L
@@ -516,6 +516,56 @@ static BadCase BAD[] = {
      "friction.cx", HAS("unknown key 'cx'")},
     /* files */
     {"file_missing", NULL, SET(NULL), RR_ERR_IO, 0, 0, "", HAS("cannot open", "No such file")},
+    /* a check on a mapping an override reached deep inside: placed without
+     * asking libfyaml (it crashed on the override's missing input) */
+    {"set_deep_then_cross_check", VALID "library:\n  kind: motion\n  grid:\n"
+     "    amplitude: {from: 0.2, to: 0.6, count: 3}\n    offset: {from: -0.2, to: 0.2, count: 3}\n",
+     SET("library.grid.offset.count=1000000", "library.grid.amplitude.count=1000"), RR_ERR_INPUT,
+     17, 5, "library.grid", HAS("entries, more than")},
+    {"set_deep_then_missing_section", "robot: {links: 3, length: 0.1, mass: 0.1, inertia: 0.1}\n"
+     INITIAL SIM, SET("robot.length=0.2"), RR_ERR_INPUT, 1, 1, "gait.amplitude",
+     HAS("required key is missing")},
+    {"set_deep_list_then_check", VALID "plan:\n  bounds: {amplitude: [0.1, 0.9]}\n",
+     SET("plan.bounds.amplitude=[0.9, 0.1]"), RR_ERR_INPUT, 0, 0, "plan.bounds.amplitude",
+     HAS("--set plan.bounds.amplitude=[0.9, 0.1]: plan.bounds.amplitude: ", "above upper bound")},
+    /* YAML tags: honoured, not ignored */
+    {"tag_str_number", VALID "friction: {ct: !!str 0.1}\n", SET(NULL), RR_ERR_INPUT, 14, 0,
+     "friction.ct", HAS("expected a number", "the string \"0.1\" (tagged !!str)")},
+    {"tag_str_number_set", VALID, SET("friction.ct=!!str 0.1"), RR_ERR_INPUT, 0, 0, "friction.ct",
+     HAS("--set friction.ct=!!str 0.1: friction.ct: expected a number", "tagged !!str")},
+    {"tag_str_list_entry", VALID "nominal: {base: [0, !!str 1]}\n", SET(NULL), RR_ERR_INPUT, 14, 0,
+     "nominal.base[1]", HAS("expected a number", "tagged !!str")},
+    {"tag_str_integer", "robot: {links: !!str 3, length: 0.1, mass: 0.1, inertia: 0.1}\n" GAIT
+     INITIAL SIM, SET(NULL), RR_ERR_INPUT, 1, 0, "robot.links", HAS("expected an integer", "!!str")},
+    {"tag_str_bool", VALID "plan: {sens_errcon: !!str true}\n", SET(NULL), RR_ERR_INPUT, 14, 0,
+     "plan.sens_errcon", HAS("expected true or false", "!!str")},
+    {"tag_local_number", VALID "friction: {ct: !metres 3}\n", SET(NULL), RR_ERR_INPUT, 14, 0,
+     "friction.ct", HAS("expected a number", "(tagged !metres)")},
+    {"tag_str_null_is_text", VALID "friction: {ct: !!str ~}\n", SET(NULL), RR_ERR_INPUT, 14, 0,
+     "friction.ct", HAS("expected a number", "\"~\" (tagged !!str)")},
+    /* plan.ipopt: nothing that reaches files or the standard output */
+    {"ipopt_output_file", VALID "plan:\n  ipopt: {max_iter: 5, output_file: out.txt}\n", SET(NULL),
+     RR_ERR_INPUT, 15, 0, "plan.ipopt.output_file", HAS("refused", "file")},
+    {"ipopt_output_file_set", VALID, SET("plan.ipopt.output_file=/tmp/x"), RR_ERR_INPUT, 0, 0,
+     "plan.ipopt.output_file", HAS("--set plan.ipopt.output_file=/tmp/x: ", "refused")},
+    {"ipopt_option_file", VALID, SET("plan.ipopt.option_file_name=ipopt.opt"), RR_ERR_INPUT, 0, 0,
+     "plan.ipopt.option_file_name", HAS("refused")},
+    {"ipopt_documentation", VALID, SET("plan.ipopt.print_options_documentation=yes"), RR_ERR_INPUT,
+     0, 0, "plan.ipopt.print_options_documentation", HAS("refused")},
+    {"ipopt_print_level", VALID "plan: {ipopt: {print_level: 5}}\n", SET(NULL), RR_ERR_INPUT, 14, 0,
+     "plan.ipopt.print_level", HAS("refused")},
+    {"ipopt_solver_package_print", VALID, SET("plan.ipopt.ma57_print_level=1"), RR_ERR_INPUT, 0, 0,
+     "plan.ipopt.ma57_print_level", HAS("refused")},
+    {"ipopt_shared_library", VALID, SET("plan.ipopt.linear_solver=ma57"), RR_ERR_INPUT, 0, 0,
+     "plan.ipopt.linear_solver", HAS("refused", "mumps")},
+    {"ipopt_unknown_option", VALID "plan: {ipopt: {max_iter: 5, no_such_option: 3}}\n", SET(NULL),
+     RR_ERR_INPUT, 14, 0, "plan.ipopt.no_such_option", HAS("not accepted by Ipopt")},
+    {"ipopt_bad_value", VALID "plan: {ipopt: {max_iter: -5}}\n", SET(NULL), RR_ERR_INPUT, 14, 0,
+     "plan.ipopt.max_iter", HAS("not accepted by Ipopt")},
+    {"ipopt_bad_word", VALID, SET("plan.ipopt.mu_strategy=bogus"), RR_ERR_INPUT, 0, 0,
+     "plan.ipopt.mu_strategy", HAS("not accepted by Ipopt")},
+    {"ipopt_wrong_type", VALID, SET("plan.ipopt.tol=abc"), RR_ERR_INPUT, 0, 0, "plan.ipopt.tol",
+     HAS("not accepted by Ipopt")},
 };
 
 #define NBAD (sizeof BAD / sizeof BAD[0])
@@ -789,8 +839,152 @@ static void test_round_trip_awkward_values(void **state) {
   rr_problem_free(p);
 }
 
+/* A flow list of 300000 numbers is refused by the node limit, counted from
+ * the event stream before any node is built, with that reason (it once said
+ * "aliases expand the document", after the whole list was built). */
+static void test_node_limit_first(void **state) {
+  (void)state;
+  size_t n = 300000, len = 0;
+  char *text = malloc(2 * n + 64);
+  assert_non_null(text);
+  len += (size_t)sprintf(text, "x: [");
+  for (size_t i = 0; i < n; i++) text[len++] = '0', text[len++] = ',';
+  len += (size_t)sprintf(text + len, "0]\n");
+  rr_Problem *p = NULL;
+  rr_ProblemError err;
+  assert_int_equal(rr_problem_parse(text, len, "big.yaml", NULL, 0, &p, &err), RR_ERR_INPUT);
+  assert_null(p);
+  assert_non_null(strstr(err.message, "big.yaml:1:"));
+  assert_non_null(strstr(err.message, "more than 100000 keys and values"));
+  /* ... and a mapping of 60000 keys, which the duplicate check once took
+   * hours over before the limit was looked at */
+  len = 0;
+  char *map = malloc(60000 * 16 + 64);
+  assert_non_null(map);
+  for (int i = 0; i < 60000; i++) len += (size_t)sprintf(map + len, "k%d: 1\n", i);
+  assert_int_equal(rr_problem_parse(map, len, "keys.yaml", NULL, 0, &p, &err), RR_ERR_INPUT);
+  assert_non_null(strstr(err.message, "more than 100000 keys and values"));
+  free(map);
+  free(text);
+}
+
+/* The duplicate check (sorted, not pairwise) reports what the pairwise scan
+ * did: the first repeat in document order, values before it searched first,
+ * and the line of the first occurrence; also among 40000 keys. */
+static void test_duplicates_in_order(void **state) {
+  (void)state;
+  rr_Problem *p = NULL;
+  rr_ProblemError err;
+  const char *nested = "a: {x: 1, y: 2, x: 3}\nb: 1\nb: 2\n";
+  assert_int_equal(rr_problem_parse(nested, strlen(nested), "n", NULL, 0, &p, &err), RR_ERR_INPUT);
+  assert_string_equal(err.key, "a.x");
+  assert_non_null(strstr(err.message, "duplicate key (first given at line 1)"));
+  const char *groups = "k1: 1\nk2: 1\nk3: 1\nk2: 2\nk1: 3\n";
+  assert_int_equal(rr_problem_parse(groups, strlen(groups), "g", NULL, 0, &p, &err), RR_ERR_INPUT);
+  assert_string_equal(err.key, "k2");
+  assert_int_equal(err.line, 4);
+  assert_non_null(strstr(err.message, "first given at line 2"));
+  size_t len = 0;
+  char *map = malloc(40001 * 16 + 64);
+  assert_non_null(map);
+  for (int i = 0; i < 40000; i++) len += (size_t)sprintf(map + len, "k%d: 1\n", i);
+  len += (size_t)sprintf(map + len, "k7: 2\n");
+  assert_int_equal(rr_problem_parse(map, len, "m", NULL, 0, &p, &err), RR_ERR_INPUT);
+  assert_string_equal(err.key, "k7");
+  assert_int_equal(err.line, 40001);
+  assert_non_null(strstr(err.message, "first given at line 8"));
+  free(map);
+}
+
+/* An endless input ends at the cap, with that reason (it once grew by a
+ * gigabyte a second until the OOM killer came). */
+static void test_read_capped(void **state) {
+  (void)state;
+  rr_Problem *p = NULL;
+  rr_ProblemError err;
+  assert_int_equal(rr_problem_load("/dev/zero", NULL, 0, &p, &err), RR_ERR_INPUT);
+  assert_null(p);
+  assert_non_null(strstr(err.message, "/dev/zero: larger than 64 MiB"));
+}
+
+/* Tags that agree with the value are accepted. */
+static void test_tags_accepted(void **state) {
+  (void)state;
+  rr_Problem *p = load_ok(VALID "name: !!str 12\nfriction: {ct: !!float 0.25, cn: !!int 2}\n"
+                                "plan: {sens_errcon: !!bool false, ipopt: {max_iter: !!int 7}}\n",
+                          NULL, 0);
+  assert_string_equal(p->name, "12");
+  assert_true(p->model.friction.ct == 0.25 && p->model.friction.cn == 2.0);
+  assert_int_equal(p->plan.sens_errcon, 0);
+  rr_problem_free(p);
+}
+
+/* Ipopt's complaints (and its documentation) never reach the standard
+ * output: the options are checked on a silenced throwaway problem. */
+static void test_ipopt_check_is_quiet(void **state) {
+  (void)state;
+  char path[512];
+  write_temp("", path, sizeof path);
+  fflush(stdout);
+  int saved = dup(1);
+  FILE *f = fopen(path, "w");
+  assert_true(saved >= 0 && f);
+  assert_true(dup2(fileno(f), 1) >= 0);
+  rr_Problem *p = NULL;
+  rr_ProblemError err;
+  const char *set[] = {"plan.ipopt.mu_strategy=bogus", "plan.ipopt.max_iter=-3",
+                       "plan.ipopt.no_such=1"};
+  rr_Status a = load_text(VALID, set, 1, &p, &err, NULL, 0);
+  rr_Status b = load_text(VALID, set + 1, 1, &p, &err, NULL, 0);
+  rr_Status c = load_text(VALID, set + 2, 1, &p, &err, NULL, 0);
+  fflush(stdout);
+  dup2(saved, 1);
+  close(saved);
+  fclose(f);
+  f = fopen(path, "r");
+  assert_non_null(f);
+  fseek(f, 0, SEEK_END);
+  long size = ftell(f);
+  fclose(f);
+  unlink(path);
+  assert_int_equal(a, RR_ERR_INPUT);
+  assert_int_equal(b, RR_ERR_INPUT);
+  assert_int_equal(c, RR_ERR_INPUT);
+  assert_int_equal(size, 0);
+}
+
+static void count_warning(void *user, const char *msg) {
+  int *n = user;
+  print_message("  warning: %s\n", msg);
+  ++*n;
+}
+
+/* Angles in degrees by mistake are warned about, naming the key; the
+ * problem still loads. */
+static void test_degree_warnings(void **state) {
+  (void)state;
+  char msg[200];
+  assert_int_equal(rr_angle_suspicious("--target PHI", 90, msg, sizeof msg), 1);
+  assert_non_null(strstr(msg, "--target PHI: 90 rad is beyond 2 pi"));
+  assert_int_equal(rr_angle_suspicious("x", -6.2, msg, sizeof msg), 0);
+  assert_int_equal(rr_angle_suspicious("x", NAN, msg, sizeof msg), 0);
+  int n = 0;
+  rr_Problem *p = load_ok(VALID, NULL, 0);
+  assert_int_equal(rr_problem_warnings(p, count_warning, &n), 0);
+  rr_problem_free(p);
+  const char *set[] = {"gait.amplitude=30", "target.pose=[1, 2, 90]", "initial.head=[0, 0, 180]"};
+  p = load_ok(VALID, set, 3);
+  assert_int_equal(rr_problem_warnings(p, count_warning, &n), 3);
+  assert_int_equal(n, 3);
+  rr_problem_free(p);
+  const char *limit[] = {"gait.amplitude=1.0", "gait.offset=0.5"}; /* joint limit 1.2 */
+  p = load_ok(VALID, limit, 2);
+  assert_int_equal(rr_problem_warnings(p, NULL, NULL), 1);
+  rr_problem_free(p);
+}
+
 int main(void) {
-  static struct CMUnitTest tests[NBAD + 24];
+  static struct CMUnitTest tests[NBAD + 32];
   const struct CMUnitTest fixed[] = {
       cmocka_unit_test(test_full_values),
       cmocka_unit_test(test_defaults),
@@ -811,6 +1005,12 @@ int main(void) {
       cmocka_unit_test(test_round_trip_full),
       cmocka_unit_test(test_round_trip_defaults),
       cmocka_unit_test(test_round_trip_awkward_values),
+      cmocka_unit_test(test_node_limit_first),
+      cmocka_unit_test(test_duplicates_in_order),
+      cmocka_unit_test(test_read_capped),
+      cmocka_unit_test(test_tags_accepted),
+      cmocka_unit_test(test_ipopt_check_is_quiet),
+      cmocka_unit_test(test_degree_warnings),
   };
   size_t n = 0;
   for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) tests[n++] = fixed[i];
