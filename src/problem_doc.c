@@ -373,7 +373,7 @@ static rr_Status duplicates(Loader *L, struct fy_node *n, const char *path, int 
  * (a "billion laughs") would take all memory; the expanded size is counted
  * first, each anchored node once. A problem file has a few thousand nodes
  * (a 1000-link robot with every list written out: about 6000). */
-enum { MAX_EXPANDED_NODES = 100000, MAX_ANCHORS = 4096 };
+enum { MAX_EXPANDED_NODES = RR_MAX_NODES, MAX_ANCHORS = 4096 };
 
 typedef struct Anchored {
   struct fy_node *node;
@@ -450,37 +450,34 @@ static double expanded_size(Expansion *x, struct fy_node *n, int depth) {
   return size;
 }
 
-/* Nodes in the text, counted from libfyaml's events before a node is built:
- * a 3-million-number list is refused at its 100001st number in a few ms,
- * not after a gigabyte of nodes (issue 12). Syntax errors are left to the
- * document's own parse to report. */
-static rr_Status count_nodes(Loader *L) {
+/* Nodes in YAML text, counted from libfyaml's events before a node is
+ * built, up to budget + 1: a 3-million-number list is refused at its
+ * 100001st number in a few ms, not after a gigabyte of nodes (issue 12).
+ * *at: the 1-based place of the node past the budget. Syntax errors are
+ * left to the parse proper to report; -1: out of memory. */
+long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *column) {
   struct fy_parse_cfg cfg;
   memset(&cfg, 0, sizeof cfg);
   cfg.flags = (enum fy_parse_cfg_flags)(FYPCF_QUIET | FYPCF_ALLOW_DUPLICATE_KEYS);
   cfg.diag = rr__quiet_diag();
   struct fy_parser *fyp = cfg.diag ? fy_parser_create(&cfg) : NULL;
-  rr_Status st = RR_OK;
-  if (!fyp || fy_parser_set_string(fyp, L->text, L->len) != 0) st = rr__no_memory(L);
-  long nodes = 0;
+  long nodes = -1;
+  if (fyp && fy_parser_set_string(fyp, text, len) == 0) nodes = 0;
   struct fy_event *ev;
-  while (!st && (ev = fy_parser_parse(fyp))) {
+  while (nodes >= 0 && nodes <= budget && (ev = fy_parser_parse(fyp))) {
     enum fy_event_type t = ev->type;
     nodes += t == FYET_SCALAR || t == FYET_ALIAS || t == FYET_MAPPING_START ||
              t == FYET_SEQUENCE_START;
-    if (nodes > MAX_EXPANDED_NODES) {
+    if (nodes > budget) {
       const struct fy_mark *m = fy_event_start_mark(ev);
-      Where w = {NULL, m ? m->line + 1 : 1, m ? m->column + 1 : 1};
-      st = rr__report(L, RR_ERR_INPUT, w, "",
-                      "more than %d keys and values: too large for a problem file (a "
-                      "1000-link robot with every list written out has about 6000)",
-                      MAX_EXPANDED_NODES);
+      *line = m ? m->line + 1 : 1;
+      *column = m ? m->column + 1 : 1;
     }
     fy_parser_event_free(fyp, ev);
   }
   if (fyp) fy_parser_destroy(fyp);
   if (cfg.diag) fy_diag_destroy(cfg.diag);
-  return st;
+  return nodes;
 }
 
 rr_Status rr__parse_document(Loader *L) {
@@ -488,8 +485,13 @@ rr_Status rr__parse_document(Loader *L) {
   Where at = {NULL, 1, 1};
   if (rr__check_text(L->text, L->len, &at.line, &at.column, bad, sizeof bad))
     return rr__report(L, RR_ERR_INPUT, at, "", "%s", bad);
-  rr_Status st = count_nodes(L);
-  if (st) return st;
+  L->nodes = rr__count_nodes(L->text, L->len, RR_MAX_NODES, &at.line, &at.column);
+  if (L->nodes < 0) return rr__no_memory(L);
+  if (L->nodes > RR_MAX_NODES)
+    return rr__report(L, RR_ERR_INPUT, at, "",
+                      "more than %d keys and values: too large for a problem file (a 1000-link "
+                      "robot with every list written out has about 6000)",
+                      RR_MAX_NODES);
   struct fy_parse_cfg cfg;
   memset(&cfg, 0, sizeof cfg);
   /* duplicates are let through, and anchors resolved only later, so that
@@ -518,7 +520,7 @@ rr_Status rr__parse_document(Loader *L) {
     return rr__fail_at(L, L->root, NULL, "",
                    "the document must be a mapping of sections (robot:, gait:, ...), got %s",
                    rr__describe(L->root, got, sizeof got));
-  st = duplicates(L, L->root, "", 0);
+  rr_Status st = duplicates(L, L->root, "", 0);
   if (!st) st = duplicate_anchors(L);
   if (st) return st;
   Expansion *x = calloc(1, sizeof *x);
@@ -529,6 +531,7 @@ rr_Status rr__parse_document(Loader *L) {
   if (size > MAX_EXPANDED_NODES)
     return rr__report(L, RR_ERR_INPUT, top, "",
                   "aliases expand the document to more than %d nodes", MAX_EXPANDED_NODES);
+  if (size > (double)L->nodes) L->nodes = (long)size; /* what the overrides add to */
   /* aliases and merge keys (<<) */
   if (fy_document_resolve(L->doc) != 0) {
     e = rr__diag_error(L->diag, 0);

@@ -130,7 +130,12 @@ typedef struct Loader {
   struct fy_node **keyn;        /* (NKEYS) its key node; NULL: the key is absent */
   Origin *origin;               /* (noverrides); node meta points here */
   rr_Problem *p;
+  long nodes;                   /* in the file and the overrides applied so far */
 } Loader;
+
+/* The most nodes (keys and values) of a problem file with its overrides: a
+ * 1000-link robot with every list written out has about 6000. */
+#define RR_MAX_NODES 100000
 
 /* what a message is about: an override, or a place in the file (line 0: none) */
 typedef struct Where {
@@ -162,6 +167,9 @@ int rr__diag_count(struct fy_diag *d);
 /* A YAML stream is printable Unicode in UTF-8: 0, or 1 with the 1-based
  * place of the first bad character and a reason. */
 int rr__check_text(const char *text, size_t len, int *line, int *col, char *msg, size_t size);
+/* Nodes in YAML text (libfyaml's events, no node built), counted up to
+ * budget + 1, with the place of the one past the budget; -1: no memory. */
+long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *column);
 /* Parse L->text's one document (a mapping), within the node limit, without
  * duplicate keys, aliases resolved. */
 rr_Status rr__parse_document(Loader *L);

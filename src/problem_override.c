@@ -136,6 +136,12 @@ static rr_Status apply_override(Loader *L, Origin *o) {
   int line, col;
   if (rr__check_text(val, strlen(val), &line, &col, bad, sizeof bad))
     return rr__report(L, RR_ERR_INPUT, w, key, "value is not valid YAML: %s", bad);
+  long nodes = rr__count_nodes(val, strlen(val), RR_MAX_NODES - L->nodes, &line, &col);
+  if (nodes < 0) return rr__no_memory(L);
+  if (nodes > RR_MAX_NODES - L->nodes)
+    return rr__report(L, RR_ERR_INPUT, w, key,
+                      "more than %d keys and values in the file and its overrides", RR_MAX_NODES);
+  L->nodes += nodes;
   int before = rr__diag_count(L->diag);
   struct fy_node *n = fy_node_build_from_string(L->doc, val, strlen(val));
   if (!n) {

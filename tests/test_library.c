@@ -272,6 +272,39 @@ static void test_hashes(void **state) {
   rr_problem_free(p);
 }
 
+/* The hashes are derived from the schema's rows now, no longer from the
+ * written text re-read: the values every database already stores must not
+ * change (these are main's, before the change), or no old library opens. */
+static void test_hash_values_kept(void **state) {
+  (void)state;
+  const char *dir = getenv("ROOTLESS_SOURCE_DIR");
+  if (!dir || !*dir) skip();
+  const struct {
+    const char *file, *spec, *robot;
+    const char *set[3];
+  } pins[] = {
+      {"problems/library/motion.yaml", "c2c5ad51871d8d37", "7100359854e5de9e", {NULL}},
+      {"problems/library/targets.yaml", "6c20a9bb23f56c65", "7100359854e5de9e", {NULL}},
+      {"problems/library/targets.yaml", "691753be668b767b", "7100359854e5de9e",
+       {"plan.ipopt.max_iter=40", "plan.ipopt.mu_strategy=adaptive", "plan.ipopt.tol=1e-5"}},
+      {"problems/bench/ahead-long-rod9.yaml", "fd428ad642f41280", "3c00a109e54d47b6", {NULL}},
+  };
+  for (size_t i = 0; i < sizeof pins / sizeof pins[0]; i++) {
+    char path[1024], h[17], r[17];
+    snprintf(path, sizeof path, "%s/%s", dir, pins[i].file);
+    int n = 0;
+    while (n < 3 && pins[i].set[n]) n++;
+    rr_Problem *p = NULL;
+    rr_ProblemError e;
+    assert_int_equal(rr_problem_load(path, pins[i].set, n, &p, &e), RR_OK);
+    assert_int_equal(rr_library_spec_hash(p, h), RR_OK);
+    assert_int_equal(rr_library_robot_hash(p, r), RR_OK);
+    assert_string_equal(h, pins[i].spec);
+    assert_string_equal(r, pins[i].robot);
+    rr_problem_free(p);
+  }
+}
+
 /* ---- the database --------------------------------------------------------------------- */
 
 /* a made-up entry of either kind, every field set */
@@ -664,7 +697,7 @@ static void test_motion_entries(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_grid),          cmocka_unit_test(test_bad_specs),
-      cmocka_unit_test(test_hashes),        cmocka_unit_test(test_database),
+      cmocka_unit_test(test_hashes), cmocka_unit_test(test_hash_values_kept),        cmocka_unit_test(test_database),
       cmocka_unit_test(test_query_targets), cmocka_unit_test(test_query_motion),
       cmocka_unit_test(test_motion_entries),
   };
