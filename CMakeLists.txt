@@ -1,5 +1,14 @@
 cmake_minimum_required(VERSION 3.20)
-project(rootless VERSION 0.1.0 LANGUAGES C)
+# the version's one source is include/rootless/version.h (rr_version())
+file(STRINGS include/rootless/version.h _rr_version_lines
+  REGEX "^#define ROOTLESS_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(_rr_line IN LISTS _rr_version_lines)
+  string(REGEX MATCH "ROOTLESS_VERSION_([A-Z]+) ([0-9]+)" _ "${_rr_line}")
+  set(_rr_version_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+project(rootless
+  VERSION ${_rr_version_MAJOR}.${_rr_version_MINOR}.${_rr_version_PATCH}
+  LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -51,6 +60,7 @@ endif()
 
 # ---- the library ------------------------------------------------------------
 add_library(rootless
+  src/version.c
   src/status.c
   src/model.c
   src/gait.c
@@ -154,7 +164,13 @@ install(DIRECTORY include/rootless DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT rootlessTargets NAMESPACE rootless::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rootless)
 configure_file(cmake/rootlessConfig.cmake.in rootlessConfig.cmake @ONLY)
+# find_package(rootless 0.1): a release is compatible with the requests of
+# its own major version (0.x: of its own minor version, as 0.x promises less)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(rootlessConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootlessConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/rootlessConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rootless)
 # the .pc finds its prefix from where it lies (pkg-config's pcfiledir), so
 # `cmake --install --prefix DIR` anywhere gives a working file
@@ -163,10 +179,36 @@ configure_file(cmake/rootless.pc.in rootless.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootless.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+# the documents --help points at, the example problems, and rootless(1),
+# made from the program's own --help by help2man (scripts/make-manpage.sh)
+install(FILES README.md LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY problems/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rootless/problems)
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rootless.1
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make-manpage.sh
+            $<TARGET_FILE:rootless_cli> ${CMAKE_CURRENT_BINARY_DIR}/rootless.1
+    DEPENDS rootless_cli ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make-manpage.sh
+    COMMENT "rootless.1 from rootless --help (help2man)" VERBATIM)
+  add_custom_target(rootless_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rootless.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rootless.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "rootless.1: help2man not found, no man page (scripts/install-deps.sh installs it)")
+endif()
+
 # ---- tests and benchmarks -------------------------------------------------------
 if(ROOTLESS_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # the front page's C example, built and checked against `rootless simulate`
+  add_executable(example_simulate examples/simulate.c)
+  target_compile_options(example_simulate PRIVATE ${ROOTLESS_WARNINGS})
+  target_link_libraries(example_simulate PRIVATE rootless)
+  add_test(NAME example_simulate
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/test_example.sh
+            $<TARGET_FILE:example_simulate> $<TARGET_FILE:rootless_cli>
+            ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 if(ROOTLESS_BENCHMARKS)
   add_subdirectory(tests/bench)

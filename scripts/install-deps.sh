@@ -6,6 +6,7 @@ export DEBIAN_FRONTEND=noninteractive
 # packages, one concern per line
 PACKAGES="
   cmake make gcc pkg-config
+  help2man
   libsundials-dev
   libfyaml-dev
   libnlopt-dev

@@ -31,7 +31,7 @@ typedef struct Command {
 static const Command commands[] = {
     {"simulate", rr_cmd_simulate, "integrate a problem's gait and write its trajectory (CSV)"},
     {"analyze", rr_cmd_analyze, "the Eq. 6-11 decomposition at a time, and its checks along a run"},
-    {"plan", rr_cmd_plan, "find the gait that takes the head to a target pose (Ipopt, multiple shooting)"},
+    {"plan", rr_cmd_plan, "find the gait that takes the head to a target pose (Ipopt; single or multiple shooting)"},
     {"bench", rr_cmd_bench, "every problem of a set with every solver: bench.csv and a summary"},
     {"library", rr_cmd_library, "gait libraries in SQLite: build (parallel, resumable, MPI), query, export"},
     {"plot", rr_cmd_plot, "figures of trajectory CSVs (SVG or PNG, drawn by gnuplot)"},
@@ -58,7 +58,8 @@ static void usage(FILE *f) {
           "       target not reached\n"
           "  130  interrupted (SIGINT, SIGTERM); no output file is left behind, but for\n"
           "       plan's best finished start, written marked \"partial\": true\n\n"
-          "The model is described in docs/MODEL.md; problem keys in README.md.\n");
+          "The model is described in docs/MODEL.md, problem keys in docs/problem-files.md\n"
+          "(installed in share/doc/rootless; man rootless for every command).\n");
 }
 
 /* Whatever a command printed to standard output (analyze's report, library
