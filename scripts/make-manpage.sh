@@ -16,7 +16,7 @@ trap 'rm -f "$inc"' EXIT
     "$exe" "$cmd" --help | sed -e 's/\\/\\e/g' -e "s/^\([.']\)/\\\\\&\1/"
     printf '.fi\n'
   done
-  printf '[SEE ALSO]\nThe reference pages installed with the program (share/doc/rootless: README.md, docs/*.md, MODEL.md) and the example problems (share/rootless/problems).\n'
+  printf '[SEE ALSO]\nThe reference pages installed with the program (share/doc/rootless: README.md and docs/, with MODEL.md) and the example problems (share/rootless/problems).\n'
 } >"$inc"
 help2man --no-info --no-discard-stderr --section=1 \
   --name="gait planning for rootless redundant (snake) robots" \
