@@ -71,6 +71,7 @@ add_library(rootless
   src/problem_yaml.c
   src/shooting.c
   src/shooting_lift.c
+  src/shooting_abs.c
   src/solve_ipopt.c
   src/solve_nlopt.c
   src/plan.c

@@ -1,6 +1,8 @@
 /* shooting_impl.h: the shooting transcription's internals, shared by
- * shooting.c (segments, sensitivities, the absolute transcription) and
- * shooting_lift.c (the variables the NLP sees). Not installed. */
+ * the public face shooting.c, the lift shooting_lift.c (the variables the
+ * NLP sees) and the absolute transcription shooting_abs.c (segments,
+ * sensitivities), which depend on each other in that order only. Not
+ * installed. */
 #ifndef ROOTLESS_SHOOTING_IMPL_H
 #define ROOTLESS_SHOOTING_IMPL_H
 
@@ -96,8 +98,9 @@ static inline int state_var(const rr_Shooting *sh, int node) { /* node >= 1 */
   return sh->is0 + (node - 1) * sh->nx;
 }
 
-/* The absolute transcription: node states as they are (shooting.c). */
+/* The absolute transcription: node states as they are (shooting_abs.c). */
 void rr__shooting_seg_gait(rr_Shooting *sh, int i, const double *z);
+int rr__shooting_nnz_abs(rr_Shooting *sh); /* its Jacobian's nonzeros */
 void rr__shooting_bounds_abs(const rr_Shooting *sh, double *zl, double *zu, double *gl,
                              double *gu);
 rr_Status rr__shooting_objective_abs(rr_Shooting *sh, const double *z, double *f);
@@ -107,11 +110,19 @@ void rr__shooting_structure_abs(rr_Shooting *sh, int *row, int *col);
 rr_Status rr__shooting_jacobian_abs(rr_Shooting *sh, const double *z, double *values);
 rr_Status rr__shooting_guess_abs(rr_Shooting *sh, const rr_GaitParams *params, int nnodes,
                                  double T, double *z);
-/* Central differences of the public (lifted) values, for comparison. */
-rr_Status rr__shooting_gradient_differences(rr_Shooting *sh, const double *z, double *grad);
-rr_Status rr__shooting_jacobian_differences(rr_Shooting *sh, const double *z, double *values);
 
-/* The lift (shooting_lift.c): sets up the lifted structure; 0 when out of memory. */
-int rr__shooting_lift_create(rr_Shooting *sh);
+/* The lift (shooting_lift.c), used by the public face when sh->lift. */
+int rr__shooting_lift_create(rr_Shooting *sh); /* the lifted structure; 0 when out of memory */
+/* z_abs of the lifted z (z itself when not lifted); with deriv, D at z too */
+const double *rr__shooting_lift_abs(rr_Shooting *sh, const double *z, int deriv);
+/* the node joints' bounds on z_abs moved to the limit rows */
+void rr__shooting_lift_bounds(const rr_Shooting *sh, double *zl, double *zu, double *gl,
+                              double *gu);
+void rr__shooting_lift_limit_rows(const rr_Shooting *sh, const double *za, double *g);
+/* the lifted gradient from the absolute one in sh->ga, the Jacobian from sh->ja */
+void rr__shooting_lift_gradient(const rr_Shooting *sh, double *grad);
+void rr__shooting_lift_jacobian(const rr_Shooting *sh, double *values);
+/* absolute z -> lifted, in place */
+void rr__shooting_lift_relative(rr_Shooting *sh, double *z);
 
 #endif

@@ -1,7 +1,8 @@
 /* shooting_lift.c: the variables the NLP sees. The node joints are lifted
  * to their deviations from the gait's reference; this file maps values,
  * bounds and derivatives between those variables and the absolute
- * transcription of shooting.c. */
+ * transcription (shooting_abs.c, the only file it calls). The public face
+ * (shooting.c) decides when to lift. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -59,7 +60,7 @@ static void lift_map(rr_Shooting *sh, const double *z, double *out, double sign,
   }
 }
 
-static const double *lift_abs(rr_Shooting *sh, const double *z, int deriv) {
+const double *rr__shooting_lift_abs(rr_Shooting *sh, const double *z, int deriv) {
   if (!sh->lift) return z;
   lift_map(sh, z, sh->za, 1.0, deriv);
   return sh->za;
@@ -163,10 +164,10 @@ int rr__shooting_lift_create(rr_Shooting *sh) {
   return 1;
 }
 
-/* --- the transcription in its variables ------------------------------------------ */
+/* --- the lifted values and derivatives from the absolute ones ------------------- */
 
-void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *gl, double *gu) {
-  rr__shooting_bounds_abs(sh, zl, zu, gl, gu);
+void rr__shooting_lift_bounds(const rr_Shooting *sh, double *zl, double *zu, double *gl,
+                              double *gu) {
   for (int i = 1; sh->lift && i < sh->S; i++)
     for (int j = 0; j < sh->nj; j++) {
       int c = state_var(sh, i) + 3 + j, r = sh->ncon0 + (i - 1) * sh->nj + j;
@@ -177,16 +178,13 @@ void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *g
     }
 }
 
-rr_Status rr_shooting_objective(rr_Shooting *sh, const double *z, double *f) {
-  return rr__shooting_objective_abs(sh, lift_abs(sh, z, 0), f);
+void rr__shooting_lift_limit_rows(const rr_Shooting *sh, const double *za, double *g) {
+  for (int i = 1; sh->lift && i < sh->S; i++)
+    for (int j = 0; j < sh->nj; j++)
+      g[sh->ncon0 + (i - 1) * sh->nj + j] = za[state_var(sh, i) + 3 + j];
 }
 
-rr_Status rr_shooting_gradient(rr_Shooting *sh, const double *z, double *grad) {
-  if (sh->differences) return rr__shooting_gradient_differences(sh, z, grad);
-  if (!sh->lift) return rr__shooting_gradient_abs(sh, z, grad);
-  const double *za = lift_abs(sh, z, 1);
-  rr_Status st = rr__shooting_gradient_abs(sh, za, sh->ga);
-  if (st != RR_OK) return st;
+void rr__shooting_lift_gradient(const rr_Shooting *sh, double *grad) {
   memcpy(grad, sh->ga, (size_t)sh->nvar * sizeof(double));
   const int nd = sh->ndep;
   int node, jj;
@@ -197,43 +195,14 @@ rr_Status rr_shooting_gradient(rr_Shooting *sh, const double *z, double *grad) {
     for (int l = 0; l < nd; l++)
       if (d[l] >= 0) grad[d[l]] += sh->ga[c] * Dr[l];
   }
-  return RR_OK;
 }
 
-rr_Status rr_shooting_constraints(rr_Shooting *sh, const double *z, double *g) {
-  const double *za = lift_abs(sh, z, 0);
-  rr_Status st = rr__shooting_constraints_abs(sh, za, g);
-  for (int i = 1; st == RR_OK && sh->lift && i < sh->S; i++)
-    for (int j = 0; j < sh->nj; j++)
-      g[sh->ncon0 + (i - 1) * sh->nj + j] = za[state_var(sh, i) + 3 + j];
-  return st;
-}
-
-void rr_shooting_jacobian_structure(rr_Shooting *sh, int *row, int *col) {
-  if (!sh->lift) {
-    rr__shooting_structure_abs(sh, row, col);
-    return;
-  }
-  memcpy(row, sh->lrow, (size_t)sh->nnz * sizeof(int));
-  memcpy(col, sh->lcol, (size_t)sh->nnz * sizeof(int));
-}
-
-rr_Status rr_shooting_jacobian(rr_Shooting *sh, const double *z, double *values) {
-  if (sh->differences) return rr__shooting_jacobian_differences(sh, z, values);
-  if (!sh->lift) return rr__shooting_jacobian_abs(sh, z, values);
-  rr_Status st = rr__shooting_jacobian_abs(sh, lift_abs(sh, z, 1), sh->ja);
-  if (st != RR_OK) return st;
+void rr__shooting_lift_jacobian(const rr_Shooting *sh, double *values) {
   const int nabs = sh->nnz0 + (sh->S - 1) * sh->nj;
   memset(values, 0, (size_t)sh->nnz * sizeof(double));
   for (int k = 0; k < nabs; k++) values[sh->pos0[k]] += sh->ja[k];
   for (int p = 0; p < sh->nprod; p++)
     values[sh->prod_pos[p]] += sh->ja[sh->prod_src[p]] * sh->D[sh->prod_d[p]];
-  return RR_OK;
 }
 
-rr_Status rr_shooting_guess(rr_Shooting *sh, const rr_GaitParams *params, int nnodes, double T,
-                            double *z) {
-  rr_Status st = rr__shooting_guess_abs(sh, params, nnodes, T, z);
-  if (st == RR_OK) lift_map(sh, z, z, -1.0, 0);
-  return st;
-}
+void rr__shooting_lift_relative(rr_Shooting *sh, double *z) { lift_map(sh, z, z, -1.0, 0); }
