@@ -75,6 +75,8 @@ add_library(rootless
   src/solve_ipopt.c
   src/solve_nlopt.c
   src/plan.c
+  src/plan_common.c
+  src/plan_ipopt.c
   src/plan_starts.c
   src/result_json.c
   src/library_grid.c

@@ -23,6 +23,18 @@ int rr__plan_within(const rr_PlanProblem *prob, const rr_PlanResult *r);
 /* is a a better result than b? */
 int rr__plan_better(const rr_PlanResult *a, const rr_PlanResult *b);
 
+/* wall-clock time (s) */
+double rr__plan_wall(void);
+/* r's arrays for nnodes nodes; 0 when out of memory */
+int rr__plan_result_alloc(rr_PlanResult *r, int nnodes);
+/* move src into dst (dst's arrays freed first, src cleared) */
+void rr__plan_take(rr_PlanResult *dst, rr_PlanResult *src);
+
+/* The planner on Ipopt (plan_ipopt.c), rr_plan's contract after its checks. */
+rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
+                         void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                         char *err, int errlen);
+
 /* One start k of a plan into r (the status of the call returned). */
 typedef rr_Status (*rr__PlanStartFn)(void *ctx, int k, rr_PlanResult *r);
 /* Run starts 0..starts-1 in up to `workers` processes at once (plan_starts.c):

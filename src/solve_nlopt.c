@@ -24,7 +24,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <nlopt.h>
 
@@ -61,12 +60,6 @@ int rr__nlopt_known(const char *alg) { return find_algorithm(alg) != NULL; }
 
 const char *rr__nlopt_names(void) {
   return "cobyla, bobyqa, neldermead, sbplx (local), direct, crs2, isres (global)";
-}
-
-static double wall(void) {
-  struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* --- the cost function ---------------------------------------------------------- */
@@ -183,7 +176,7 @@ static void stop(Cost *c) {
 
 static void report(Cost *c) {
   if (!c->cb) return;
-  rr_PlanProgress p = {c->start, c->starts, (int)c->evals, c->best_f, c->best_err, wall() - c->t0};
+  rr_PlanProgress p = {c->start, c->starts, (int)c->evals, c->best_f, c->best_err, rr__plan_wall() - c->t0};
   if (c->cb(&p, c->user)) {
     c->stopped = 1;
     stop(c);
@@ -348,17 +341,9 @@ static rr_Status configure(Cost *c, const Algorithm *a, int k, char *err, int er
 
 /* --- one start ---------------------------------------------------------------- */
 
-static int result_alloc(rr_PlanResult *r, int K) {
-  r->params = calloc((size_t)K, sizeof(rr_GaitParams));
-  r->times = calloc((size_t)K, sizeof(double));
-  r->phases = calloc((size_t)K, sizeof(double));
-  r->nnodes = K;
-  return r->params && r->times && r->phases;
-}
-
 /* the best point of the start into r (its gait, horizon and NLopt's report) */
 static rr_Status fill_result(Cost *c, const Algorithm *a, nlopt_result res, rr_PlanResult *r) {
-  if (!result_alloc(r, c->K)) return RR_ERR_MEMORY;
+  if (!rr__plan_result_alloc(r, c->K)) return RR_ERR_MEMORY;
   decode(c, c->best_x);
   memcpy(r->params, c->gp, (size_t)c->K * sizeof(rr_GaitParams));
   memcpy(r->times, c->gt, (size_t)c->K * sizeof(double));
@@ -466,12 +451,6 @@ static rr_Status check(const rr_PlanProblem *prob, const rr_PlanOptions *opt, co
   return RR_OK;
 }
 
-static void take(rr_PlanResult *dst, rr_PlanResult *src) {
-  rr_plan_result_free(dst);
-  *dst = *src;
-  memset(src, 0, sizeof *src);
-}
-
 rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
                          char *err, int errlen) {
@@ -479,7 +458,7 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   rr_Status st = check(prob, opt, &a, err, errlen);
   if (st != RR_OK) return st;
   Cost c;
-  double t0 = wall();
+  double t0 = rr__plan_wall();
   st = cost_init(&c, prob, opt, err, errlen);
   c.cb = cb;
   c.user = user;
@@ -499,7 +478,7 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     sims += cur.simulations;
     rhs += cur.rhs_evaluations;
     if (st == RR_OK && (!have || rr__plan_better(&cur, &best))) {
-      take(&best, &cur);
+      rr__plan_take(&best, &cur);
       have = 1;
     }
     rr_plan_result_free(&cur);
@@ -515,6 +494,6 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   out->starts = opt->starts;
   out->simulations = sims;
   out->rhs_evaluations = rhs;
-  out->wall_time = wall() - t0;
+  out->wall_time = rr__plan_wall() - t0;
   return st;
 }

@@ -1,0 +1,290 @@
+/* plan_ipopt.c: the planner on Ipopt: each start's guess, transcription
+ * (shooting.h) and solve (solve_ipopt.c), the derivative check, and the
+ * verdict on the verified gait; the starts in worker processes
+ * (plan_starts.c) when there are several. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plan_impl.h"
+#include "shooting.h"
+#include "solve_ipopt.h"
+
+/* --- the derivative check ---------------------------------------------------------------- */
+
+/* Values of the constraints (rows 0..m-1) and the objective (row m) at z. */
+static rr_Status all_values(rr_Shooting *sh, const double *z, double *out) {
+  rr_Status st = rr_shooting_constraints(sh, z, out);
+  if (st == RR_OK) st = rr_shooting_objective(sh, z, out + rr_shooting_ncon(sh));
+  return st;
+}
+
+/* Column j of the derivative of all_values by Richardson-extrapolated central
+ * differences, (4 D_h - D_2h) / 3: truncation O(h^4), so h = 1e-5 can be
+ * large against the integration noise (about 1e-11 / h at rtol 1e-12). */
+static rr_Status fd_column(rr_Shooting *sh, const double *z0, int j, double *z, double *a,
+                           double *b, double *col) {
+  const int n = rr_shooting_nvar(sh), m1 = rr_shooting_ncon(sh) + 1;
+  const double h = 1e-5 * fmax(1.0, fabs(z0[j]));
+  rr_Status st = RR_OK;
+  for (int level = 1; level <= 2 && st == RR_OK; level++) {
+    memcpy(z, z0, (size_t)n * sizeof(double));
+    z[j] = z0[j] + level * h;
+    st = all_values(sh, z, a);
+    z[j] = z0[j] - level * h;
+    if (st == RR_OK) st = all_values(sh, z, b);
+    for (int i = 0; i < m1 && st == RR_OK; i++) {
+      double d = (a[i] - b[i]) / (2 * level * h);
+      col[i] = level == 1 ? d : (4 * col[i] - d) / 3;
+    }
+  }
+  return st;
+}
+
+/* The largest error of the analytic constraint Jacobian and objective
+ * gradient against differences, relative to the largest entry of its row. */
+static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst, char *err,
+                                int errlen) {
+  const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh), nnz = rr_shooting_nnz(sh);
+  const int m1 = m + 1;
+  int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
+  double *J = malloc((size_t)nnz * sizeof(double)), *z = malloc((size_t)n * sizeof(double));
+  double *work = malloc((size_t)(3 * m1) * sizeof(double));
+  double *dense = calloc((size_t)n * (size_t)m1, sizeof(double));
+  double *fd = calloc((size_t)n * (size_t)m1, sizeof(double));
+  double *rowmax = calloc((size_t)m1, sizeof(double));
+  rr_Status st = (row && J && z && work && dense && fd && rowmax) ? RR_OK : RR_ERR_MEMORY;
+  *worst = 0;
+  if (st == RR_OK) {
+    rr_shooting_jacobian_structure(sh, row, col);
+    st = rr_shooting_jacobian(sh, z0, J);
+  }
+  for (int k = 0; k < nnz && st == RR_OK; k++) dense[(size_t)row[k] * n + col[k]] += J[k];
+  if (st == RR_OK) st = rr_shooting_gradient(sh, z0, dense + (size_t)m * n);
+  for (int j = 0; j < n && st == RR_OK; j++) {
+    st = fd_column(sh, z0, j, z, work, work + m1, work + 2 * m1);
+    for (int i = 0; i < m1 && st == RR_OK; i++) {
+      double v = work[2 * m1 + i];
+      fd[(size_t)i * n + j] = v;
+      rowmax[i] = fmax(rowmax[i], fmax(fabs(v), fabs(dense[(size_t)i * n + j])));
+    }
+  }
+  for (int i = 0; i < m1 && st == RR_OK; i++)
+    for (int j = 0; j < n; j++) {
+      double e = fabs(fd[(size_t)i * n + j] - dense[(size_t)i * n + j]) / (rowmax[i] + 1e-12);
+      if (e > *worst) *worst = e;
+    }
+  if (st != RR_OK) snprintf(err, (size_t)errlen, "derivative check: %s", rr_shooting_error(sh));
+  free(row);
+  free(J);
+  free(z);
+  free(work);
+  free(dense);
+  free(fd);
+  free(rowmax);
+  return st;
+}
+
+/* --- one start with Ipopt ---------------------------------------------------------------------- */
+
+static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
+                             const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
+                             char *err, int errlen) {
+  const int n = rr_shooting_nvar(sh), S = opt->segments;
+  double *z = malloc((size_t)n * sizeof(double));
+  rr_GaitParams guess;
+  const rr_GaitParams *params = &guess;
+  int nnodes = 1;
+  double T = opt->horizon;
+  int K = opt->mode != RR_PLAN_SCHEDULE ? 1 : S == 1 ? (opt->nodes >= 2 ? opt->nodes : 2) : S + 1;
+  if (!z || !rr__plan_result_alloc(r, K)) {
+    free(z);
+    return RR_ERR_MEMORY;
+  }
+  if (k == 0 && prob->warm_params) {
+    params = prob->warm_params;
+    nnodes = prob->warm_nnodes;
+    if (prob->warm_horizon > 0 && opt->objective == RR_OBJECTIVE_TIME) T = prob->warm_horizon;
+  } else {
+    rr__plan_guess(prob, opt, k, &guess);
+  }
+  rr_Status st = rr_shooting_guess(sh, params, nnodes, T, z);
+  r->start = k;
+  if (st != RR_OK) {
+    r->status = RR_PLAN_FAILED;
+    snprintf(r->message, sizeof r->message, "start %d: %s", k, rr_shooting_error(sh));
+    free(z);
+    return st == RR_ERR_INTERRUPTED ? st : RR_OK;
+  }
+  if (opt->derivative_check && k == 0) {
+    /* differences of adaptive integrations carry their global error over 2h:
+     * at rtol 1e-12 (errors ~1e-11) and h = 1e-5 that noise is ~1e-6, while
+     * the truncation error (h^2/6 times the third derivative) stays ~1e-10 */
+    st = rr_shooting_set_accuracy(sh, 1e-12, 1e-14, 1);
+    if (st == RR_OK) st = jacobian_check(sh, z, &r->jacobian_check, err, errlen);
+    if (st == RR_OK) st = rr_shooting_set_accuracy(sh, opt->rtol, opt->atol, opt->sens_errcon);
+    if (st != RR_OK) {
+      free(z);
+      return st;
+    }
+  }
+  /* the constraints to a tenth of the target's tolerance, or 1e-4 */
+  double viol = 0.1 * prob->target.tol_position;
+  if (!isnan(prob->target.pose[2])) viol = fmin(viol, 0.1 * prob->target.tol_heading);
+  rr_IpoptOutcome out;
+  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, cb, user, k, opt->starts, interrupt, &out,
+                      err, errlen);
+  if (st != RR_OK) {
+    free(z);
+    return st;
+  }
+  snprintf(r->solver, sizeof r->solver, "ipopt");
+  r->solver_code = out.code;
+  snprintf(r->solver_status, sizeof r->solver_status, "%s", out.status);
+  r->iterations = out.iterations;
+  r->solver_objective = out.objective;
+  r->mode = opt->mode;
+  r->phase0 = prob->phase0;
+  int nn;
+  rr_shooting_decode(sh, z, r->params, r->times, r->phases, &nn, &r->horizon);
+  free(z);
+  if (out.interrupted) return RR_ERR_INTERRUPTED;
+
+  char verr[512] = "";
+  st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
+  if (st == RR_ERR_INTERRUPTED) return st;
+  if (st != RR_OK) {
+    r->status = RR_PLAN_FAILED;
+    snprintf(r->message, sizeof r->message, "the verification run of the returned gait failed: %.400s", verr);
+    return RR_OK;
+  }
+  int over = rr__plan_torque_exceeded(opt, r);
+  if (rr__plan_within(prob, r) && !over) {
+    r->status = RR_PLAN_REACHED;
+    snprintf(r->message, sizeof r->message, "verified within the tolerance (Ipopt: %s)", out.status);
+  } else if (over && rr__plan_within(prob, r)) {
+    r->status = RR_PLAN_NOT_REACHED;
+    /* more segments help where nodes can go, not in the start-up transient
+     * of the initial state (the first 1% of the horizon) */
+    int early = r->peak_torque_time < 0.01 * r->horizon;
+    snprintf(r->message, sizeof r->message,
+             "the verified pose is within the tolerance, but the torque limit %.4g N m holds only "
+             "at the shooting nodes: between them |tau_%d| peaks at %.4g N m at t = %.4g s; %s "
+             "(Ipopt: %s)",
+             opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time,
+             early ? "that is in the start-up transient of the initial state, which more "
+                     "plan.segments do not reach"
+                   : "more plan.segments put nodes there",
+             out.status);
+  } else {
+    r->status = out.code == 2 /* Infeasible_Problem_Detected */ ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
+    snprintf(r->message, sizeof r->message,
+             "the verified pose misses the target by %.3g m and %.3g rad (Ipopt: %s%s%.300s)",
+             r->err_position, r->err_heading, out.status, out.eval_error[0] ? "; last failed evaluation: " : "",
+             out.eval_error);
+    size_t at = strlen(r->message);
+    if (over && at < sizeof r->message)
+      snprintf(r->message + at, sizeof r->message - at,
+               "; the torque limit %.4g N m, kept at the nodes, is exceeded between them: |tau_%d| "
+               "peaks at %.4g N m at t = %.4g s",
+               opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time);
+  }
+  return RR_OK;
+}
+
+typedef struct StartCtx {
+  const rr_PlanProblem *prob;
+  const rr_PlanOptions *opt;
+  rr_PlanCallback cb;
+  void *user;
+  const volatile sig_atomic_t *interrupt;
+  int threads;
+} StartCtx;
+
+/* one start, with its own transcription: the unit a worker process runs */
+static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
+  const StartCtx *c = vctx;
+  char err[512] = "";
+  r->jacobian_check = -1;
+  rr_Shooting *sh = rr_shooting_create(c->prob, c->opt, c->threads, err, sizeof err);
+  if (!sh) {
+    snprintf(r->message, sizeof r->message, "%s", err[0] ? err : "out of memory");
+    return RR_ERR_MEMORY;
+  }
+  rr_shooting_set_interrupt(sh, c->interrupt);
+  rr_Status st = ipopt_start(c->prob, c->opt, sh, k, c->cb, c->user, c->interrupt, r, err, sizeof err);
+  if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
+  rr_ShootingWork w;
+  rr_shooting_work(sh, &w);
+  r->simulations += w.simulations;
+  r->rhs_evaluations += w.rhs_evaluations;
+  rr_shooting_destroy(sh);
+  return st;
+}
+
+rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
+                         void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                         char *err, int errlen) {
+  double t0 = rr__plan_wall();
+  rr_Status st = RR_OK;
+  if (opt->torque_limit > 0 && rr_model_drive(prob->model) != RR_DRIVE_COMPLIANT) {
+    snprintf(err, (size_t)errlen, "plan.torque_limit: supported with drive.type compliant only");
+    return RR_ERR_INPUT;
+  }
+  /* the starts: in worker processes when there are several and the cores
+   * allow (MUMPS is not thread-safe), else one after another here */
+  int cores = rr__plan_threads(opt);
+  int workers = opt->starts > 1 && cores > 1 ? (opt->starts < cores ? opt->starts : cores) : 1;
+  StartCtx ctx = {prob, opt, cb, user, interrupt, workers > 1 ? 1 : cores};
+  rr_PlanResult *res = calloc((size_t)opt->starts, sizeof *res);
+  rr_Status *sts = calloc((size_t)opt->starts, sizeof *sts);
+  if (!res || !sts) {
+    free(res);
+    free(sts);
+    return RR_ERR_MEMORY;
+  }
+  int ran = opt->starts;
+  if (workers > 1) {
+    st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, res, sts);
+  } else {
+    for (int k = 0; k < opt->starts; k++) {
+      res[k].jacobian_check = -1;
+      sts[k] = run_start(&ctx, k, &res[k]);
+      if (sts[k] != RR_OK) {
+        ran = k + 1;
+        break;
+      }
+    }
+  }
+  /* the best verified result; the work of every start counts */
+  int best = -1;
+  double sims = 0, jc = -1;
+  long rhs = 0;
+  for (int k = 0; k < ran; k++) {
+    sims += res[k].simulations;
+    rhs += res[k].rhs_evaluations;
+    if (res[k].jacobian_check > jc) jc = res[k].jacobian_check;
+    if (sts[k] != RR_OK) {
+      if (st == RR_OK) {
+        st = sts[k];
+        snprintf(err, (size_t)errlen, "%s", res[k].message);
+      }
+      continue;
+    }
+    if (best < 0 || rr__plan_better(&res[k], &res[best])) best = k;
+  }
+  if (best >= 0) rr__plan_take(out, &res[best]);
+  for (int k = 0; k < opt->starts; k++) rr_plan_result_free(&res[k]);
+  free(res);
+  free(sts);
+  if (best < 0) return st != RR_OK ? st : RR_ERR_SOLVER;
+  if (st == RR_ERR_INPUT) return st;
+  out->jacobian_check = jc;
+  out->starts = ran;
+  out->simulations = sims;
+  out->rhs_evaluations = rhs;
+  out->wall_time = rr__plan_wall() - t0;
+  return st;
+}
