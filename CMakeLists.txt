@@ -81,9 +81,12 @@ add_library(rootless
   src/problem_yaml.c
   src/shooting.c
   src/shooting_lift.c
+  src/shooting_abs.c
   src/solve_ipopt.c
   src/solve_nlopt.c
   src/plan.c
+  src/plan_common.c
+  src/plan_ipopt.c
   src/plan_starts.c
   src/result_json.c
   src/library_grid.c
