@@ -69,6 +69,9 @@ add_library(rootless
   src/linsol_structured.c
   src/sundials_fast.c
   src/problem_yaml.c
+  src/problem_plan.c
+  src/trajectory_csv.c
+  src/run.c
   src/shooting.c
   src/shooting_lift.c
   src/solve_ipopt.c
@@ -103,7 +106,6 @@ add_executable(rootless_cli
   src/cli/atomic_file.c
   src/cli/progress.c
   src/cli/run.c
-  src/cli/trajectory_csv.c
   src/cli/cmd_simulate.c
   src/cli/cmd_analyze.c
   src/cli/cmd_plan.c

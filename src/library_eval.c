@@ -262,8 +262,8 @@ static rr_Status price_plan(rr_LibraryWorker *w, const rr_PlanResult *pr, rr_Tar
 static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
                                 const volatile sig_atomic_t *interrupt, char *err, int errlen) {
   const rr_Problem *p = w->spec;
-  rr_PlanProblem prob = {w->model, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+  rr_PlanProblem prob;
+  rr_problem_plan_input(p, w->model, &prob);
   memcpy(prob.target.pose, e->target, sizeof e->target);
   rr_PlanOptions opt = p->plan;
   opt.threads = 1; /* entries run in parallel instead */

@@ -78,9 +78,9 @@ static cJSON *gait_json(const rr_PlanResult *r) {
   return g;
 }
 
-rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int partial, FILE *f) {
+char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial) {
   cJSON *o = cJSON_CreateObject();
-  if (!o) return RR_ERR_MEMORY;
+  if (!o) return NULL;
   cJSON_AddStringToObject(o, "status", partial ? "interrupted" : rr_plan_status_str(r->status));
   cJSON_AddBoolToObject(o, "partial", partial);
   cJSON_AddStringToObject(o, "message", r->message);
@@ -135,6 +135,11 @@ rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int 
   }
   char *text = cJSON_Print(o);
   cJSON_Delete(o);
+  return text;
+}
+
+rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int partial, FILE *f) {
+  char *text = rr_result_to_json(r, p, partial);
   if (!text) return RR_ERR_MEMORY;
   int ok = fputs(text, f) >= 0 && fputc('\n', f) != EOF;
   free(text);

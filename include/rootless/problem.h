@@ -177,6 +177,18 @@ char *rr_problem_to_json(const rr_Problem *p);
 /* The problem's constant gait: *out points at p->gait, so p must outlive it. */
 rr_Status rr_problem_gait(const rr_Problem *p, rr_Gait *out);
 
+/* The planning problem of p for m (a model made from p->model): p's gait as
+ * the initial guess, its phase0, initial head pose, nominal rates and
+ * target, no warm start. *out points into p and m, which must outlive it. */
+void rr_problem_plan_input(const rr_Problem *p, const rr_Model *m, rr_PlanProblem *out);
+
+/* Plan p with its plan options (rr_plan), on a model made and destroyed
+ * here, from warm's gait when warm (a previous result) is not NULL. *out is
+ * always initialized (rr_plan_result_free is safe); otherwise as rr_plan. */
+rr_Status rr_problem_plan(const rr_Problem *p, const rr_PlanResult *warm, rr_PlanCallback cb,
+                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                          char *err, int errlen);
+
 #ifdef __cplusplus
 }
 #endif

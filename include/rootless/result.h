@@ -18,6 +18,8 @@ extern "C" {
 /* Write r as JSON. p (may be NULL) is the resolved problem; its target and
  * plan objective are recorded. partial marks a result cut short (interrupted). */
 rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int partial, FILE *f);
+/* The same JSON text (malloc'd, free it), or NULL when out of memory. */
+char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial);
 
 /* Read the gait and horizon (and the status, errors and counts) of a result
  * file into r (arrays owned by r: rr_plan_result_free). Every field read is

@@ -70,8 +70,8 @@ static int plan_and_report(const rr_Problem *p, const WorkerArgs *w) {
     rr_cli_error("bench", "%s: %s", p->source, err);
     return RR_EXIT_INPUT;
   }
-  rr_PlanProblem prob = {m, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+  rr_PlanProblem prob;
+  rr_problem_plan_input(p, m, &prob);
   rr_PlanResult r;
   memset(&r, 0, sizeof r);
   rr_Status st = rr_plan(&prob, &p->plan, NULL, NULL, &rr_cli_interrupted, &r, err, sizeof err);

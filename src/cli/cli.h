@@ -98,32 +98,16 @@ void rr_progress_start(rr_Progress *p, const char *label, int quiet);
 void rr_progress_update(rr_Progress *p, double fraction, const char *detail);
 void rr_progress_end(rr_Progress *p);
 
-/* --- trajectories (trajectory_csv.c) ------------------------------------------- */
+/* --- trajectories (rootless/trajectory.h, rootless/run.h) ----------------- */
 
 #include "rootless/observe.h"
+#include "rootless/run.h"
 #include "rootless/sim.h"
+#include "rootless/trajectory.h"
 
-/* Write the header row of a trajectory CSV for a robot with nj joints. */
-void rr_csv_header(FILE *f, int nj);
-/* 0 when every value of the row is finite; else nonzero with err naming the
- * first column that is not and the time ("column d2 is inf at t = 0 s"). */
-int rr_csv_check(const rr_Observation *o, int nj, char *err, size_t errlen);
-/* Write one row: 0, or RR_EXIT_NUMERIC (nothing written, err as from
- * rr_csv_check) when a value is not finite: no file holds inf or NaN. */
-int rr_csv_row(FILE *f, const rr_Observation *o, int nj, char *err, size_t errlen);
-
-/* Simulate a problem from its initial state and call back at every output
- * time (the initial time included) with the observation and the integrator
- * state y. The callback returns nonzero to stop. */
-typedef int (*rr_SampleFn)(const rr_Observation *o, const double *y, void *user);
-typedef struct rr_RunResult {
-  rr_Status status;
-  char message[1024];
-  rr_SimStats stats;
-  double wall_time;       /* s */
-  double t_end;           /* the time reached */
-  double quad[RR_NQUAD];
-} rr_RunResult;
+/* rr_run of a problem's run (its simulation settings, initial pose) under
+ * gait g on model m, stopped by SIGINT/SIGTERM (rr_cli_interrupted), with a
+ * progress line when progress is not NULL. */
 void rr_cli_run(const rr_Problem *p, const rr_Model *m, const rr_Gait *g, rr_SampleFn fn,
                 void *user, rr_Progress *progress, rr_RunResult *res);
 

@@ -209,7 +209,7 @@ int rr_cmd_analyze(int argc, char **argv) {
   rr_RunResult res;
   c.status = RR_OK;
   rr_cli_run(p, m, &g, check_sample, &c, &prog, &res);
-  if (res.status == RR_OK && c.status != RR_OK) {
+  if (c.status != RR_OK) { /* the check stopped the run: its reason, not "stopped" */
     res.status = c.status;
     snprintf(res.message, sizeof res.message, "%s", c.message);
   }

@@ -288,8 +288,8 @@ int rr_cmd_plan(int argc, char **argv) {
     rr_problem_free(p);
     return RR_EXIT_INPUT;
   }
-  rr_PlanProblem prob = {m, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+  rr_PlanProblem prob;
+  rr_problem_plan_input(p, m, &prob);
   if (pa.warm) {
     rr_Status st = rr_result_read_json(pa.warm, &warm, err, sizeof err);
     if (st != RR_OK) {

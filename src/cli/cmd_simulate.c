@@ -42,7 +42,8 @@ typedef struct Sampler {
 static int sample(const rr_Observation *o, const double *y, void *user) {
   (void)y;
   Sampler *s = user;
-  if (rr_csv_row(s->f, o, s->nj, s->err, sizeof s->err) != 0) {
+  /* a write error shows again, and is reported, when the file is committed */
+  if (rr_csv_row(s->f, o, s->nj, s->err, sizeof s->err) == RR_ERR_NONFINITE) {
     s->failed = 1;
     return 1;
   }

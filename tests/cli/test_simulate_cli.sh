@@ -154,4 +154,25 @@ bad "empty.yaml" -- simulate "$WORK/empty.yaml"
 # an output path in a missing directory is refused before any work
 run 2 -- simulate "$P" --out "$WORK/no/such/dir/x.csv"; stderr_has "no/such/dir"
 
+
+# issue 12.8 (tests/test_run.c holds the case that failed before): SIGTERM is heard between output times so close that CVODES
+# interpolates them without calling the right-hand side (10^7 rows here):
+# exit 130 within a second or two, no output and no temporary left
+DENSE="$WORK/dense/d.csv"; mkdir -p "$WORK/dense"
+"$ROOTLESS" simulate "$P" --set simulation.duration=1e-9 --set simulation.output_step=1e-16 \
+  --out "$DENSE" --quiet 2>"$WORK/dense.err" &
+pid=$!
+sleep 1
+kill -TERM $pid
+for _ in $(seq 40); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+CHECKS=$((CHECKS + 1))
+if kill -0 $pid 2>/dev/null; then
+  fail "dense output: still running 2 s after SIGTERM"; kill -9 $pid
+fi
+wait $pid; code=$?
+CHECKS=$((CHECKS + 1))
+[ "$code" = 130 ] || fail "dense output: SIGTERM gave exit $code, expected 130: $(cat "$WORK/dense.err")"
+CHECKS=$((CHECKS + 1))
+[ -z "$(ls -A "$WORK/dense")" ] || fail "dense output: left $(ls "$WORK/dense")"
+
 finish
