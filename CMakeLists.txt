@@ -78,7 +78,13 @@ add_library(rootless
   src/sim_cvodes.c
   src/linsol_structured.c
   src/sundials_fast.c
-  src/problem_yaml.c
+  src/read_bounded.c
+  src/problem_schema.c
+  src/problem_grid.c
+  src/problem_doc.c
+  src/problem_override.c
+  src/problem_read.c
+  src/problem_write.c
   src/problem_plan.c
   src/trajectory_csv.c
   src/run.c
