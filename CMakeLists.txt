@@ -101,6 +101,8 @@ add_executable(rootless_cli
   src/cli/main.c
   src/cli/args.c
   src/cli/atomic_file.c
+  src/cli/interrupt.c
+  src/cli/outputs.c
   src/cli/progress.c
   src/cli/run.c
   src/cli/trajectory_csv.c

@@ -1,4 +1,5 @@
-/* status.c: status strings and the CLI exit code of each status. */
+/* status.c: status strings. (Exit codes are the command-line program's
+ * business: src/cli/args.c maps statuses to them.) */
 #include "rootless/status.h"
 
 const char *rr_status_str(rr_Status status) {
@@ -14,19 +15,4 @@ const char *rr_status_str(rr_Status status) {
     case RR_ERR_INTERRUPTED: return "interrupted";
   }
   return "unknown status";
-}
-
-int rr_status_exit_code(rr_Status status) {
-  switch (status) {
-    case RR_OK: return 0;
-    case RR_ERR_INPUT:
-    case RR_ERR_IO: return 2;
-    case RR_ERR_INTERRUPTED: return 130;
-    case RR_ERR_MEMORY:
-    case RR_ERR_SINGULAR:
-    case RR_ERR_INTEGRATOR:
-    case RR_ERR_NONFINITE:
-    case RR_ERR_SOLVER: return 3;
-  }
-  return 3;
 }

@@ -25,10 +25,6 @@ typedef enum rr_Status {
 /* A short English description of a status code; never NULL, static storage. */
 const char *rr_status_str(rr_Status status);
 
-/* The command-line exit code documented for a status: 0 ok, 2 bad input or
- * unusable file, 3 numerical failure, 130 interrupted. */
-int rr_status_exit_code(rr_Status status);
-
 #ifdef __cplusplus
 }
 #endif

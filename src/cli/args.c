@@ -18,13 +18,22 @@ void rr_cli_error(const char *cmd, const char *fmt, ...) {
   fputc('\n', stderr);
 }
 
+/* The one mapping from library statuses to the exit codes of `rootless
+ * --help` (the library has none: what a status means to a shell is the
+ * program's business). */
 int rr_cli_exit_code(rr_Status st) {
-  switch (rr_status_exit_code(st)) {
-    case 0: return RR_EXIT_OK;
-    case 2: return RR_EXIT_INPUT;
-    case 130: return RR_EXIT_INTERRUPTED;
-    default: return st == RR_ERR_MEMORY ? RR_EXIT_INTERNAL : RR_EXIT_NUMERIC;
+  switch (st) {
+    case RR_OK: return RR_EXIT_OK;
+    case RR_ERR_INPUT:
+    case RR_ERR_IO: return RR_EXIT_INPUT;
+    case RR_ERR_MEMORY: return RR_EXIT_INTERNAL;
+    case RR_ERR_INTERRUPTED: return RR_EXIT_INTERRUPTED;
+    case RR_ERR_SINGULAR:
+    case RR_ERR_INTEGRATOR:
+    case RR_ERR_NONFINITE:
+    case RR_ERR_SOLVER: return RR_EXIT_NUMERIC;
   }
+  return RR_EXIT_INTERNAL; /* not a status: a bug */
 }
 
 rr_Problem *rr_cli_load_problem(const char *cmd, const rr_CommonArgs *args, int *exit_code) {

@@ -16,8 +16,36 @@ enum {
   RR_EXIT_INTERRUPTED = 130
 };
 
-/* Set by SIGINT / SIGTERM; long work polls it and stops cleanly. */
+/* --- signals (interrupt.c) ------------------------------------------------- */
+
+/* Set by SIGINT / SIGTERM / SIGHUP; long work polls it and stops cleanly. */
 extern volatile sig_atomic_t rr_cli_interrupted;
+/* Install the handlers (main, once). A second signal removes the registered
+ * temporaries and exits 130 at once. */
+void rr_cli_signals_install(void);
+/* Register a temporary file's name (the string must stay valid until
+ * forgotten) to be unlinked on that hard exit; returns a slot for
+ * rr_cli_temp_forget, or -1 when all slots are taken. */
+int rr_cli_temp_register(const char *path);
+void rr_cli_temp_forget(int slot);
+
+/* --- one file for two roles (outputs.c) ------------------------------------- */
+
+/* A file a command names: its option ("--out", or "" for a positional
+ * argument), its path (NULL: not given, skipped) and whether it is written. */
+typedef struct rr_CliFile {
+  const char *option;
+  const char *path;
+  int output;
+} rr_CliFile;
+
+/* Refuse any output that is the same file as an input or as another output:
+ * the same device and inode (so also through symbolic and hard links), or,
+ * for outputs that do not exist yet, the same name in the same directory.
+ * Character devices (/dev/null, a terminal) and "-" are exempt. Returns 0,
+ * or RR_EXIT_INPUT after printing "rootless CMD: --out X is the same file
+ * as PROBLEM.yaml ..."; nothing is touched either way. */
+int rr_cli_distinct_files(const char *cmd, const rr_CliFile *files, int n);
 
 /* Every subcommand: argv[0] is the command name. Returns the exit code. */
 typedef int (*rr_CommandFn)(int argc, char **argv);
@@ -72,11 +100,21 @@ double rr_cli_now(void);
 typedef struct rr_AtomicFile {
   FILE *f;
   char *path;             /* final name */
-  char *tmp;              /* temporary name in the same directory */
+  char *tmp;              /* temporary name in the same directory, while one exists */
+  char *dir;              /* the directory of path (an unnamed temporary: O_TMPFILE) */
+  int slot;               /* rr_cli_temp_register's slot for tmp, or -1 */
+  int unnamed;            /* the temporary has no name until commit */
+  int named;              /* tmp exists on disk (to unlink on abort) */
+  int keep_mode;          /* replacing a file: its permission bits */
+  unsigned mode;
 } rr_AtomicFile;
 
-/* Open a temporary file beside path. Fails (with a message naming the path
- * and the reason) when the directory is missing or not writable. */
+/* Open a temporary file for path in its directory (unnamed where the file
+ * system allows, else PATH.tmp.XXXXXX, locked while written), after
+ * removing stale temporaries of earlier runs for the same path. Fails (with
+ * a message naming the path and the reason) when the directory is missing
+ * or not writable. A replaced file's permission bits are kept; a new file
+ * gets the umask's. */
 int rr_atomic_open(rr_AtomicFile *af, const char *path, char *err, int errlen);
 /* Flush, sync and rename over path. Returns 0 on success. */
 int rr_atomic_commit(rr_AtomicFile *af, char *err, int errlen);

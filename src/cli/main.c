@@ -1,26 +1,11 @@
 /* main.c: `rootless COMMAND ...`: dispatch to one file per subcommand. */
 #include <errno.h>
-#include <signal.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "cli/cli.h"
-
-volatile sig_atomic_t rr_cli_interrupted = 0;
-
-/* The first SIGINT / SIGTERM asks the work to stop cleanly (temporary files
- * removed, partial results marked); a second one, for work that does not
- * notice, ends the process at once. Forked workers (plan starts) only stop
- * cleanly: after a Ctrl-C to the group their parent's forwarded SIGTERM is
- * their second signal, and they must still send their results. */
-static pid_t main_pid;
-
-static void on_signal(int sig) {
-  (void)sig;
-  if (rr_cli_interrupted && getpid() == main_pid) _exit(RR_EXIT_INTERRUPTED);
-  rr_cli_interrupted = 1;
-}
 
 typedef struct Command {
   const char *name;
@@ -56,33 +41,45 @@ static void usage(FILE *f) {
           "       path or standard output\n"
           "  3    numerical failure: integrator, singularity, non-finite output, solver;\n"
           "       target not reached\n"
-          "  130  interrupted (SIGINT, SIGTERM); no output file is left behind, but for\n"
+          "  130  interrupted (SIGINT, SIGTERM, SIGHUP); no output file is left behind, but for\n"
           "       plan's best finished start, written marked \"partial\": true\n\n"
           "The model is described in docs/MODEL.md; problem keys in README.md.\n");
+}
+
+/* A closed standard stream (`rootless simulate p.yaml >&-`) would be the
+ * first descriptor the next open returns, so that a temporary file or a
+ * database became "standard output". Each closed one is opened on
+ * /dev/null: read-only for standard output, so that every write to it fails
+ * (EBADF) and is reported like any other unusable standard output. */
+static void standard_fds(void) {
+  for (int fd = 0; fd <= 2; fd++)
+    if (fcntl(fd, F_GETFD) == -1) {
+      int got = open("/dev/null", fd == 2 ? O_WRONLY : O_RDONLY);
+      if (got >= 0 && got != fd) close(got); /* cannot happen: the lowest free is fd */
+    }
 }
 
 /* Whatever a command printed to standard output (analyze's report, library
  * query and info, --help) must have reached it: a full disk or a closed pipe
  * is an unusable output, exit 2, never a silent 0. */
 static int stdout_checked(const char *cmd, int code) {
+  /* a command that gave up after a signal (a FIFO's open interrupted, say)
+   * was interrupted, whatever its failure looked like */
+  if (rr_cli_interrupted && code != RR_EXIT_OK) code = RR_EXIT_INTERRUPTED;
   errno = 0;
   /* a command that failed has said why (simulate and plan check their own
    * writes to standard output) */
   if (fflush(stdout) == 0 && !ferror(stdout)) return code;
   if (code != RR_EXIT_OK) return code;
+  int e = errno;
   fprintf(stderr, "rootless%s%s: writing standard output failed%s%s\n", cmd ? " " : "",
-          cmd ? cmd : "", errno ? ": " : "", errno ? strerror(errno) : "");
+          cmd ? cmd : "", e ? ": " : "", e == EBADF ? "it is closed" : e ? strerror(e) : "");
   return RR_EXIT_INPUT;
 }
 
 int main(int argc, char **argv) {
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  main_pid = getpid();
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  standard_fds();
+  rr_cli_signals_install();
 
   if (argc < 2) {
     usage(stderr);
