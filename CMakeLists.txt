@@ -79,6 +79,8 @@ add_library(rootless
   src/library_grid.c
   src/library_eval.c
   src/library_db.c
+  src/library_rows.c
+  src/library_query.c
 )
 add_library(rootless::rootless ALIAS rootless)
 target_include_directories(rootless

@@ -4,7 +4,7 @@
  *
  *   meta(key TEXT PRIMARY KEY, value TEXT)   one row each:
  *     format          "rootless gait library"
- *     schema_version  "1"
+ *     schema_version  "2"
  *     kind            "motion" | "targets"
  *     spec            the resolved spec, YAML as rr_problem_write_yaml writes it
  *     spec_hash       FNV-1a 64 of the spec's lines its entries depend on (rr_library_spec_hash)
@@ -34,21 +34,31 @@
  * transaction, durable on return (journal_mode WAL, synchronous FULL), so a
  * build killed at any moment keeps every entry it stored and none twice.
  * SQL NULL stands for NaN (a free target component, a result that does not
- * exist). A schedule is stored as text: [[t, A, omega, beta, gamma, psi], ...].
+ * exist). A schedule is stored as JSON text, [[t, A, omega, beta, gamma, psi], ...]
+ * (library_rows.c).
+ *
+ * Reading checks what the file claims before trusting it: application_id and
+ * user_version, the meta table and the stored spec's hash, every stored index
+ * on the grid (here); each row's types and grid values as it is read
+ * (library_rows.c). A database in a read-only directory, where its WAL files
+ * cannot be made, is read as immutable (open_read).
  *
  * A database belongs to one spec: opening it for a build re-reads the stored
  * spec with the current schema and compares it, line by line, with the new
  * one (so a key added to the schema later, with its default, does not orphan
  * old libraries); the first line that differs is named. */
+#define _POSIX_C_SOURCE 200809L /* stat */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include <sqlite3.h>
 
-#include "library_impl.h"
+#include "library_db_impl.h"
 
 #ifndef ROOTLESS_VERSION
 #define ROOTLESS_VERSION "unknown"
@@ -56,16 +66,6 @@
 
 #define APPLICATION_ID 0x72726C62 /* "rrlb" */
 #define FORMAT "rootless gait library"
-
-struct rr_Library {
-  sqlite3 *db;
-  char *path;
-  rr_Problem *spec;          /* the stored spec, as loaded */
-  rr_LibraryKind kind;
-  long size;                 /* grid entries */
-  sqlite3_stmt *insert, *select_one, *select_idx, *count;
-  char err[1024];
-};
 
 static const char *MOTION_SQL =
     "CREATE TABLE motion(\n"
@@ -90,26 +90,12 @@ static const char *TARGETS_SQL =
     "  reached_x REAL, reached_y REAL, reached_phi REAL, err_position REAL, err_heading REAL,\n"
     "  objective REAL, energy REAL, cot REAL, horizon REAL,\n"
     "  amplitude REAL, frequency REAL, phase_lag REAL, offset REAL,\n"
-    "  nnodes INTEGER NOT NULL, schedule TEXT, phase0 REAL,\n"
+    "  nnodes INTEGER NOT NULL, schedule TEXT CHECK (schedule IS NULL OR json_valid(schedule)),\n"
+    "  phase0 REAL,\n"
     "  iterations INTEGER, simulations REAL, solver_status TEXT,\n"
     "  wall_time REAL NOT NULL, message TEXT NOT NULL);\n"
     "CREATE INDEX targets_by_pose ON targets(x, y);\n"
     "CREATE INDEX targets_reached_by_pose ON targets(x, y) WHERE status = 'reached';\n";
-
-/* the columns, in the order of the INSERT and of every SELECT that reads entries */
-static const char *MOTION_COLS =
-    "idx, i_amplitude, i_frequency, i_phase_lag, i_offset, amplitude, frequency, phase_lag, "
-    "offset, status, forward, lateral, turn, speed, distance, period, energy, drive_work, "
-    "effort, cot, spread, transient, settled, wall_time, message";
-#define MOTION_NCOLS 25
-static const char *TARGETS_COLS =
-    "idx, i_x, i_y, i_phi, x, y, phi, status, reached_x, reached_y, reached_phi, err_position, "
-    "err_heading, objective, energy, cot, horizon, amplitude, frequency, phase_lag, offset, "
-    "nnodes, schedule, phase0, iterations, simulations, solver_status, wall_time, message";
-#define TARGETS_NCOLS 29
-
-static const char *table(rr_LibraryKind k) { return k == RR_LIBRARY_MOTION ? "motion" : "targets"; }
-static const char *cols(rr_LibraryKind k) { return k == RR_LIBRARY_MOTION ? MOTION_COLS : TARGETS_COLS; }
 
 static char *dup(const char *s) {
   size_t n = strlen(s) + 1;
@@ -118,8 +104,7 @@ static char *dup(const char *s) {
   return d;
 }
 
-/* err = "PATH: what: sqlite's message" */
-static rr_Status db_fail(rr_Library *L, rr_Status st, const char *what) {
+rr_Status rr__db_fail(rr_Library *L, rr_Status st, const char *what) {
   snprintf(L->err, sizeof L->err, "%s: %s: %s", L->path, what, L->db ? sqlite3_errmsg(L->db) : "?");
   return st;
 }
@@ -202,35 +187,82 @@ static rr_Status open_db(rr_Library *L, int flags) {
 
 static rr_Status prepare(rr_Library *L) {
   char sql[1024];
-  snprintf(sql, sizeof sql, "INSERT INTO %s(%s) VALUES (?1", table(L->kind), cols(L->kind));
-  int n = L->kind == RR_LIBRARY_MOTION ? MOTION_NCOLS : TARGETS_NCOLS;
+  snprintf(sql, sizeof sql, "INSERT INTO %s(%s) VALUES (?1", rr__db_table(L->kind), rr__db_cols(L->kind));
+  int n = L->kind == RR_LIBRARY_MOTION ? RR__MOTION_NCOLS : RR__TARGETS_NCOLS;
   for (int i = 2; i <= n; i++) snprintf(sql + strlen(sql), sizeof sql - strlen(sql), ", ?%d", i);
   snprintf(sql + strlen(sql), sizeof sql - strlen(sql), ")");
   if (sqlite3_prepare_v2(L->db, sql, -1, &L->insert, NULL) != SQLITE_OK)
-    return db_fail(L, RR_ERR_INPUT, "not a valid library (its entry table)");
-  snprintf(sql, sizeof sql, "SELECT %s FROM %s WHERE idx = ?1", cols(L->kind), table(L->kind));
+    return rr__db_fail(L, RR_ERR_INPUT, "not a valid library (its entry table)");
+  snprintf(sql, sizeof sql, "SELECT %s FROM %s WHERE idx = ?1", rr__db_cols(L->kind), rr__db_table(L->kind));
   if (sqlite3_prepare_v2(L->db, sql, -1, &L->select_one, NULL) != SQLITE_OK)
-    return db_fail(L, RR_ERR_INPUT, "not a valid library (its entry table)");
-  snprintf(sql, sizeof sql, "SELECT idx FROM %s", table(L->kind));
+    return rr__db_fail(L, RR_ERR_INPUT, "not a valid library (its entry table)");
+  snprintf(sql, sizeof sql, "SELECT idx FROM %s", rr__db_table(L->kind));
   if (sqlite3_prepare_v2(L->db, sql, -1, &L->select_idx, NULL) != SQLITE_OK)
-    return db_fail(L, RR_ERR_INPUT, "not a valid library");
-  snprintf(sql, sizeof sql, "SELECT count(*) FROM %s", table(L->kind));
+    return rr__db_fail(L, RR_ERR_INPUT, "not a valid library");
+  snprintf(sql, sizeof sql, "SELECT count(*) FROM %s", rr__db_table(L->kind));
   if (sqlite3_prepare_v2(L->db, sql, -1, &L->count, NULL) != SQLITE_OK)
-    return db_fail(L, RR_ERR_INPUT, "not a valid library");
+    return rr__db_fail(L, RR_ERR_INPUT, "not a valid library");
   return RR_OK;
 }
 
-/* Check the meta table and load the stored spec. */
+/* the integer a PRAGMA query answers, or -1 */
+static long pragma_int(rr_Library *L, const char *sql) {
+  sqlite3_stmt *s = NULL;
+  long v = -1;
+  if (sqlite3_prepare_v2(L->db, sql, -1, &s, NULL) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW)
+    v = (long)sqlite3_column_int64(s, 0);
+  sqlite3_finalize(s);
+  return v;
+}
+
+/* Every stored index on the grid (the primary key's two ends: no scan). */
+static rr_Status check_indices(rr_Library *L) {
+  char sql[128];
+  snprintf(sql, sizeof sql, "SELECT min(idx), max(idx) FROM %s", rr__db_table(L->kind));
+  sqlite3_stmt *s = NULL;
+  if (sqlite3_prepare_v2(L->db, sql, -1, &s, NULL) != SQLITE_OK || sqlite3_step(s) != SQLITE_ROW) {
+    sqlite3_finalize(s);
+    return rr__db_fail(L, RR_ERR_INPUT, "not a valid library (its entry table)");
+  }
+  rr_Status st = RR_OK;
+  for (int c = 0; c < 2 && st == RR_OK; c++) {
+    int t = sqlite3_column_type(s, c);
+    sqlite3_int64 v = sqlite3_column_int64(s, c);
+    if (t != SQLITE_NULL && (t != SQLITE_INTEGER || v < 0 || v >= L->size)) {
+      snprintf(L->err, sizeof L->err, "%s: not a valid library: it holds an entry %s outside the grid (0 .. %ld)",
+               L->path, t == SQLITE_INTEGER ? "index" : "whose index is not an integer", L->size - 1);
+      st = RR_ERR_INPUT;
+    }
+  }
+  sqlite3_finalize(s);
+  return st;
+}
+
+/* Check the file's identity (application_id, user_version), the meta table,
+ * the grid indices, and load the stored spec. */
 static rr_Status check_library(rr_Library *L) {
   sqlite3_stmt *s = NULL;
   if (sqlite3_prepare_v2(L->db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'",
                          -1, &s, NULL) != SQLITE_OK)
-    return db_fail(L, RR_ERR_INPUT, "not a rootless library");
+    return rr__db_fail(L, RR_ERR_INPUT, "not a rootless library");
   int have = sqlite3_step(s) == SQLITE_ROW && sqlite3_column_int(s, 0) == 1;
   sqlite3_finalize(s);
   if (!have) {
     snprintf(L->err, sizeof L->err, "%s: not a rootless gait library (a SQLite database without its meta table)",
              L->path);
+    return RR_ERR_INPUT;
+  }
+  long app = pragma_int(L, "PRAGMA application_id"), uv = pragma_int(L, "PRAGMA user_version");
+  if (app != APPLICATION_ID) {
+    snprintf(L->err, sizeof L->err,
+             "%s: not a rootless gait library (its application_id is %ld, a library's is %d)", L->path,
+             app, APPLICATION_ID);
+    return RR_ERR_INPUT;
+  }
+  if (uv != RR_LIBRARY_SCHEMA_VERSION) {
+    snprintf(L->err, sizeof L->err,
+             "%s: library schema version %ld (PRAGMA user_version), this rootless reads version %d",
+             L->path, uv, RR_LIBRARY_SCHEMA_VERSION);
     return RR_ERR_INPUT;
   }
   char *format = meta_get(L, "format"), *version = meta_get(L, "schema_version");
@@ -286,6 +318,7 @@ static rr_Status check_library(rr_Library *L) {
     L->size = rr_library_size(L->spec);
     st = prepare(L);
   }
+  if (st == RR_OK) st = check_indices(L);
   free(format);
   free(version);
   free(kind);
@@ -294,11 +327,57 @@ static rr_Status check_library(rr_Library *L) {
   return st;
 }
 
-/* is the file there? (C11: try to open it) */
-static int exists(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (f) fclose(f);
-  return f != NULL;
+/* can the connection read the schema? the SQLite code of the first step */
+static int probe(rr_Library *L) {
+  sqlite3_stmt *s = NULL;
+  int rc = sqlite3_prepare_v2(L->db, "SELECT count(*) FROM sqlite_master", -1, &s, NULL);
+  if (rc == SQLITE_OK) rc = sqlite3_step(s) == SQLITE_ROW ? SQLITE_OK : sqlite3_errcode(L->db);
+  sqlite3_finalize(s);
+  return rc;
+}
+
+/* "file:PATH?immutable=1" with the characters a URI gives a meaning escaped */
+static char *immutable_uri(const char *path) {
+  while (path[0] == '/' && path[1] == '/') path++; /* "file://" would name a host */
+  char *u = malloc(3 * strlen(path) + 32), *at = u;
+  if (!u) return NULL;
+  at += sprintf(at, "file:");
+  for (const unsigned char *c = (const unsigned char *)path; *c; c++)
+    if (*c == '%' || *c == '?' || *c == '#') at += sprintf(at, "%%%02X", *c);
+    else *at++ = (char)*c;
+  sprintf(at, "?immutable=1");
+  return u;
+}
+
+/* Open for reading. Read-write when allowed, so that closing removes the
+ * WAL files (nothing is written); else read-only; else, when the WAL files
+ * cannot be made (a read-only directory or medium, where no build can be
+ * writing the database either), as an immutable file. */
+static rr_Status open_read(rr_Library *L) {
+  int rc = SQLITE_CANTOPEN;
+  for (int how = 0; how < 3 && rc != SQLITE_OK; how++) {
+    if (L->db) sqlite3_close(L->db);
+    L->db = NULL;
+    char *uri = how == 2 ? immutable_uri(L->path) : NULL;
+    if (how == 2 && !uri) break;
+    rc = sqlite3_open_v2(how == 2 ? uri : L->path, &L->db,
+                         how == 0   ? SQLITE_OPEN_READWRITE
+                         : how == 1 ? SQLITE_OPEN_READONLY
+                                    : SQLITE_OPEN_READONLY | SQLITE_OPEN_URI,
+                         NULL);
+    free(uri);
+    if (rc == SQLITE_OK) {
+      sqlite3_busy_timeout(L->db, 10000);
+      sqlite3_extended_result_codes(L->db, 1);
+      rc = probe(L);
+    }
+    if ((rc & 0xff) == SQLITE_NOTADB) break; /* no way of opening it helps */
+  }
+  if (rc == SQLITE_OK) return RR_OK;
+  snprintf(L->err, sizeof L->err, "%s: %s: %s", L->path,
+           (rc & 0xff) == SQLITE_NOTADB ? "not a rootless gait library" : "cannot read it",
+           L->db ? sqlite3_errmsg(L->db) : sqlite3_errstr(rc));
+  return (rc & 0xff) == SQLITE_NOTADB ? RR_ERR_INPUT : RR_ERR_IO;
 }
 
 rr_Status rr_library_open(const char *path, rr_Library **out, char *err, int errlen) {
@@ -306,16 +385,17 @@ rr_Status rr_library_open(const char *path, rr_Library **out, char *err, int err
   rr_Library *L = new_library(path, err, errlen);
   if (!L) return RR_ERR_MEMORY;
   rr_Status st = RR_OK;
-  if (!exists(path)) {
-    snprintf(L->err, sizeof L->err, "%s: cannot open: no such file (or not readable)", path);
+  struct stat sb;
+  FILE *f = NULL;
+  if (stat(path, &sb) != 0 || !(f = fopen(path, "rb"))) {
+    snprintf(L->err, sizeof L->err, "%s: cannot open: %s", path, strerror(errno));
     st = RR_ERR_IO;
+  } else if (S_ISDIR(sb.st_mode)) {
+    snprintf(L->err, sizeof L->err, "%s: it is a directory, not a library", path);
+    st = RR_ERR_INPUT;
   }
-  /* read-write when allowed, so that closing removes the WAL files; we never write */
-  if (st == RR_OK && open_db(L, SQLITE_OPEN_READWRITE) != RR_OK) {
-    sqlite3_close(L->db);
-    L->db = NULL;
-    st = open_db(L, SQLITE_OPEN_READONLY);
-  }
+  if (f) fclose(f);
+  if (st == RR_OK) st = open_read(L);
   if (st == RR_OK) st = check_library(L);
   if (st != RR_OK) {
     if (err && errlen > 0) snprintf(err, (size_t)errlen, "%s", L->err);
@@ -367,7 +447,7 @@ static rr_Status create_schema(rr_Library *L, const rr_Problem *spec, const char
   if (rc == SQLITE_OK) rc = meta_put(L, "created", buf);
   if (rc == SQLITE_OK) rc = meta_put(L, "rootless_version", ROOTLESS_VERSION);
   free(json);
-  return rc == SQLITE_OK ? RR_OK : db_fail(L, RR_ERR_IO, "cannot create the library");
+  return rc == SQLITE_OK ? RR_OK : rr__db_fail(L, RR_ERR_IO, "cannot create the library");
 }
 
 /* the stored spec, re-read by the current schema, against the new one */
@@ -405,7 +485,7 @@ static rr_Status is_empty(rr_Library *L, int *empty) {
       sqlite3_step(s) == SQLITE_ROW)
     *empty = sqlite3_column_int(s, 0) == 0;
   else
-    st = db_fail(L, (sqlite3_errcode(L->db) & 0xff) == SQLITE_NOTADB ? RR_ERR_INPUT : RR_ERR_IO,
+    st = rr__db_fail(L, (sqlite3_errcode(L->db) & 0xff) == SQLITE_NOTADB ? RR_ERR_INPUT : RR_ERR_IO,
                  "not a library");
   sqlite3_finalize(s);
   return st;
@@ -437,12 +517,12 @@ rr_Status rr_library_create(const char *path, const rr_Problem *spec, rr_Library
   if (st == RR_OK) st = is_empty(L, &empty);
   if (st == RR_OK && empty) {
     if (exec(L, "PRAGMA journal_mode = WAL") != SQLITE_OK)
-      st = db_fail(L, RR_ERR_IO, "cannot use it as a library");
-    if (st == RR_OK && exec(L, "BEGIN IMMEDIATE") != SQLITE_OK) st = db_fail(L, RR_ERR_IO, "cannot lock");
+      st = rr__db_fail(L, RR_ERR_IO, "cannot use it as a library");
+    if (st == RR_OK && exec(L, "BEGIN IMMEDIATE") != SQLITE_OK) st = rr__db_fail(L, RR_ERR_IO, "cannot lock");
     if (st == RR_OK) {
       st = is_empty(L, &empty);
       if (st == RR_OK && empty) st = create_schema(L, spec, yaml);
-      if (st == RR_OK && exec(L, "COMMIT") != SQLITE_OK) st = db_fail(L, RR_ERR_IO, "cannot commit");
+      if (st == RR_OK && exec(L, "COMMIT") != SQLITE_OK) st = rr__db_fail(L, RR_ERR_IO, "cannot commit");
       if (st != RR_OK) exec(L, "ROLLBACK");
     }
   }
@@ -451,7 +531,7 @@ rr_Status rr_library_create(const char *path, const rr_Problem *spec, rr_Library
   /* durable commits: the WAL is synced at every one (per connection) */
   if (st == RR_OK && (exec(L, "PRAGMA journal_mode = WAL") != SQLITE_OK ||
                       exec(L, "PRAGMA synchronous = FULL") != SQLITE_OK))
-    st = db_fail(L, RR_ERR_IO, "cannot set WAL and synchronous = FULL");
+    st = rr__db_fail(L, RR_ERR_IO, "cannot set WAL and synchronous = FULL");
   free(yaml);
   if (st != RR_OK) {
     if (err && errlen > 0) snprintf(err, (size_t)errlen, "%s", L->err);
@@ -462,255 +542,13 @@ rr_Status rr_library_create(const char *path, const rr_Problem *spec, rr_Library
   return RR_OK;
 }
 
-/* the status named by text, or -1 */
-static int status_of(rr_LibraryKind k, const char *t) {
-  for (int v = 0; v < 4; v++)
-    if (t && strcmp(t, rr_library_status_str(k, v)) == 0 && (k != RR_LIBRARY_MOTION || v < 2)) return v;
-  return -1;
-}
-
 rr_Status rr_library_set_sync(rr_Library *L, int full) {
   return exec(L, full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL") == SQLITE_OK
              ? RR_OK
-             : db_fail(L, RR_ERR_IO, "cannot set synchronous");
-}
-
-/* --- entries ------------------------------------------------------------------------ */
-
-rr_Status rr_library_count(rr_Library *L, long *n, long by_status[4]) {
-  sqlite3_reset(L->count);
-  if (sqlite3_step(L->count) != SQLITE_ROW) return db_fail(L, RR_ERR_IO, "cannot count entries");
-  *n = (long)sqlite3_column_int64(L->count, 0);
-  sqlite3_reset(L->count);
-  if (!by_status) return RR_OK;
-  char sql[128];
-  snprintf(sql, sizeof sql, "SELECT status, count(*) FROM %s GROUP BY status", table(L->kind));
-  sqlite3_stmt *s = NULL;
-  if (sqlite3_prepare_v2(L->db, sql, -1, &s, NULL) != SQLITE_OK) return db_fail(L, RR_ERR_IO, "count");
-  for (int i = 0; i < 4; i++) by_status[i] = 0;
-  int rc;
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    int v = status_of(L->kind, (const char *)sqlite3_column_text(s, 0));
-    if (v >= 0) by_status[v] = (long)sqlite3_column_int64(s, 1);
-  }
-  sqlite3_finalize(s);
-  return rc == SQLITE_DONE ? RR_OK : db_fail(L, RR_ERR_IO, "count");
+             : rr__db_fail(L, RR_ERR_IO, "cannot set synchronous");
 }
 
 char *rr_library_meta(rr_Library *L, const char *key) { return meta_get(L, key); }
-
-rr_Status rr_library_done(rr_Library *L, unsigned char *done) {
-  memset(done, 0, (size_t)L->size);
-  sqlite3_reset(L->select_idx);
-  int rc;
-  while ((rc = sqlite3_step(L->select_idx)) == SQLITE_ROW) {
-    sqlite3_int64 i = sqlite3_column_int64(L->select_idx, 0);
-    if (i < 0 || i >= L->size) {
-      sqlite3_reset(L->select_idx);
-      snprintf(L->err, sizeof L->err, "%s: entry %lld is outside the grid (0 .. %ld)", L->path,
-               (long long)i, L->size - 1);
-      return RR_ERR_INPUT;
-    }
-    done[i] = 1;
-  }
-  sqlite3_reset(L->select_idx);
-  return rc == SQLITE_DONE ? RR_OK : db_fail(L, RR_ERR_IO, "cannot read the entries");
-}
-
-/* a double, NaN as NULL (SQLite binds NaN as NULL anyway; this says so) */
-static void bind_real(sqlite3_stmt *s, int i, double v) {
-  if (isnan(v)) sqlite3_bind_null(s, i);
-  else sqlite3_bind_double(s, i, v);
-}
-
-static char *schedule_text(const rr_TargetResult *r) {
-  size_t cap = (size_t)r->nnodes * 6 * 26 + 8, at = 0;
-  char *t = malloc(cap);
-  if (!t) return NULL;
-  t[at++] = '[';
-  for (int i = 0; i < r->nnodes; i++) {
-    const rr_GaitParams *g = &r->params[i];
-    at += (size_t)snprintf(t + at, cap - at, "%s[%.17g, %.17g, %.17g, %.17g, %.17g, %.17g]",
-                           i ? ", " : "", r->times[i], g->amplitude, g->frequency, g->phase_lag,
-                           g->offset, r->phases[i]);
-  }
-  snprintf(t + at, cap - at, "]");
-  return t;
-}
-
-/* parse [[t, A, w, b, g, psi], ...]; 0 on success */
-static int parse_schedule(const char *s, rr_TargetResult *r, int nnodes) {
-  const char *p = s;
-  while (*p == ' ') p++;
-  if (*p++ != '[') return -1;
-  for (int i = 0; i < nnodes; i++) {
-    double v[6];
-    while (*p == ' ' || (i > 0 && *p == ',')) p++;
-    if (*p++ != '[') return -1;
-    for (int c = 0; c < 6; c++) {
-      char *end;
-      v[c] = strtod(p, &end);
-      if (end == p || !isfinite(v[c])) return -1;
-      p = end;
-      while (*p == ' ') p++;
-      if (*p++ != (c < 5 ? ',' : ']')) return -1;
-    }
-    r->times[i] = v[0];
-    r->params[i] = (rr_GaitParams){v[1], v[2], v[3], v[4]};
-    r->phases[i] = v[5];
-  }
-  while (*p == ' ') p++;
-  return *p == ']' && p[1] == '\0' ? 0 : -1;
-}
-
-rr_Status rr_library_put(rr_Library *L, const rr_LibraryEntry *e) {
-  if (e->kind != L->kind || e->idx < 0 || e->idx >= L->size) {
-    snprintf(L->err, sizeof L->err, "%s: entry %ld is not one of this %s library's (0 .. %ld)",
-             L->path, e->idx, rr_library_kind_str(L->kind), L->size - 1);
-    return RR_ERR_INPUT;
-  }
-  sqlite3_stmt *s = L->insert;
-  char *sched = NULL;
-  sqlite3_reset(s);
-  sqlite3_clear_bindings(s);
-  int i = 1;
-  sqlite3_bind_int64(s, i++, e->idx);
-  const char *status = rr_library_status_str(L->kind, e->status);
-  if (L->kind == RR_LIBRARY_MOTION) {
-    const rr_MotionResult *m = &e->motion;
-    for (int a = 0; a < 4; a++) sqlite3_bind_int(s, i++, e->index[a]);
-    bind_real(s, i++, e->gait.amplitude);
-    bind_real(s, i++, e->gait.frequency);
-    bind_real(s, i++, e->gait.phase_lag);
-    bind_real(s, i++, e->gait.offset);
-    sqlite3_bind_text(s, i++, status, -1, SQLITE_STATIC);
-    int ok = e->status == RR_MOTION_OK;
-    const double v[11] = {m->forward, m->lateral, m->turn, m->speed, m->distance, m->period,
-                          m->energy, m->drive_work, m->effort, m->cot, m->spread};
-    for (int c = 0; c < 11; c++) bind_real(s, i++, ok || c == 5 ? v[c] : NAN);
-    bind_real(s, i++, ok ? m->transient : NAN);
-    if (ok) sqlite3_bind_int(s, i++, m->settled);
-    else sqlite3_bind_null(s, i++);
-  } else {
-    const rr_TargetResult *r = &e->plan;
-    for (int a = RR_AXIS_X; a < RR_NAXES; a++) sqlite3_bind_int(s, i++, e->index[a]);
-    for (int c = 0; c < 3; c++) bind_real(s, i++, e->target[c]);
-    sqlite3_bind_text(s, i++, status, -1, SQLITE_STATIC);
-    for (int c = 0; c < 3; c++) bind_real(s, i++, r->reached[c]);
-    const double v[6] = {r->err_position, r->err_heading, r->objective, r->energy, r->cot, r->horizon};
-    for (int c = 0; c < 6; c++) bind_real(s, i++, v[c]);
-    int has = r->nnodes > 0;
-    bind_real(s, i++, has ? e->gait.amplitude : NAN);
-    bind_real(s, i++, has ? e->gait.frequency : NAN);
-    bind_real(s, i++, has ? e->gait.phase_lag : NAN);
-    bind_real(s, i++, has ? e->gait.offset : NAN);
-    sqlite3_bind_int(s, i++, r->nnodes);
-    if (r->nnodes > 1) {
-      sched = schedule_text(r);
-      if (!sched) {
-        snprintf(L->err, sizeof L->err, "out of memory");
-        return RR_ERR_MEMORY;
-      }
-      sqlite3_bind_text(s, i++, sched, -1, SQLITE_STATIC);
-    } else {
-      sqlite3_bind_null(s, i++);
-    }
-    bind_real(s, i++, has ? r->phase0 : NAN);
-    sqlite3_bind_int(s, i++, r->iterations);
-    bind_real(s, i++, r->simulations);
-    sqlite3_bind_text(s, i++, r->solver_status, -1, SQLITE_TRANSIENT);
-  }
-  bind_real(s, i++, e->wall_time);
-  sqlite3_bind_text(s, i++, e->message, -1, SQLITE_TRANSIENT);
-  int rc = sqlite3_step(s);
-  sqlite3_reset(s);
-  sqlite3_clear_bindings(s);
-  free(sched);
-  if (rc == SQLITE_DONE) return RR_OK;
-  if ((rc & 0xff) == SQLITE_CONSTRAINT) {
-    snprintf(L->err, sizeof L->err, "%s: entry %ld is already stored (%s)", L->path, e->idx,
-             sqlite3_errmsg(L->db));
-    return RR_ERR_INPUT;
-  }
-  return db_fail(L, RR_ERR_IO, "cannot store an entry");
-}
-
-static double col_real(sqlite3_stmt *s, int c) {
-  return sqlite3_column_type(s, c) == SQLITE_NULL ? NAN : sqlite3_column_double(s, c);
-}
-
-/* A row (columns in cols(kind) order) into e; -1 when it is malformed. */
-static int row_entry(rr_Library *L, sqlite3_stmt *s, rr_LibraryEntry *e) {
-  memset(e, 0, sizeof *e);
-  e->kind = L->kind;
-  e->idx = (long)sqlite3_column_int64(s, 0);
-  int c = 1;
-  if (L->kind == RR_LIBRARY_MOTION) {
-    rr_MotionResult *m = &e->motion;
-    for (int a = 0; a < 4; a++) e->index[a] = sqlite3_column_int(s, c++);
-    e->gait.amplitude = col_real(s, c++);
-    e->gait.frequency = col_real(s, c++);
-    e->gait.phase_lag = col_real(s, c++);
-    e->gait.offset = col_real(s, c++);
-    e->status = status_of(L->kind, (const char *)sqlite3_column_text(s, c++));
-    double *v[11] = {&m->forward, &m->lateral, &m->turn, &m->speed, &m->distance, &m->period,
-                     &m->energy, &m->drive_work, &m->effort, &m->cot, &m->spread};
-    for (int k = 0; k < 11; k++) *v[k] = col_real(s, c++);
-    m->transient = col_real(s, c++);
-    m->settled = sqlite3_column_int(s, c++);
-  } else {
-    rr_TargetResult *r = &e->plan;
-    for (int a = RR_AXIS_X; a < RR_NAXES; a++) e->index[a] = sqlite3_column_int(s, c++);
-    for (int k = 0; k < 3; k++) e->target[k] = col_real(s, c++);
-    e->status = status_of(L->kind, (const char *)sqlite3_column_text(s, c++));
-    for (int k = 0; k < 3; k++) r->reached[k] = col_real(s, c++);
-    double *v[6] = {&r->err_position, &r->err_heading, &r->objective, &r->energy, &r->cot, &r->horizon};
-    for (int k = 0; k < 6; k++) *v[k] = col_real(s, c++);
-    e->gait.amplitude = col_real(s, c++);
-    e->gait.frequency = col_real(s, c++);
-    e->gait.phase_lag = col_real(s, c++);
-    e->gait.offset = col_real(s, c++);
-    r->nnodes = sqlite3_column_int(s, c++);
-    const char *sched = (const char *)sqlite3_column_text(s, c++);
-    r->phase0 = col_real(s, c++);
-    r->iterations = sqlite3_column_int(s, c++);
-    r->simulations = col_real(s, c++);
-    const char *ss = (const char *)sqlite3_column_text(s, c++);
-    snprintf(r->solver_status, sizeof r->solver_status, "%s", ss ? ss : "");
-    if (r->nnodes < 0 || r->nnodes > RR_LIBRARY_MAX_NODES) return -1;
-    if (r->nnodes > 1 && (!sched || parse_schedule(sched, r, r->nnodes) != 0)) return -1;
-    if (r->nnodes == 1) {
-      r->params[0] = e->gait;
-      r->times[0] = 0.0;
-      r->phases[0] = r->phase0;
-    }
-  }
-  e->wall_time = col_real(s, c++);
-  const char *msg = (const char *)sqlite3_column_text(s, c);
-  snprintf(e->message, sizeof e->message, "%s", msg ? msg : "");
-  return e->status < 0 ? -1 : 0;
-}
-
-rr_Status rr_library_get(rr_Library *L, long idx, rr_LibraryEntry *e) {
-  sqlite3_stmt *s = L->select_one;
-  sqlite3_reset(s);
-  sqlite3_bind_int64(s, 1, idx);
-  int rc = sqlite3_step(s);
-  rr_Status st = RR_OK;
-  if (rc == SQLITE_ROW) {
-    if (row_entry(L, s, e) != 0) {
-      snprintf(L->err, sizeof L->err, "%s: entry %ld is malformed", L->path, idx);
-      st = RR_ERR_INPUT;
-    }
-  } else if (rc == SQLITE_DONE) {
-    snprintf(L->err, sizeof L->err, "%s: entry %ld is not stored", L->path, idx);
-    st = RR_ERR_INPUT;
-  } else {
-    st = db_fail(L, RR_ERR_IO, "cannot read an entry");
-  }
-  sqlite3_reset(s);
-  return st;
-}
 
 /* --- runs ------------------------------------------------------------------------------ */
 
@@ -728,7 +566,7 @@ rr_Status rr_library_run_begin(rr_Library *L, int jobs, int ranks, const char *w
     rc = sqlite3_step(s);
   }
   sqlite3_finalize(s);
-  if (rc != SQLITE_DONE) return db_fail(L, RR_ERR_IO, "cannot record the run");
+  if (rc != SQLITE_DONE) return rr__db_fail(L, RR_ERR_IO, "cannot record the run");
   *run = (long)sqlite3_last_insert_rowid(L->db);
   return RR_OK;
 }
@@ -747,259 +585,18 @@ rr_Status rr_library_run_end(rr_Library *L, long run, long entries, const char *
     rc = sqlite3_step(s);
   }
   sqlite3_finalize(s);
-  return rc == SQLITE_DONE ? RR_OK : db_fail(L, RR_ERR_IO, "cannot record the run");
-}
-
-/* --- queries ------------------------------------------------------------------------------ */
-
-/* keep the k best hits sorted by (distance, idx) */
-static void offer(rr_LibraryHit *hits, int k, int *n, double d, const rr_LibraryEntry *e) {
-  int pos = *n;
-  while (pos > 0 && (hits[pos - 1].distance > d ||
-                     (hits[pos - 1].distance == d && hits[pos - 1].entry.idx > e->idx)))
-    pos--;
-  if (pos >= k) return;
-  int last = *n < k ? *n : k - 1;
-  memmove(hits + pos + 1, hits + pos, (size_t)(last - pos) * sizeof *hits);
-  hits[pos].distance = d;
-  hits[pos].entry = *e;
-  if (*n < k) (*n)++;
-}
-
-static double term(double a, double b) { return isnan(a) || isnan(b) ? 0.0 : (a - b) * (a - b); }
-
-static double pose_distance(const double q[3], const double t[3], double rho) {
-  double dphi = isnan(q[2]) || isnan(t[2]) ? 0.0 : rho * rr__library_wrap(q[2] - t[2]);
-  return sqrt(term(q[0], t[0]) + term(q[1], t[1]) + dphi * dphi);
-}
-
-static double motion_distance(const double q[3], const rr_MotionResult *m, double rho) {
-  double dt = rho * (q[2] - m->turn);
-  return sqrt(term(q[0], m->forward) + term(q[1], m->lateral) + dt * dt);
-}
-
-/* Scan rows of `where` (with ?1..?4 the window when windowed) into the k best. */
-static rr_Status scan(rr_Library *L, const char *where, const double win[4], const double q[3],
-                      double rho, int k, rr_LibraryHit *hits, int *n) {
-  char sql[1400];
-  snprintf(sql, sizeof sql, "SELECT %s FROM %s WHERE %s", cols(L->kind), table(L->kind), where);
-  sqlite3_stmt *s = NULL;
-  if (sqlite3_prepare_v2(L->db, sql, -1, &s, NULL) != SQLITE_OK) return db_fail(L, RR_ERR_IO, "query");
-  if (win)
-    for (int i = 0; i < 4; i++) sqlite3_bind_double(s, i + 1, win[i]);
-  rr_LibraryEntry e;
-  int rc;
-  *n = 0;
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    if (row_entry(L, s, &e) != 0) {
-      sqlite3_finalize(s);
-      snprintf(L->err, sizeof L->err, "%s: entry %ld is malformed", L->path, e.idx);
-      return RR_ERR_INPUT;
-    }
-    double d = L->kind == RR_LIBRARY_MOTION ? motion_distance(q, &e.motion, rho)
-                                            : pose_distance(q, e.target, rho);
-    offer(hits, k, n, d, &e);
-  }
-  sqlite3_finalize(s);
-  return rc == SQLITE_DONE ? RR_OK : db_fail(L, RR_ERR_IO, "query");
-}
-
-/* The k nearest by a metric whose first two terms are plain differences in
- * the columns cx, cy: a window |dx| <= r, |dy| <= r holds every entry within
- * r, so once it holds k of them with d <= r those are the k nearest. The
- * window starts at r0 and doubles until then, or until it covers the
- * extent [lo, hi] of the data, when it holds everything. */
-static rr_Status windowed(rr_Library *L, const char *filter, const char *cx, const char *cy,
-                          const double q[3], double rho, double r0, const double lo[2],
-                          const double hi[2], int k, rr_LibraryHit *hits, int *n) {
-  char where[400];
-  snprintf(where, sizeof where, "%s%s%s BETWEEN ?1 AND ?2 AND %s BETWEEN ?3 AND ?4", filter,
-           filter[0] ? " AND " : "", cx, cy);
-  double reach = 0;
-  for (int c = 0; c < 2; c++) reach = fmax(reach, fmax(fabs(q[c] - lo[c]), fabs(q[c] - hi[c])));
-  for (double r = r0 > 0 ? r0 : 1e-9;; r *= 2) {
-    double win[4] = {q[0] - r, q[0] + r, q[1] - r, q[1] + r};
-    rr_Status st = scan(L, where, win, q, rho, k, hits, n);
-    if (st != RR_OK) return st;
-    if ((*n == k && hits[k - 1].distance <= r) || r >= reach) return RR_OK;
-  }
-}
-
-static double axis_min(const rr_Problem *p, int a) {
-  int n = rr_library_axis_count(p, a);
-  return fmin(rr_library_axis_value(p, a, 0), rr_library_axis_value(p, a, n - 1));
-}
-static double axis_max(const rr_Problem *p, int a) {
-  int n = rr_library_axis_count(p, a);
-  return fmax(rr_library_axis_value(p, a, 0), rr_library_axis_value(p, a, n - 1));
-}
-static double axis_spacing(const rr_Problem *p, int a) {
-  int n = rr_library_axis_count(p, a);
-  return n > 1 ? (axis_max(p, a) - axis_min(p, a)) / (n - 1) : 0.0;
-}
-
-rr_Status rr_library_nearest_target(rr_Library *L, const double pose[3], double rho,
-                                    int reached_only, int k, rr_LibraryHit *hits, int *nhits) {
-  *nhits = 0;
-  if (L->kind != RR_LIBRARY_TARGETS) {
-    snprintf(L->err, sizeof L->err, "%s is a %s library: query it with --motion", L->path,
-             rr_library_kind_str(L->kind));
-    return RR_ERR_INPUT;
-  }
-  if (k < 1) return RR_OK;
-  if (!(rho > 0)) rho = rr_library_default_heading_scale(L->spec);
-  const rr_Problem *p = L->spec;
-  const char *filter = reached_only ? "status = 'reached'" : "";
-  /* a free x or y (in the query or the library) leaves nothing to window on */
-  if (isnan(pose[0]) || isnan(pose[1]) || isnan(p->library.axis[RR_AXIS_X].from) ||
-      isnan(p->library.axis[RR_AXIS_Y].from))
-    return scan(L, reached_only ? filter : "1", NULL, pose, rho, k, hits, nhits);
-  double lo[2] = {axis_min(p, RR_AXIS_X), axis_min(p, RR_AXIS_Y)};
-  double hi[2] = {axis_max(p, RR_AXIS_X), axis_max(p, RR_AXIS_Y)};
-  double r0 = fmax(axis_spacing(p, RR_AXIS_X), axis_spacing(p, RR_AXIS_Y));
-  return windowed(L, filter, "x", "y", pose, rho, r0, lo, hi, k, hits, nhits);
-}
-
-rr_Status rr_library_nearest_motion(rr_Library *L, const double motion[3], double rho, int k,
-                                    rr_LibraryHit *hits, int *nhits) {
-  *nhits = 0;
-  if (L->kind != RR_LIBRARY_MOTION) {
-    snprintf(L->err, sizeof L->err, "%s is a %s library: query it with --target", L->path,
-             rr_library_kind_str(L->kind));
-    return RR_ERR_INPUT;
-  }
-  if (k < 1) return RR_OK;
-  if (!(rho > 0)) rho = rr_library_default_heading_scale(L->spec);
-  sqlite3_stmt *s = NULL;
-  double lo[2] = {0, 0}, hi[2] = {0, 0};
-  long count = 0;
-  if (sqlite3_prepare_v2(L->db,
-                         "SELECT min(forward), max(forward), min(lateral), max(lateral), count(*) "
-                         "FROM motion WHERE status = 'ok'",
-                         -1, &s, NULL) != SQLITE_OK || sqlite3_step(s) != SQLITE_ROW) {
-    sqlite3_finalize(s);
-    return db_fail(L, RR_ERR_IO, "query");
-  }
-  lo[0] = col_real(s, 0);
-  hi[0] = col_real(s, 1);
-  lo[1] = col_real(s, 2);
-  hi[1] = col_real(s, 3);
-  count = (long)sqlite3_column_int64(s, 4);
-  sqlite3_finalize(s);
-  if (count == 0) return RR_OK;
-  double r0 = fmax(hi[0] - lo[0], hi[1] - lo[1]) / sqrt((double)count);
-  return windowed(L, "status = 'ok'", "forward", "lateral", motion, rho, r0, lo, hi, k, hits, nhits);
-}
-
-/* --- export and validation ------------------------------------------------------------------- */
-
-static void csv_text(FILE *f, const char *t) {
-  if (!strpbrk(t, ",\"\n\r")) {
-    fputs(t, f);
-    return;
-  }
-  fputc('"', f);
-  for (; *t; t++) {
-    if (*t == '"') fputc('"', f);
-    fputc(*t, f);
-  }
-  fputc('"', f);
-}
-
-rr_Status rr_library_export_csv(rr_Library *L, FILE *f) {
-  char sql[1200];
-  snprintf(sql, sizeof sql, "SELECT %s FROM %s ORDER BY idx", cols(L->kind), table(L->kind));
-  sqlite3_stmt *s = NULL;
-  if (sqlite3_prepare_v2(L->db, sql, -1, &s, NULL) != SQLITE_OK) return db_fail(L, RR_ERR_IO, "export");
-  int n = sqlite3_column_count(s), rc;
-  for (int c = 0; c < n; c++) fprintf(f, "%s%s", c ? "," : "", sqlite3_column_name(s, c));
-  fputc('\n', f);
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    for (int c = 0; c < n; c++) {
-      if (c) fputc(',', f);
-      switch (sqlite3_column_type(s, c)) {
-        case SQLITE_INTEGER: fprintf(f, "%lld", (long long)sqlite3_column_int64(s, c)); break;
-        case SQLITE_FLOAT: fprintf(f, "%.17g", sqlite3_column_double(s, c)); break;
-        case SQLITE_NULL: break;
-        default: csv_text(f, (const char *)sqlite3_column_text(s, c));
-      }
-    }
-    fputc('\n', f);
-  }
-  sqlite3_finalize(s);
-  if (rc != SQLITE_DONE) return db_fail(L, RR_ERR_IO, "export");
-  return ferror(f) ? RR_ERR_IO : RR_OK;
+  return rc == SQLITE_DONE ? RR_OK : rr__db_fail(L, RR_ERR_IO, "cannot record the run");
 }
 
 rr_Status rr_library_write_spec(rr_Library *L, FILE *f) {
   char *spec = meta_get(L, "spec");
-  if (!spec) return db_fail(L, RR_ERR_IO, "cannot read the spec");
+  if (!spec) return rr__db_fail(L, RR_ERR_IO, "cannot read the spec");
+  errno = 0;
   fputs(spec, f);
   free(spec);
-  return ferror(f) ? RR_ERR_IO : RR_OK;
-}
-
-/* same value, to a few ulps (the grid is recomputed, not read) */
-static int same(double a, double b) {
-  if (isnan(a) || isnan(b)) return isnan(a) && isnan(b);
-  return fabs(a - b) <= 1e-12 * fmax(1.0, fmax(fabs(a), fabs(b)));
-}
-
-/* one row against the grid: its point and indices, and finite values where required */
-static int check_row(rr_Library *L, const rr_LibraryEntry *e, char *why, size_t n) {
-  rr_GaitParams g;
-  double t[3];
-  int at[RR_NAXES];
-  if (rr_library_point(L->spec, e->idx, &g, t, at) != RR_OK)
-    return snprintf(why, n, "outside the grid"), -1;
-  int a0 = L->kind == RR_LIBRARY_MOTION ? 0 : RR_AXIS_X, a1 = L->kind == RR_LIBRARY_MOTION ? RR_AXIS_X : RR_NAXES;
-  for (int a = a0; a < a1; a++)
-    if (e->index[a] != at[a]) return snprintf(why, n, "axis index %d, the grid says %d", e->index[a], at[a]), -1;
-  if (!(e->wall_time >= 0)) return snprintf(why, n, "wall_time is not a time"), -1;
-  if (L->kind == RR_LIBRARY_MOTION) {
-    if (!same(e->gait.amplitude, g.amplitude) || !same(e->gait.frequency, g.frequency) ||
-        !same(e->gait.phase_lag, g.phase_lag) || !same(e->gait.offset, g.offset))
-      return snprintf(why, n, "its gait is not the grid's"), -1;
-    const rr_MotionResult *m = &e->motion;
-    if (e->status == RR_MOTION_OK &&
-        !(isfinite(m->forward) && isfinite(m->lateral) && isfinite(m->turn) && isfinite(m->speed) &&
-          isfinite(m->distance) && isfinite(m->energy)))
-      return snprintf(why, n, "status ok with a missing or non-finite result"), -1;
-    return 0;
-  }
-  for (int c = 0; c < 3; c++)
-    if (!same(e->target[c], t[c])) return snprintf(why, n, "its target is not the grid's"), -1;
-  if (e->status != RR_PLAN_FAILED && e->plan.nnodes < 1)
-    return snprintf(why, n, "a plan without a gait"), -1;
-  if (e->status == RR_PLAN_REACHED && !(isfinite(e->plan.err_position) && isfinite(e->plan.horizon)))
-    return snprintf(why, n, "reached with a missing error or horizon"), -1;
-  return 0;
-}
-
-rr_Status rr_library_validate(const char *path, char *err, int errlen) {
-  rr_Library *L = NULL;
-  rr_Status st = rr_library_open(path, &L, err, errlen);
-  if (st != RR_OK) return st;
-  char sql[1200], why[200];
-  snprintf(sql, sizeof sql, "SELECT %s FROM %s ORDER BY idx", cols(L->kind), table(L->kind));
-  sqlite3_stmt *s = NULL;
-  if (sqlite3_prepare_v2(L->db, sql, -1, &s, NULL) != SQLITE_OK) st = db_fail(L, RR_ERR_INPUT, "read");
-  rr_LibraryEntry e;
-  int rc = SQLITE_DONE;
-  while (st == RR_OK && (rc = sqlite3_step(s)) == SQLITE_ROW) {
-    if (row_entry(L, s, &e) != 0) {
-      snprintf(L->err, sizeof L->err, "%s: entry %ld is malformed (status, nnodes or schedule)", path, e.idx);
-      st = RR_ERR_INPUT;
-    } else if (check_row(L, &e, why, sizeof why) != 0) {
-      snprintf(L->err, sizeof L->err, "%s: entry %ld: %s", path, e.idx, why);
-      st = RR_ERR_INPUT;
-    }
-  }
-  if (st == RR_OK && rc != SQLITE_DONE) st = db_fail(L, RR_ERR_INPUT, "read");
-  sqlite3_finalize(s);
-  if (st != RR_OK && err && errlen > 0) snprintf(err, (size_t)errlen, "%s", L->err);
-  rr_library_close(L);
-  return st;
+  if (!ferror(f)) return RR_OK;
+  snprintf(L->err, sizeof L->err, "writing the spec failed: %s", strerror(errno ? errno : EIO));
+  return RR_ERR_IO;
 }
 
 int rr_library_same_robot(const rr_Library *L, const rr_Problem *p, char *why, int whylen) {

@@ -8,6 +8,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "json_number.h"
 #include "rootless/result.h"
 
 static const char *objective_name(rr_Objective o) {
@@ -25,7 +26,7 @@ static const char *objective_name(rr_Objective o) {
  * back from its file could differ in the last bit from the one verified;
  * the shortest of 15, 16 or 17 digits that round-trips is written instead.
  * Non-finite numbers become null (free target components read back as NaN). */
-static cJSON *number_item(double v) {
+cJSON *rr__json_number(double v) {
   if (!isfinite(v)) return cJSON_CreateNull();
   char buf[32];
   for (int digits = 15; digits <= 17; digits++) {
@@ -41,12 +42,12 @@ static cJSON *number_item(double v) {
 }
 
 static void add_number(cJSON *o, const char *key, double v) {
-  cJSON_AddItemToObject(o, key, number_item(v));
+  cJSON_AddItemToObject(o, key, rr__json_number(v));
 }
 
 static cJSON *vec(const double *v, int n) {
   cJSON *a = cJSON_CreateArray();
-  for (int i = 0; a && i < n; i++) cJSON_AddItemToArray(a, number_item(v[i]));
+  for (int i = 0; a && i < n; i++) cJSON_AddItemToArray(a, rr__json_number(v[i]));
   return a;
 }
 

@@ -87,6 +87,9 @@ int rr_cmd_animate(int argc, char **argv) {
   a.fo.sets = calloc((size_t)argc + 1, sizeof *a.fo.sets);
   int code = a.fo.sets ? parse(argc, argv, &a) : RR_EXIT_INTERNAL;
   if (code >= 0) goto done;
+  const rr_CliFile files[] = {{"", a.input, 0}, {"--problem", a.fo.problem, 0},
+                              {"--plan", a.fo.plan, 0}, {"--out", a.out, 1}};
+  if ((code = rr_cli_distinct_files("animate", files, 4)) != 0) goto done;
   code = rr_trajectory_read(a.input, &tr, err, sizeof err);
   if (code) {
     rr_cli_error("animate", "%s", err);

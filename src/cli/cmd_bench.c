@@ -409,6 +409,20 @@ static int run_bench(rr_Bench *b, const BenchArgs *a, int argc, char **argv) {
     free(paths);
     return code ? code : RR_EXIT_INPUT;
   }
+  /* the problems are inputs; bench.csv and summary.md (in --out) outputs */
+  rr_CliFile *files = calloc((size_t)n + 2, sizeof *files);
+  char csv[4200], md[4200];
+  snprintf(csv, sizeof csv, "%s/bench.csv", b->out);
+  snprintf(md, sizeof md, "%s/summary.md", b->out);
+  for (int i = 0; files && i < n; i++) files[i] = (rr_CliFile){"", paths[i], 0};
+  if (files) files[n] = (rr_CliFile){"--out", csv, 1}, files[n + 1] = (rr_CliFile){"--out", md, 1};
+  int clash = files ? rr_cli_distinct_files("bench", files, n + 2) : RR_EXIT_INTERNAL;
+  free(files);
+  if (clash) {
+    for (int i = 0; i < n; i++) free(paths[i]);
+    free(paths);
+    return clash;
+  }
   int skipped = load_problems(b, paths, n);
   for (int i = 0; i < n; i++) free(paths[i]);
   free(paths);

@@ -258,8 +258,11 @@ static int export_opt(int val, const char *arg, void *user) {
 static int write_out(rr_Library *lib, const char *path, int spec) {
   char err[512];
   if (!strcmp(path, "-")) {
+    /* a failed write to standard output is main's to report, with its cause */
     rr_Status st = spec ? rr_library_write_spec(lib, stdout) : rr_library_export_csv(lib, stdout);
-    return st == RR_OK && fflush(stdout) == 0 ? 0 : -1;
+    if (st == RR_OK || ferror(stdout)) return 0;
+    rr_cli_error("library export", "%s", rr_library_error(lib));
+    return rr_cli_exit_code(st);
   }
   rr_AtomicFile af;
   if (rr_atomic_open(&af, path, err, sizeof err) != 0) {
@@ -270,7 +273,7 @@ static int write_out(rr_Library *lib, const char *path, int spec) {
   if (st != RR_OK || rr_atomic_commit(&af, err, sizeof err) != 0) {
     rr_cli_error("library export", "%s: %s", path, st != RR_OK ? rr_library_error(lib) : err);
     rr_atomic_abort(&af);
-    return st == RR_ERR_IO || st == RR_OK ? RR_EXIT_INPUT : RR_EXIT_INTERNAL;
+    return st == RR_OK ? RR_EXIT_INPUT : rr_cli_exit_code(st);
   }
   return 0;
 }
@@ -295,12 +298,14 @@ static int cmd_export(int argc, char **argv) {
     rr_cli_error("library export", "give --csv FILE.csv and/or --spec FILE.yaml");
     return RR_EXIT_INPUT;
   }
+  const rr_CliFile files[] = {{"--db", x.db, 0}, {"--csv", x.csv, 1}, {"--spec", x.spec, 1}};
+  if ((code = rr_cli_distinct_files("library export", files, 3)) != 0) return code;
   rr_Library *lib = open_db("library export", x.db, &code);
   if (!lib) return code;
   if (x.csv) code = write_out(lib, x.csv, 0);
   if (!code && x.spec) code = write_out(lib, x.spec, 1);
   rr_library_close(lib);
-  return code < 0 ? RR_EXIT_INPUT : code;
+  return code;
 }
 
 /* --- info ------------------------------------------------------------------------------------ */
@@ -308,7 +313,8 @@ static int cmd_export(int argc, char **argv) {
 static void info_usage(FILE *f) {
   fprintf(f, "usage: rootless library info --db FILE.db\n\n"
              "What a library is: its kind, grid, robot, how many entries it holds by status,\n"
-             "and its spec and robot hashes.\n\n"
+             "and its spec and robot hashes. Every row is checked first: a database whose rows\n"
+             "are not what its schema and grid say is refused.\n\n"
              "exit codes: 0 ok, 2 bad input (usage, a file that is not a library)\n");
 }
 
@@ -324,6 +330,13 @@ static int cmd_info(int argc, char **argv) {
   int code = rr_cli_parse("library info", argc, argv, extra, info_opt, &db, info_usage, &a);
   rr_cli_args_free(&a);
   if (code >= 0) return code;
+  /* info vouches for the file: every row is checked (types, grid), not only the header */
+  char err[1200];
+  rr_Status vst = db ? rr_library_validate(db, err, (int)sizeof err) : RR_OK;
+  if (vst != RR_OK) {
+    rr_cli_error("library info", "%s", err);
+    return rr_cli_exit_code(vst);
+  }
   rr_Library *lib = open_db("library info", db, &code);
   if (!lib) return code;
   const rr_Problem *s = rr_library_spec(lib);

@@ -186,8 +186,12 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
     rr_FigureTarget t = {!isnan(p->target.pose[0]) && !isnan(p->target.pose[1]),
                          {p->target.pose[0], p->target.pose[1], p->target.pose[2]},
                          p->target.tol_position, p->target.tol_heading};
-    if (rr_animate_write(ah.f, &tr, p->length, &t, p->name[0] ? p->name : p->source) != 0 ||
-        rr_atomic_commit(&ah, err, sizeof err) != 0) {
+    errno = 0;
+    if (rr_animate_write(ah.f, &tr, p->length, &t, p->name[0] ? p->name : p->source) != 0)
+      snprintf(err, sizeof err, "writing '%s' failed: %s", html, strerror(errno ? errno : EIO));
+    else if (rr_atomic_commit(&ah, err, sizeof err) == 0)
+      err[0] = '\0';
+    if (err[0]) {
       rr_cli_error("plan", "--animate: %s", err);
       code = RR_EXIT_INPUT;
     }
@@ -272,6 +276,13 @@ int rr_cmd_plan(int argc, char **argv) {
     /* quoted, a YAML flow scalar; the loader checks the name */
     snprintf(pa.solver_set, sizeof pa.solver_set, "plan.solver=\"%.60s\"", pa.solver);
     a.sets[a.nsets++] = pa.solver_set;
+  }
+  const rr_CliFile files[] = {{"", a.problem, 0},          {"--warm-start", pa.warm, 0},
+                              {"--library", pa.library, 0}, {"--out", pa.out, 1},
+                              {"--trajectory", pa.trajectory, 1}, {"--animate", pa.animate, 1}};
+  if ((code = rr_cli_distinct_files("plan", files, 6)) != 0) {
+    rr_cli_args_free(&a);
+    return code;
   }
   rr_Problem *p = rr_cli_load_problem("plan", &a, &code);
   int quiet = a.quiet;

@@ -84,6 +84,11 @@ int rr_cmd_simulate(int argc, char **argv) {
     rr_cli_args_free(&a);
     return code;
   }
+  const rr_CliFile files[] = {{"", a.problem, 0}, {"--out", out, 1}};
+  if ((code = rr_cli_distinct_files("simulate", files, 2)) != 0) {
+    rr_cli_args_free(&a);
+    return code;
+  }
   rr_Problem *p = rr_cli_load_problem("simulate", &a, &code);
   rr_cli_args_free(&a);
   if (!p) return code;
@@ -138,7 +143,8 @@ int rr_cmd_simulate(int argc, char **argv) {
     if (!out) fclose(f);
     if (bad) {
       if (out) rr_cli_error("simulate", "%s", err);
-      else rr_cli_error("simulate", "writing standard output failed: %s", strerror(errno));
+      else rr_cli_error("simulate", "writing standard output failed: %s",
+                        errno == EBADF ? "it is closed" : strerror(errno));
       code = RR_EXIT_INPUT;
     }
   }

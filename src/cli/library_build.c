@@ -560,6 +560,8 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
     rr_cli_error("library build", "--db FILE.db is required");
     return RR_EXIT_INPUT;
   }
+  const rr_CliFile files[] = {{"", a->problem, 0}, {"--db", ba->db, 1}};
+  if ((code = rr_cli_distinct_files("library build", files, 2)) != 0) return code;
   long jobs = 1;
   if (ba->jobs && parse_count(ba->jobs, 0, 1024, &jobs) != 0) {
     rr_cli_error("library build", "--jobs: expected an integer in [0, 1024], got '%s'", ba->jobs);
