@@ -124,6 +124,7 @@ add_executable(rootless_cli
   src/cli/cmd_animate.c
   src/cli/cmd_library.c
   src/cli/library_build.c
+  src/cli/library_lock.c
   src/cli/library_mpi.c
 )
 set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)

@@ -18,8 +18,8 @@
  * Resuming: the entries already stored are read first and skipped. Each
  * entry commits in its own transaction as its reply arrives, so a build
  * killed at any moment loses only the entries in flight, and the next run
- * computes exactly those. A lock file (FILE.db.lock, an fcntl lock) keeps a
- * second build off the same database. */
+ * computes exactly those. A lock on the database file itself
+ * (library_lock.c) keeps a second build off it, whatever name it is given. */
 #include <errno.h>
 #include <fcntl.h>
 #include <getopt.h>
@@ -74,6 +74,7 @@ typedef struct Build {
   rr_Reply *reply;   /* scratch for one reply */
   double t0, last_show;
   int tty, shown;
+  int lock_fd;       /* library_lock.c's lock on the database, or -1 */
 } Build;
 
 /* --- pipes ------------------------------------------------------------------------------ */
@@ -185,6 +186,7 @@ static int start_worker(Build *b, Slot *s, char *err, size_t errlen) {
       if (getppid() == 1) _exit(1);
       close(tp[1]);
       close(rp[0]);
+      if (b->lock_fd >= 0) close(b->lock_fd); /* the lock stays the parent's alone */
       for (int i = 0; i < b->nslots; i++) {
         if (b->slots[i].task_fd >= 0) close(b->slots[i].task_fd);
         if (b->slots[i].result_fd >= 0) close(b->slots[i].result_fd);
@@ -430,58 +432,6 @@ static void run(Build *b) {
   free(which);
 }
 
-/* --- the lock file --------------------------------------------------------------------------- */
-
-/* An fcntl write lock on DB.lock, made sure to be on the file that is at
- * that path (a build that ends removes it). */
-static int take_lock(const char *db, char *path, size_t n, int *fd_out) {
-  snprintf(path, n, "%s.lock", db);
-  for (int tries = 0; tries < 20; tries++) {
-    int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0) {
-      rr_cli_error("library", "%s: cannot create the lock file: %s", path, strerror(errno));
-      return RR_EXIT_INPUT;
-    }
-    struct flock fl;
-    memset(&fl, 0, sizeof fl);
-    fl.l_type = F_WRLCK;
-    fl.l_whence = SEEK_SET;
-    if (fcntl(fd, F_SETLK, &fl) != 0) {
-      int e = errno;
-      memset(&fl, 0, sizeof fl);
-      fl.l_type = F_WRLCK;
-      fl.l_whence = SEEK_SET;
-      long pid = fcntl(fd, F_GETLK, &fl) == 0 && fl.l_type != F_UNLCK ? (long)fl.l_pid : -1;
-      close(fd);
-      if (e == EACCES || e == EAGAIN) {
-        rr_cli_error("library", "%s: another build (pid %ld) is writing this database", db, pid);
-        return RR_EXIT_INPUT;
-      }
-      rr_cli_error("library", "%s: cannot lock: %s", path, strerror(e));
-      return RR_EXIT_INPUT;
-    }
-    struct stat a, c;
-    if (fstat(fd, &a) == 0 && stat(path, &c) == 0 && a.st_dev == c.st_dev && a.st_ino == c.st_ino) {
-      char pid[32];
-      int len = snprintf(pid, sizeof pid, "%ld\n", (long)getpid());
-      if (ftruncate(fd, 0) == 0 && write_full(fd, pid, (size_t)len) != 0) {
-        /* the pid in the file is for people; the lock is what counts */
-      }
-      *fd_out = fd;
-      return 0;
-    }
-    close(fd); /* removed by a build that just ended: take the new one */
-  }
-  rr_cli_error("library", "%s: cannot take the lock", path);
-  return RR_EXIT_INTERNAL;
-}
-
-static void drop_lock(const char *path, int fd) {
-  if (fd < 0) return;
-  unlink(path);
-  close(fd);
-}
-
 /* --- the command ---------------------------------------------------------------------------- */
 
 static void usage(FILE *f) {
@@ -618,8 +568,9 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   memset(&b, 0, sizeof b);
   memset(&ba, 0, sizeof ba);
   rr_Problem *spec = NULL;
-  char lockpath[4200] = "", err[1024];
-  int lockfd = -1, shared = 0;
+  char err[1024];
+  int created = 0, shared = 0;
+  b.lock_fd = -1;
   long run_id = 0;
   unsigned char *done = NULL;
   int code = setup(&b, &ba, &a, argc, argv, &spec);
@@ -632,7 +583,7 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   b.quiet = a.quiet;
   b.nranks = nranks;
   b.tty = isatty(fileno(stderr));
-  code = take_lock(b.db, lockpath, sizeof lockpath, &lockfd);
+  code = rr_library_lock(b.db, &b.lock_fd, &created);
   if (code != 0) goto out;
   rr_Status st = rr_library_create(b.db, spec, &b.lib, err, (int)sizeof err);
   if (st != RR_OK) {
@@ -783,7 +734,7 @@ out:
   free(b.reply);
   free(done);
   rr_library_close(b.lib);
-  drop_lock(lockpath, lockfd);
+  rr_library_unlock(ba.db, b.lock_fd, created);
   rr_problem_free(spec);
   rr_cli_args_free(&a);
   return code;

@@ -30,6 +30,14 @@ void rr_library_reply(rr_LibraryWorker *w, const char *werr, long idx, rr_Reply 
  * nranks > 1, the remote ranks. Returns the exit code. */
 int rr_library_build_main(int argc, char **argv, int rank, int nranks);
 
+/* Lock the database db (created empty if missing) against other builds,
+ * keyed on its device and inode (library_lock.c). 0 with *fd held and
+ * *created saying whether this call made the file, or the exit code after
+ * saying which build holds it. */
+int rr_library_lock(const char *db, int *fd, int *created);
+/* Release it; a database this build created and left empty is removed. */
+void rr_library_unlock(const char *db, int fd, int created);
+
 /* --- MPI (library_mpi.c; stubs without ROOTLESS_HAVE_MPI) ------------------------ */
 
 /* 1 when built with MPI. */
