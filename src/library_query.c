@@ -49,6 +49,26 @@ static double motion_distance(const double q[3], const rr_MotionResult *m, doubl
   return hypot(hypot(diff(q[0], m->forward), diff(q[1], m->lateral)), rho * (q[2] - m->turn));
 }
 
+/* The window columns must hold numbers (or NULL) in every row: a row whose
+ * cx or cy holds text would never fall in a window, so it is looked for
+ * here, through the covering index, rather than silently left out. */
+static rr_Status window_columns(rr_Library *L, const char *cx, const char *cy) {
+  char sql[400];
+  snprintf(sql, sizeof sql,
+           "SELECT idx, typeof(%s) NOT IN ('real', 'integer', 'null') FROM %s WHERE typeof(%s) NOT IN "
+           "('real', 'integer', 'null') OR typeof(%s) NOT IN ('real', 'integer', 'null') LIMIT 1",
+           cx, rr__db_table(L->kind), cx, cy);
+  sqlite3_stmt *s = NULL;
+  if (sqlite3_prepare_v2(L->db, sql, -1, &s, NULL) != SQLITE_OK) return rr__db_fail(L, RR_ERR_IO, "query");
+  int rc = sqlite3_step(s);
+  if (rc == SQLITE_ROW)
+    snprintf(L->err, sizeof L->err, "%s: entry %lld is malformed: column %s does not hold a number",
+             L->path, (long long)sqlite3_column_int64(s, 0), sqlite3_column_int(s, 1) ? cx : cy);
+  sqlite3_finalize(s);
+  if (rc == SQLITE_ROW) return RR_ERR_INPUT;
+  return rc == SQLITE_DONE ? RR_OK : rr__db_fail(L, RR_ERR_IO, "query");
+}
+
 /* Scan rows of `where` (with ?1..?4 the window when windowed) into the k best. */
 static rr_Status scan(rr_Library *L, const char *where, const double win[4], const double q[3],
                       double rho, int k, rr_LibraryHit *hits, int *n) {
@@ -126,6 +146,8 @@ rr_Status rr_library_nearest_target(rr_Library *L, const double pose[3], double 
   }
   if (check_query(L, pose, rho, 1) != RR_OK) return RR_ERR_INPUT;
   if (k < 1) return RR_OK;
+  rr_Status st = window_columns(L, "x", "y");
+  if (st != RR_OK) return st;
   if (!(rho > 0)) rho = rr_library_default_heading_scale(L->spec);
   const rr_Problem *p = L->spec;
   const char *filter = reached_only ? "status = 'reached'" : "";
@@ -149,6 +171,8 @@ rr_Status rr_library_nearest_motion(rr_Library *L, const double motion[3], doubl
   }
   if (check_query(L, motion, rho, 0) != RR_OK) return RR_ERR_INPUT;
   if (k < 1) return RR_OK;
+  rr_Status st = window_columns(L, "forward", "lateral");
+  if (st != RR_OK) return st;
   if (!(rho > 0)) rho = rr_library_default_heading_scale(L->spec);
   sqlite3_stmt *s = NULL;
   double lo[2] = {0, 0}, hi[2] = {0, 0};

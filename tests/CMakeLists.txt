@@ -36,6 +36,12 @@ rr_add_cli_test(test_bad_input_cli)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
 rr_add_cli_test(test_gallery_files)
+# hostile files: outputs that are inputs, modes, signals, tampered libraries
+add_executable(sql_exec tools/sql_exec.c)
+target_compile_options(sql_exec PRIVATE ${ROOTLESS_WARNINGS})
+target_link_libraries(sql_exec PRIVATE PkgConfig::SQLITE3)
+rr_add_cli_test(test_hostile_files)
+set_property(TEST test_hostile_files APPEND PROPERTY ENVIRONMENT "ROOTLESS_SQL_EXEC=$<TARGET_FILE:sql_exec>")
 # an installed librootless used by another project (not with sanitizers: the
 # consumer would need their runtime too)
 if(NOT ROOTLESS_SANITIZE AND NOT ROOTLESS_FUZZ)
