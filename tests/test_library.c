@@ -465,6 +465,85 @@ static void test_database(void **state) {
   rr_problem_free(p);
 }
 
+/* Schedules are JSON (SQLite's JSON functions read them), a library written
+ * by the hand-made writer before cJSON reads the same, and a file tampered
+ * with behind rootless's back is refused with the reason. */
+static void test_schedules_and_tampering(void **state) {
+  (void)state;
+  char path[512], err[1200], sql[2048];
+  temp_path(path, sizeof path, "tamper");
+  rr_Problem *p = parse_ok(TARGETS, NULL, 0);
+  rr_Library *lib = NULL;
+  assert_int_equal(rr_library_create(path, p, &lib, err, (int)sizeof err), RR_OK);
+  unsigned seed = 11;
+  rr_LibraryEntry e, back;
+  fake_entry(p, 5, &seed, &e); /* 3 nodes */
+  assert_int_equal(e.plan.nnodes, 3);
+  assert_int_equal(rr_library_put(lib, &e), RR_OK);
+  rr_library_close(lib);
+
+  /* JSON that SQLite itself reads */
+  sqlite3 *db = NULL;
+  sqlite3_stmt *st = NULL;
+  assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
+  assert_int_equal(sqlite3_prepare_v2(db, "SELECT json_extract(schedule, '$[1][0]'), "
+                                          "json_extract(schedule, '$[2][1]') FROM targets WHERE idx = 5",
+                                      -1, &st, NULL), SQLITE_OK);
+  assert_int_equal(sqlite3_step(st), SQLITE_ROW);
+  assert_true(sqlite3_column_double(st, 0) == e.plan.times[1]);
+  assert_true(sqlite3_column_double(st, 1) == e.plan.params[2].amplitude);
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+
+  /* the text the hand-made writer stored (before cJSON) reads back exactly */
+  size_t at = (size_t)snprintf(sql, sizeof sql, "UPDATE targets SET schedule = '[");
+  for (int i = 0; i < 3; i++) {
+    const rr_GaitParams *g = &e.plan.params[i];
+    at += (size_t)snprintf(sql + at, sizeof sql - at, "%s[%.17g, %.17g, %.17g, %.17g, %.17g, %.17g]",
+                           i ? ", " : "", e.plan.times[i], g->amplitude, g->frequency, g->phase_lag,
+                           g->offset, e.plan.phases[i]);
+  }
+  snprintf(sql + at, sizeof sql - at, "]' WHERE idx = 5");
+  exec_sql(path, sql);
+  assert_int_equal(rr_library_open(path, &lib, err, (int)sizeof err), RR_OK);
+  assert_int_equal(rr_library_get(lib, 5, &back), RR_OK);
+  assert_same_entry(&e, &back);
+  rr_library_close(lib);
+
+  /* tampered: identity, types, indices; each refused, saying why */
+  static const struct {
+    const char *damage, *undo, *why;
+    int at_open;
+  } cases[] = {
+      {"PRAGMA user_version = 9", "PRAGMA user_version = 2", "schema version 9", 1},
+      {"PRAGMA application_id = 1", "PRAGMA application_id = 1920101474", "application_id is 1", 1},
+      {"UPDATE targets SET idx = 1800 WHERE idx = 5", "UPDATE targets SET idx = 5 WHERE idx = 1800",
+       "outside the grid", 1},
+      {"UPDATE targets SET objective = 'lots' WHERE idx = 5",
+       "UPDATE targets SET objective = 1 WHERE idx = 5", "column objective holds text", 0},
+      {"UPDATE targets SET nnodes = 2.5 WHERE idx = 5", "UPDATE targets SET nnodes = 3 WHERE idx = 5",
+       "column nnodes holds a real", 0},
+      {"UPDATE targets SET schedule = '[[1, 2, 3, 4, 5, 6]]' WHERE idx = 5", NULL, "schedule is not 3 nodes", 0},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    exec_sql(path, cases[i].damage);
+    rr_Status got = rr_library_open(path, &lib, err, (int)sizeof err);
+    if (!cases[i].at_open) {
+      assert_int_equal(got, RR_OK);
+      got = rr_library_get(lib, 5, &back);
+      snprintf(err, sizeof err, "%s", rr_library_error(lib));
+      rr_library_close(lib);
+    }
+    assert_int_equal(got, RR_ERR_INPUT);
+    if (!strstr(err, cases[i].why)) print_error("%s: %s\n", cases[i].damage, err);
+    assert_non_null(strstr(err, cases[i].why));
+    assert_int_equal(rr_library_validate(path, err, (int)sizeof err), RR_ERR_INPUT);
+    if (cases[i].undo) exec_sql(path, cases[i].undo);
+  }
+  remove_db(path);
+  rr_problem_free(p);
+}
+
 /* ---- queries against a brute-force scan ------------------------------------------------------ */
 
 static double wrap(double a) { return remainder(a, 2 * PI); }
@@ -666,7 +745,7 @@ int main(void) {
       cmocka_unit_test(test_grid),          cmocka_unit_test(test_bad_specs),
       cmocka_unit_test(test_hashes),        cmocka_unit_test(test_database),
       cmocka_unit_test(test_query_targets), cmocka_unit_test(test_query_motion),
-      cmocka_unit_test(test_motion_entries),
+      cmocka_unit_test(test_motion_entries), cmocka_unit_test(test_schedules_and_tampering),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
