@@ -101,6 +101,8 @@ add_library(rootless
   src/library_grid.c
   src/library_eval.c
   src/library_db.c
+  src/library_rows.c
+  src/library_query.c
 )
 add_library(rootless::rootless ALIAS rootless)
 target_include_directories(rootless
@@ -123,6 +125,8 @@ add_executable(rootless_cli
   src/cli/main.c
   src/cli/args.c
   src/cli/atomic_file.c
+  src/cli/interrupt.c
+  src/cli/outputs.c
   src/cli/progress.c
   src/cli/run.c
   src/cli/cmd_simulate.c
@@ -141,6 +145,7 @@ add_executable(rootless_cli
   src/cli/cmd_animate.c
   src/cli/cmd_library.c
   src/cli/library_build.c
+  src/cli/library_lock.c
   src/cli/library_mpi.c
 )
 set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)
