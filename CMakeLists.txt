@@ -115,6 +115,7 @@ add_executable(rootless_cli
   src/cli/body_geometry.c
   src/cli/figure_opts.c
   src/cli/gnuplot.c
+  src/cli/gnuplot_text.c
   src/cli/cmd_plot.c
   src/cli/animate_html.c
   src/cli/cmd_animate.c

@@ -54,12 +54,14 @@ else()
   message(STATUS "libpng not found: the animation test will skip its browser check")
   set(RR_PNG_PROBE "ROOTLESS_PNG_PROBE=")
 endif()
-foreach(t test_plot_cli test_animate_cli)
+foreach(t test_plot_cli test_animate_cli test_hostile_plot)
   rr_add_cli_test(${t})
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT ${RR_PNG_PROBE}
     "ROOTLESS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/${t}")
   set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# the hostile-input property test runs gnuplot some 120 times: bounded
+set_tests_properties(test_hostile_plot PROPERTIES TIMEOUT 300)
 
 # Fuzz regressions: the fuzz targets' entry points (tests/fuzz/fuzz_*.c) run
 # by a plain driver on every input that ever crashed them

@@ -202,12 +202,25 @@ int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t
 int rr_figure_add_options(struct option *opts, int n);
 int rr_figure_opt(rr_FigureOpts *o, int val, const char *arg);
 
+/* The figure formats plot writes, by the output's extension. */
+typedef enum rr_FigureFormat { RR_FIGURE_SVG, RR_FIGURE_PNG, RR_FIGURE_PDF } rr_FigureFormat;
+
 /* Run gnuplot (ROOTLESS_GNUPLOT, else `gnuplot` on PATH) on the script in
- * `script` (rewound and read as its standard input) with its standard output
- * going to out_fd. Returns 0, or RR_EXIT_INTERNAL with err saying why: gnuplot
- * cannot be started (the message says how to install it) or it reported an
- * error (its message quoted); RR_EXIT_INTERRUPTED after SIGINT/SIGTERM. */
-int rr_gnuplot_run(FILE *script, int out_fd, char *err, int errlen);
+ * `script` (rewound and read as its standard input), copying its standard
+ * output into out (out_name names it in messages), which must then hold a
+ * whole figure of fmt (an SVG ending in </svg>, a PNG ending in its IEND
+ * chunk, a PDF ending in %%EOF). Returns 0; RR_EXIT_INTERNAL with err saying
+ * why when gnuplot cannot be started (the message says how to install it),
+ * reports an error (its message quoted) or exits 0 without a whole figure;
+ * RR_EXIT_INPUT when writing out fails (err with the reason: a full disk);
+ * RR_EXIT_INTERRUPTED after SIGINT/SIGTERM/SIGHUP, gnuplot ended. gnuplot
+ * never outlives the process (PR_SET_PDEATHSIG). */
+int rr_gnuplot_run(FILE *script, FILE *out, const char *out_name, rr_FigureFormat fmt, char *err,
+                   int errlen);
+/* Write text to a gnuplot script as an inert single-quoted string (no
+ * backquote, macro or new command can come of it: gnuplot_text.c). Every
+ * string of a user or a file reaches a script through this. */
+void rr_gp_string(FILE *f, const char *text);
 
 /* Write a self-contained HTML page (inline script and data, no network) that
  * plays the trajectory on a canvas: play/pause, time slider, speed, head path

@@ -1,5 +1,6 @@
 /* cmd_animate.c: `rootless animate TRAJECTORY.csv --out FILE.html`: the
  * motion as one self-contained HTML page (animate_html.c). */
+#include <errno.h>
 #include <getopt.h>
 #include <stdlib.h>
 #include <string.h>
@@ -110,10 +111,15 @@ int rr_cmd_animate(int argc, char **argv) {
     code = RR_EXIT_INPUT;
     goto done;
   }
-  if (rr_animate_write(af.f, &tr, length, &target, a.title) != 0 ||
-      rr_atomic_commit(&af, err, sizeof err) != 0) {
-    rr_cli_error("animate", "--out: %s", af.f ? "writing failed" : err);
+  errno = 0;
+  if (rr_animate_write(af.f, &tr, length, &target, a.title) != 0) {
+    /* a full disk, a file size limit: say which (README: exit 2) */
+    int e = errno ? errno : EIO;
+    rr_cli_error("animate", "--out: writing '%s' failed: %s", a.out, strerror(e));
     rr_atomic_abort(&af);
+    code = RR_EXIT_INPUT;
+  } else if (rr_atomic_commit(&af, err, sizeof err) != 0) {
+    rr_cli_error("animate", "--out: %s", err);
     code = RR_EXIT_INPUT;
   }
 done:

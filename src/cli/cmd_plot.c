@@ -5,14 +5,12 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "cli/cli.h"
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: rootless plot TRAJECTORY.csv [MORE.csv...] --out FILE.svg|FILE.png [options]\n\n"
+          "usage: rootless plot TRAJECTORY.csv [MORE.csv...] --out FILE.svg|.png|.pdf [options]\n\n"
           "Draw trajectory CSVs (of rootless simulate or plan) with gnuplot. Several inputs\n"
           "share the axes (nominal, path) or get a panel each (joints, torques).\n\n"
           "kinds (--kind):\n"
@@ -23,7 +21,7 @@ static void usage(FILE *f) {
           "  path      the head's path, the whole body at regular times, the start, the end\n"
           "            and the target with its tolerance (needs the link lengths)\n\n"
           "options:\n"
-          "  --out FILE           .svg or .png (written atomically: whole or not at all)\n"
+          "  --out FILE           .svg, .png or .pdf (written atomically: whole or not at all)\n"
           "  --kind K             nominal (default), joints, torques, path\n"
           "  --derivative D       0 (default), 1 or 2 (nominal); 0 or 1 (joints)\n"
           "  --label TEXT         legend label of the next input (repeatable, in order;\n"
@@ -65,20 +63,6 @@ typedef struct Plot {
   double *length;                /* (N) path only */
   rr_FigureTarget target;
 } Plot;
-
-/* a user's text as a gnuplot double-quoted string body (drawn noenhanced) */
-static void put_text(FILE *f, const char *s) {
-  fputc('"', f);
-  for (; *s; s++) {
-    if (*s == '"' || *s == '\\') fputc('\\', f);
-    if (*s == '\n') {
-      fputs("\\n", f);
-      continue;
-    }
-    fputc(*s, f);
-  }
-  fputc('"', f);
-}
 
 /* the file name without directory and .csv, as a default label */
 static const char *stem(const char *path, char *buf, size_t len) {
@@ -124,10 +108,14 @@ static void figure_name(const Plot *p, char *buf, size_t len) {
   if (n == 0) snprintf(buf, len, "rootless_plot");
 }
 
-static void put_terminal(FILE *f, const Plot *p, int png) {
-  if (png) {
+static void put_terminal(FILE *f, const Plot *p, rr_FigureFormat fmt) {
+  if (fmt == RR_FIGURE_PNG) {
     fprintf(f, "set terminal pngcairo size %d,%d enhanced font 'Sans,11' background rgb 'white'\n",
             p->width, p->height);
+  } else if (fmt == RR_FIGURE_PDF) {
+    /* the same figure as the PNG's, at 96 pixels an inch */
+    fprintf(f, "set terminal pdfcairo size %.4gin,%.4gin enhanced font 'Sans,9' background rgb 'white'\n",
+            p->width / 96.0, p->height / 96.0);
   } else {
     char name[128];
     figure_name(p, name, sizeof name);
@@ -144,7 +132,7 @@ static void put_terminal(FILE *f, const Plot *p, int png) {
 /* a title: the user's drawn as typed, ours with enhanced-text subscripts */
 static void put_title(FILE *f, const char *cmd, const Plot *p, const char *fallback) {
   fprintf(f, "%s ", cmd);
-  put_text(f, p->title ? p->title : fallback);
+  rr_gp_string(f, p->title ? p->title : fallback);
   fputs(p->title ? " noenhanced\n" : "\n", f);
 }
 
@@ -187,7 +175,7 @@ static int script_nominal(FILE *f, const Plot *p, char *err, int errlen) {
     for (int i = p->ninputs - 1; i >= 0; i--) {
       fprintf(f, "%s$D%d using 1:%d with lines lw 1.5 lc rgb '%s' title ",
               i < p->ninputs - 1 ? ", " : "", i, k + 2, colour(i));
-      put_text(f, p->labels[i]);
+      rr_gp_string(f, p->labels[i]);
       fputs(" noenhanced", f);
     }
     fputc('\n', f);
@@ -235,7 +223,7 @@ static int script_joints(FILE *f, const Plot *p, char *err, int errlen) {
     const rr_Trajectory *tr = &p->traj[i];
     if (p->ninputs > 1) {
       fputs("set title ", f);
-      put_text(f, p->labels[i]);
+      rr_gp_string(f, p->labels[i]);
       fputs(" noenhanced\n", f);
     }
     fputs("plot ", f);
@@ -341,13 +329,13 @@ static int script_path(FILE *f, const Plot *p) {
     char label[300];
     snprintf(label, sizeof label, "%s%shead path", p->labels[i], p->ninputs > 1 ? ": " : "");
     fprintf(f, "%s$P%d using 2:3 with lines lw 1.5 lc rgb '%s' title ", sep, i, colour(i));
-    put_text(f, p->ninputs > 1 ? label : "head path");
+    rr_gp_string(f, p->ninputs > 1 ? label : "head path");
     fputs(" noenhanced", f);
     if (p->snapshots > 0) {
       snprintf(label, sizeof label, "body every %.3g s (faded: earlier)", dt);
       fprintf(f, ", $S%d using 1:2:3 with linespoints lw 2.5 pt 7 ps 0.45 lc rgb variable %s", i,
               i == 0 ? "title " : "notitle");
-      if (i == 0) put_text(f, label);
+      if (i == 0) rr_gp_string(f, label);
     }
     fprintf(f, ", $E%d index 0 using 1:2 with points pt 4 ps 1.6 lw 2 lc rgb '#000000' %s", i,
             i == 0 ? "title 'start'" : "notitle");
@@ -473,7 +461,7 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
     return RR_EXIT_INPUT;
   }
   if (!p->out) {
-    rr_cli_error("plot", "no --out FILE.svg or FILE.png given");
+    rr_cli_error("plot", "no --out FILE.svg, FILE.png or FILE.pdf given");
     return RR_EXIT_INPUT;
   }
   if ((p->kind == KIND_JOINTS && p->derivative > 1) || (p->kind >= KIND_TORQUES && p->derivative)) {
@@ -535,40 +523,12 @@ static double path_aspect(const Plot *p) {
   return w > 0 && h > 0 ? h / w : 1.0;
 }
 
-/* gnuplot can exit 0 having drawn nothing (a script it read partly as data):
- * what it wrote to fd must be a whole figure, an SVG ending in </svg> or a
- * file with the PNG signature. Devices and pipes (written in place) are not
- * checked. 0, or RR_EXIT_INTERNAL with err saying what is wrong. */
-static int check_figure(int fd, int png, char *err, int errlen) {
-  struct stat sb;
-  if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) return 0;
-  const char *what = NULL;
-  char buf[4096];
-  if (sb.st_size == 0) {
-    what = "no figure (an empty file)";
-  } else if (png) {
-    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (pread(fd, buf, 8, 0) != 8 || memcmp(buf, sig, 8) != 0) what = "no PNG (no PNG signature)";
-  } else {
-    /* the closing tag, near the end (only whitespace follows it) */
-    off_t from = sb.st_size > (off_t)sizeof buf ? sb.st_size - (off_t)sizeof buf : 0;
-    ssize_t n = pread(fd, buf, (size_t)(sb.st_size - from), from);
-    int found = 0;
-    for (ssize_t i = 0; i + 6 <= n && !found; i++) found = !memcmp(buf + i, "</svg>", 6);
-    if (!found) what = "an incomplete SVG (no </svg>)";
-  }
-  if (!what) return 0;
-  snprintf(err, (size_t)errlen,
-           "gnuplot exited 0 but wrote %s; no file written (--script FILE.gp keeps the script "
-           "to run by hand)",
-           what);
-  return RR_EXIT_INTERNAL;
-}
-
 static int draw(Plot *p, char *err, int errlen) {
-  int png = ends_with(p->out, ".png");
-  if (!png && !ends_with(p->out, ".svg")) {
-    snprintf(err, (size_t)errlen, "--out %s: the file name must end in .svg or .png", p->out);
+  rr_FigureFormat fmt = ends_with(p->out, ".png")   ? RR_FIGURE_PNG
+                        : ends_with(p->out, ".pdf") ? RR_FIGURE_PDF
+                                                    : RR_FIGURE_SVG;
+  if (fmt == RR_FIGURE_SVG && !ends_with(p->out, ".svg")) {
+    snprintf(err, (size_t)errlen, "--out %s: the file name must end in .svg, .png or .pdf", p->out);
     return RR_EXIT_INPUT;
   }
   if (!p->width && p->kind == KIND_PATH) {
@@ -587,7 +547,7 @@ static int draw(Plot *p, char *err, int errlen) {
     snprintf(err, (size_t)errlen, "cannot create a scratch file for the gnuplot script");
     return RR_EXIT_INTERNAL;
   }
-  put_terminal(script, p, png);
+  put_terminal(script, p, fmt);
   int code = p->kind == KIND_NOMINAL ? script_nominal(script, p, err, errlen)
              : p->kind == KIND_PATH  ? script_path(script, p)
                                      : script_joints(script, p, err, errlen);
@@ -595,9 +555,7 @@ static int draw(Plot *p, char *err, int errlen) {
   rr_AtomicFile af;
   if (!code && rr_atomic_open(&af, p->out, err, errlen) != 0) code = RR_EXIT_INPUT;
   else if (!code) {
-    code = rr_gnuplot_run(script, fileno(af.f), err, errlen);
-    if (!code) code = check_figure(fileno(af.f), png, err, errlen);
-    /* gnuplot wrote through its own descriptor: our stream is still at 0 */
+    code = rr_gnuplot_run(script, af.f, p->out, fmt, err, errlen);
     if (!code && rr_atomic_commit(&af, err, errlen) != 0) code = RR_EXIT_INPUT;
     if (code) rr_atomic_abort(&af);
   }

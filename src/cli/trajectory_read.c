@@ -166,23 +166,72 @@ static int parse_row(rr_Trajectory *tr, char *line, long lineno, char *err, int 
   return 0;
 }
 
+/* Reads are bounded (issue 12.6): `plot /dev/zero` must not grow without
+ * end. A trajectory CSV of 10^6 rows of a 9-link robot is about 0.9 GB. */
+#define MAX_BYTES (1LL << 30) /* 1 GiB */
+#define MAX_LINE (1 << 20)    /* 1 MiB, some 1000 times a 100-link row */
+enum { LINE_END = -1, LINE_LONG = -2, LINE_NUL = -3, LINE_BIG = -4, LINE_STOP = -5 };
+
+/* the next line of f (its newline dropped) into line (MAX_LINE + 1 bytes):
+ * its length, or LINE_END at the end of the file, LINE_LONG, LINE_NUL (a
+ * binary file), LINE_BIG (past MAX_BYTES) or LINE_STOP (a signal) */
+static long read_line(FILE *f, char *line, long long *total) {
+  long n = 0;
+  int c;
+  while ((c = getc_unlocked(f)) != EOF && c != '\n') {
+    if (c == '\0') return LINE_NUL;
+    if (n == MAX_LINE) return LINE_LONG;
+    if (++*total > MAX_BYTES) return LINE_BIG;
+    if ((*total & 0xffff) == 0 && rr_cli_interrupted) return LINE_STOP;
+    line[n++] = (char)c;
+  }
+  if (c == EOF && n == 0) return LINE_END;
+  ++*total;
+  line[n] = '\0';
+  return n;
+}
+
+/* the message for a line read_line refused */
+static int refused(const char *path, long lineno, long why, char *err, int errlen) {
+  if (why == LINE_STOP) {
+    snprintf(err, (size_t)errlen, "%s: interrupted while reading it", path);
+    return RR_EXIT_INTERRUPTED;
+  }
+  if (why == LINE_NUL)
+    snprintf(err, (size_t)errlen, "%s:%ld: a NUL byte: a binary file, not a trajectory CSV", path,
+             lineno);
+  else if (why == LINE_LONG)
+    snprintf(err, (size_t)errlen, "%s:%ld: a line longer than %d MiB: not a trajectory CSV", path,
+             lineno, MAX_LINE >> 20);
+  else
+    snprintf(err, (size_t)errlen, "%s:%ld: the file is larger than the %lld MiB a trajectory CSV may be",
+             path, lineno, MAX_BYTES >> 20);
+  return RR_EXIT_INPUT;
+}
+
 int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errlen) {
   memset(tr, 0, sizeof *tr);
   if (!(tr->source = dup_str(path, strlen(path)))) return RR_EXIT_INTERNAL;
   FILE *f = fopen(path, "r");
   if (!f) {
+    /* a FIFO nobody writes blocks the open: a signal then is an interrupt */
+    int stopped = errno == EINTR && rr_cli_interrupted;
     snprintf(err, (size_t)errlen, "cannot read '%s': %s", path, strerror(errno));
     rr_trajectory_free(tr);
-    return RR_EXIT_INPUT;
+    return stopped ? RR_EXIT_INTERRUPTED : RR_EXIT_INPUT;
   }
-  char *line = NULL;
-  size_t cap = 0;
-  ssize_t len;
+  char *line = malloc(MAX_LINE + 1);
+  long len;
   long lineno = 0;
-  int code = 0;
-  while ((len = getline(&line, &cap, f)) >= 0) {
+  long long total = 0;
+  int code = line ? 0 : RR_EXIT_INTERNAL;
+  while (!code && (len = read_line(f, line, &total)) != LINE_END) {
     lineno++;
-    while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r')) line[--len] = '\0';
+    if (len < 0) {
+      code = refused(path, lineno, len, err, errlen);
+      break;
+    }
+    while (len > 0 && line[len - 1] == '\r') line[--len] = '\0';
     if (len == 0 || line[0] == '#') continue; /* blank lines and comments */
     if (!tr->names) {
       if (parse_header(tr, line) != 0) code = RR_EXIT_INTERNAL;
@@ -192,10 +241,9 @@ int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errle
     } else {
       code = parse_row(tr, line, lineno, err, errlen);
     }
-    if (code) break;
   }
   if (!code && ferror(f)) {
-    snprintf(err, (size_t)errlen, "reading '%s' failed", path);
+    snprintf(err, (size_t)errlen, "reading '%s' failed: %s", path, strerror(errno));
     code = RR_EXIT_INPUT;
   }
   free(line);

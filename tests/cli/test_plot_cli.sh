@@ -134,7 +134,7 @@ bad "--time '2:1'" -- "$A" --time 2:1
 bad "--time applies to" -- "$A" --kind path --length $L --time 0:1
 bad "2 --label options for 1 inputs" -- "$A" --label a --label b
 bad "cannot read" -- "$WORK/missing.csv"
-run 2 -- plot "$A" --out "$WORK/bad.pdf"; stderr_has "must end in .svg or .png"; no_file "$WORK/bad.pdf"
+run 2 -- plot "$A" --out "$WORK/bad.gif"; stderr_has "must end in .svg, .png or .pdf"; no_file "$WORK/bad.gif"
 : >"$WORK/empty.csv"
 bad "empty.csv: empty file" -- "$WORK/empty.csv"
 head -1 "$A" >"$WORK/header.csv"
