@@ -60,6 +60,59 @@ double rr_cli_now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+int rr_cli_getopt(const char *cmd, int argc, char **argv, const struct option *opts,
+                  rr_OptionFn on_opt, rr_ArgFn on_arg, void *user) {
+  optind = 1;
+  opterr = 0;
+  for (;;) {
+    int c = getopt_long(argc, argv, "+:", opts, NULL);
+    int code;
+    if (c == -1) {
+      if (optind >= argc) return -1;
+      /* a positional argument, with options allowed after it */
+      code = on_arg(argv[optind++], user);
+    } else if (c == ':') {
+      rr_cli_error(cmd, "option '%s' needs a value (see rootless %s --help)", argv[optind - 1], cmd);
+      code = RR_EXIT_INPUT;
+    } else if (c == '?') {
+      rr_cli_error(cmd, "unknown option '%s' (see rootless %s --help)", argv[optind - 1], cmd);
+      code = RR_EXIT_INPUT;
+    } else {
+      code = on_opt(c, optarg, user);
+    }
+    if (code >= 0) return code;
+  }
+}
+
+/* rr_cli_parse's options, then the command's own */
+typedef struct Common {
+  const char *cmd;
+  rr_CommonArgs *a;
+  rr_OptionFn on_opt;
+  void *user;
+  void (*usage)(FILE *);
+} Common;
+
+static int common_opt(int c, const char *arg, void *user) {
+  Common *k = user;
+  switch (c) {
+    case 's': k->a->sets[k->a->nsets++] = arg; return -1;
+    case 'q': k->a->quiet = 1; return -1;
+    case 'h': k->usage(stdout); return RR_EXIT_OK;
+    default: return k->on_opt ? k->on_opt(c, arg, k->user) : RR_EXIT_INPUT;
+  }
+}
+
+static int common_arg(const char *arg, void *user) {
+  Common *k = user;
+  if (k->a->problem) {
+    rr_cli_error(k->cmd, "more than one problem file ('%s' and '%s')", k->a->problem, arg);
+    return RR_EXIT_INPUT;
+  }
+  k->a->problem = arg;
+  return -1;
+}
+
 int rr_cli_parse(const char *cmd, int argc, char **argv, const struct option *extra,
                  rr_OptionFn on_opt, void *user, void (*usage)(FILE *), rr_CommonArgs *a) {
   struct option opts[32];
@@ -72,43 +125,8 @@ int rr_cli_parse(const char *cmd, int argc, char **argv, const struct option *ex
   memset(a, 0, sizeof *a);
   a->sets = calloc((size_t)argc + 1, sizeof(char *));
   if (!a->sets) return RR_EXIT_INTERNAL;
-  optind = 1;
-  opterr = 0;
-  for (;;) {
-    int c = getopt_long(argc, argv, "+:", opts, NULL);
-    if (c == -1) {
-      if (optind >= argc) break;
-      /* a positional argument, with options allowed after it */
-      if (a->problem) {
-        rr_cli_error(cmd, "more than one problem file ('%s' and '%s')", a->problem, argv[optind]);
-        return RR_EXIT_INPUT;
-      }
-      a->problem = argv[optind++];
-      continue;
-    }
-    switch (c) {
-      case 's':
-        a->sets[a->nsets++] = optarg;
-        break;
-      case 'q':
-        a->quiet = 1;
-        break;
-      case 'h':
-        usage(stdout);
-        return RR_EXIT_OK;
-      case ':':
-        rr_cli_error(cmd, "option '%s' needs a value (see rootless %s --help)", argv[optind - 1], cmd);
-        return RR_EXIT_INPUT;
-      case '?':
-        rr_cli_error(cmd, "unknown option '%s' (see rootless %s --help)", argv[optind - 1], cmd);
-        return RR_EXIT_INPUT;
-      default: {
-        int code = on_opt ? on_opt(c, optarg, user) : RR_EXIT_INPUT;
-        if (code >= 0) return code;
-      }
-    }
-  }
-  return -1;
+  Common k = {cmd, a, on_opt, user, usage};
+  return rr_cli_getopt(cmd, argc, argv, opts, common_opt, common_arg, &k);
 }
 
 void rr_cli_args_free(rr_CommonArgs *a) {

@@ -34,6 +34,27 @@ typedef struct Args {
   rr_FigureOpts fo;
 } Args;
 
+static int on_opt(int c, const char *arg, void *user) {
+  Args *a = user;
+  if (rr_figure_opt(&a->fo, c, arg)) return -1;
+  switch (c) {
+    case 'o': a->out = arg; return -1;
+    case 't': a->title = arg; return -1;
+    case 'h': usage(stdout); return RR_EXIT_OK;
+    default: return RR_EXIT_INPUT; /* not reached: getopt knows only ours */
+  }
+}
+
+static int on_arg(const char *arg, void *user) {
+  Args *a = user;
+  if (a->input) {
+    rr_cli_error("animate", "one trajectory per page ('%s' and '%s')", a->input, arg);
+    return RR_EXIT_INPUT;
+  }
+  a->input = arg;
+  return -1;
+}
+
 static int parse(int argc, char **argv, Args *a) {
   struct option opts[16];
   int n = 0;
@@ -42,33 +63,8 @@ static int parse(int argc, char **argv, Args *a) {
   opts[n++] = (struct option){"help", no_argument, NULL, 'h'};
   n = rr_figure_add_options(opts, n);
   opts[n] = (struct option){NULL, 0, NULL, 0};
-  optind = 1;
-  opterr = 0;
-  for (;;) {
-    int c = getopt_long(argc, argv, "+:", opts, NULL);
-    if (c == -1) {
-      if (optind >= argc) break;
-      if (a->input) {
-        rr_cli_error("animate", "one trajectory per page ('%s' and '%s')", a->input, argv[optind]);
-        return RR_EXIT_INPUT;
-      }
-      a->input = argv[optind++];
-      continue;
-    }
-    if (rr_figure_opt(&a->fo, c, optarg)) continue;
-    switch (c) {
-      case 'o': a->out = optarg; break;
-      case 't': a->title = optarg; break;
-      case 'h': usage(stdout); return RR_EXIT_OK;
-      case ':':
-        rr_cli_error("animate", "option '%s' needs a value (see rootless animate --help)",
-                     argv[optind - 1]);
-        return RR_EXIT_INPUT;
-      default:
-        rr_cli_error("animate", "unknown option '%s' (see rootless animate --help)", argv[optind - 1]);
-        return RR_EXIT_INPUT;
-    }
-  }
+  int code = rr_cli_getopt("animate", argc, argv, opts, on_opt, on_arg, a);
+  if (code >= 0) return code;
   if (!a->input) {
     rr_cli_error("animate", "no trajectory given (usage: rootless animate TRAJECTORY.csv --out FILE.html)");
     return RR_EXIT_INPUT;

@@ -44,8 +44,9 @@ static void usage(FILE *f) {
           "columns, rows of the wrong length or non-finite values; bad options)\n");
 }
 
-enum { KIND_NOMINAL, KIND_JOINTS, KIND_TORQUES, KIND_PATH };
-static const char *const kind_names[] = {"nominal", "joints", "torques", "path"};
+enum { KIND_NOMINAL, KIND_JOINTS, KIND_TORQUES, KIND_PATH, NKINDS };
+static const char *const kind_names[NKINDS] = {"nominal", "joints", "torques", "path"};
+#define KIND_LIST "nominal, joints, torques or path"
 
 /* line colours, one per input (or per joint in the joints panels) */
 static const char *const colours[] = {"#1f4fd0", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
@@ -371,6 +372,70 @@ static int parse_int(const char *s, int lo, int hi, int *out) {
   return 0;
 }
 
+typedef struct Parsing {
+  Plot *p;
+  rr_FigureOpts *fo;
+  int nlabels;
+} Parsing;
+
+static int on_arg(const char *arg, void *user) {
+  Parsing *k = user;
+  k->p->inputs[k->p->ninputs++] = arg; /* inputs has room for argc entries */
+  return -1;
+}
+
+static int on_opt(int c, const char *arg, void *user) {
+  Parsing *k = user;
+  Plot *p = k->p;
+  if (rr_figure_opt(k->fo, c, arg)) return -1;
+  switch (c) {
+    case 'o': p->out = arg; return -1;
+    case 't': p->title = arg; return -1;
+    case 'g': p->script = arg; return -1;
+    case 'l': p->labels[k->nlabels++] = arg; return -1;
+    case 'k': {
+      int kind = 0;
+      while (kind < NKINDS && strcmp(arg, kind_names[kind]) != 0) kind++;
+      if (kind == NKINDS) {
+        rr_cli_error("plot", "--kind '%s': expected %s", arg, KIND_LIST);
+        return RR_EXIT_INPUT;
+      }
+      p->kind = kind;
+      return -1;
+    }
+    case 'd':
+      if (parse_int(arg, 0, 2, &p->derivative) != 0) {
+        rr_cli_error("plot", "--derivative '%s': expected 0, 1 or 2", arg);
+        return RR_EXIT_INPUT;
+      }
+      return -1;
+    case 'n':
+      if (parse_int(arg, 0, 1000, &p->snapshots) != 0) {
+        rr_cli_error("plot", "--snapshots '%s': expected an integer in [0, 1000]", arg);
+        return RR_EXIT_INPUT;
+      }
+      return -1;
+    case 'z':
+      if (sscanf(arg, "%dx%d", &p->width, &p->height) != 2 || p->width < 100 || p->height < 100 ||
+          p->width > 10000 || p->height > 10000) {
+        rr_cli_error("plot", "--size '%s': expected WxH in pixels, each in [100, 10000]", arg);
+        return RR_EXIT_INPUT;
+      }
+      return -1;
+    case 'w': {
+      char extra;
+      if (sscanf(arg, "%lf:%lf%c", &p->t_from, &p->t_to, &extra) != 2 || !isfinite(p->t_from) ||
+          !isfinite(p->t_to) || !(p->t_to > p->t_from)) {
+        rr_cli_error("plot", "--time '%s': expected T0:T1 with T0 < T1 (s)", arg);
+        return RR_EXIT_INPUT;
+      }
+      return -1;
+    }
+    case 'h': usage(stdout); return RR_EXIT_OK;
+    default: return RR_EXIT_INPUT; /* not reached: getopt knows only ours */
+  }
+}
+
 /* the command line into p and fo; -1 to go on, else the exit code */
 static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
   struct option opts[24];
@@ -387,71 +452,12 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
   opts[n++] = (struct option){"help", no_argument, NULL, 'h'};
   n = rr_figure_add_options(opts, n);
   opts[n] = (struct option){NULL, 0, NULL, 0};
-  int nlabels = 0;
   p->kind = KIND_NOMINAL;
   p->snapshots = 6;
-  optind = 1;
-  opterr = 0;
-  for (;;) {
-    int c = getopt_long(argc, argv, "+:", opts, NULL);
-    if (c == -1) {
-      if (optind >= argc) break;
-      p->inputs[p->ninputs++] = argv[optind++];
-      continue;
-    }
-    if (rr_figure_opt(fo, c, optarg)) continue;
-    switch (c) {
-      case 'o': p->out = optarg; break;
-      case 't': p->title = optarg; break;
-      case 'g': p->script = optarg; break;
-      case 'l': p->labels[nlabels++] = optarg; break;
-      case 'k': {
-        int k = 0;
-        while (k < 4 && strcmp(optarg, kind_names[k]) != 0) k++;
-        if (k == 4) {
-          rr_cli_error("plot", "--kind '%s': expected nominal, joints, torques or path", optarg);
-          return RR_EXIT_INPUT;
-        }
-        p->kind = k;
-        break;
-      }
-      case 'd':
-        if (parse_int(optarg, 0, 2, &p->derivative) != 0) {
-          rr_cli_error("plot", "--derivative '%s': expected 0, 1 or 2", optarg);
-          return RR_EXIT_INPUT;
-        }
-        break;
-      case 'n':
-        if (parse_int(optarg, 0, 1000, &p->snapshots) != 0) {
-          rr_cli_error("plot", "--snapshots '%s': expected an integer in [0, 1000]", optarg);
-          return RR_EXIT_INPUT;
-        }
-        break;
-      case 'z':
-        if (sscanf(optarg, "%dx%d", &p->width, &p->height) != 2 || p->width < 100 ||
-            p->height < 100 || p->width > 10000 || p->height > 10000) {
-          rr_cli_error("plot", "--size '%s': expected WxH in pixels, each in [100, 10000]", optarg);
-          return RR_EXIT_INPUT;
-        }
-        break;
-      case 'w': {
-        char extra;
-        if (sscanf(optarg, "%lf:%lf%c", &p->t_from, &p->t_to, &extra) != 2 || !isfinite(p->t_from) ||
-            !isfinite(p->t_to) || !(p->t_to > p->t_from)) {
-          rr_cli_error("plot", "--time '%s': expected T0:T1 with T0 < T1 (s)", optarg);
-          return RR_EXIT_INPUT;
-        }
-        break;
-      }
-      case 'h': usage(stdout); return RR_EXIT_OK;
-      case ':':
-        rr_cli_error("plot", "option '%s' needs a value (see rootless plot --help)", argv[optind - 1]);
-        return RR_EXIT_INPUT;
-      default:
-        rr_cli_error("plot", "unknown option '%s' (see rootless plot --help)", argv[optind - 1]);
-        return RR_EXIT_INPUT;
-    }
-  }
+  Parsing k = {p, fo, 0};
+  int code = rr_cli_getopt("plot", argc, argv, opts, on_opt, on_arg, &k);
+  if (code >= 0) return code;
+  int nlabels = k.nlabels;
   if (p->ninputs == 0) {
     rr_cli_error("plot", "no trajectory given (usage: rootless plot TRAJECTORY.csv --out FILE.svg)");
     return RR_EXIT_INPUT;
