@@ -38,6 +38,12 @@ rr_add_cli_test(test_hostile_loader)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
 rr_add_cli_test(test_gallery_files)
+# hostile files: outputs that are inputs, modes, signals, tampered libraries
+add_executable(sql_exec tools/sql_exec.c)
+target_compile_options(sql_exec PRIVATE ${ROOTLESS_WARNINGS})
+target_link_libraries(sql_exec PRIVATE PkgConfig::SQLITE3)
+rr_add_cli_test(test_hostile_files)
+set_property(TEST test_hostile_files APPEND PROPERTY ENVIRONMENT "ROOTLESS_SQL_EXEC=$<TARGET_FILE:sql_exec>")
 # an installed librootless used by another project (not with sanitizers: the
 # consumer would need their runtime too)
 if(NOT ROOTLESS_SANITIZE AND NOT ROOTLESS_FUZZ)
@@ -56,12 +62,14 @@ else()
   message(STATUS "libpng not found: the animation test will skip its browser check")
   set(RR_PNG_PROBE "ROOTLESS_PNG_PROBE=")
 endif()
-foreach(t test_plot_cli test_animate_cli)
+foreach(t test_plot_cli test_animate_cli test_hostile_plot)
   rr_add_cli_test(${t})
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT ${RR_PNG_PROBE}
     "ROOTLESS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/${t}")
   set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# the hostile-input property test runs gnuplot some 120 times: bounded
+set_tests_properties(test_hostile_plot PROPERTIES TIMEOUT 300)
 
 # Fuzz regressions: the fuzz targets' entry points (tests/fuzz/fuzz_*.c) run
 # by a plain driver on every input that ever crashed them
