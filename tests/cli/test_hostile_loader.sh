@@ -147,12 +147,12 @@ stderr_has 'warning: gait.amplitude: 1.1 rad \(\+ \|gait.offset\| 0.3\) swings t
 run 0 -- simulate "$B" --quiet --out "$OUT"
 [ -s "$WORK/err" ] && fail "$LAST: a warning without cause: $(cat "$WORK/err")"
 rm -f "$OUT"
-run 3 -- plan "$F" --target -0.35,0.4,90 --set plan.ipopt.max_iter=1 --quiet --out "$JSON"
+# (a missing warm start ends plan right after loading: the warnings come first)
+run 2 -- plan "$F" --target -0.35,0.4,90 --warm-start "$WORK/none.json" --quiet --out "$JSON"
 stderr_has '^rootless plan: warning: --target PHI: 90 rad is beyond 2 pi'
 [ "$(grep -c 'warning' "$WORK/err")" = 1 ] || fail "$LAST: warned more than once: $(cat "$WORK/err")"
-rm -f "$JSON"
-run 3 -- plan "$F" --set 'target.pose=[-0.35, 0.4, 90]' --set plan.ipopt.max_iter=1 --quiet --out "$JSON"
+run 2 -- plan "$F" --set 'target.pose=[-0.35, 0.4, 90]' --warm-start "$WORK/none.json" --quiet --out "$JSON"
 stderr_has 'warning: target.pose\[2\]: 90 rad is beyond 2 pi'
-rm -f "$JSON"
+no_file "$JSON"
 
 finish
