@@ -78,6 +78,7 @@ add_library(rootless
   src/plan_common.c
   src/plan_ipopt.c
   src/plan_starts.c
+  src/replay.c
   src/result_json.c
   src/library_grid.c
   src/library_eval.c

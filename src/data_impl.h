@@ -63,6 +63,8 @@ struct rr_Data {
   /* reference-path scratch: G^r, H^r of rr_influence (3 x n, 3 x n x n),
    * and G_k, H_k for the reference sums */
   double *G, *H, *Gk, *Hk;
+  /* (3 x n) the gait reference theta_s and its two rates (rr_observe) */
+  double *ref;
 
   char err[256];
 };

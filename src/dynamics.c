@@ -46,11 +46,12 @@ rr_Data *rr_data_create(const rr_Model *m) {
       3 * n * n, /* H */
       3 * n,     /* Gk */
       3 * n * n, /* Hk */
+      3 * n,     /* ref */
   };
   double **slots[] = {&d->phi, &d->e,  &d->p,  &d->c,   &d->Om,  &d->cd, &d->al, &d->cdd,
                       &d->F,   &d->W,  &d->Q,  &d->R,   &d->Ms,  &d->Js, &d->M,  &d->L,
                       &d->dphi, &d->dOm, &d->dal, &d->dW, &d->dF, &d->dcd, &d->v1, &d->v2,
-                      &d->v3,  &d->v4, &d->G,  &d->H,   &d->Gk,  &d->Hk};
+                      &d->v3,  &d->v4, &d->G,  &d->H,   &d->Gk,  &d->Hk, &d->ref};
   const size_t nslots = sizeof slots / sizeof slots[0];
   size_t total = 0;
   for (size_t i = 0; i < nslots; i++) total += sizes[i];

@@ -19,7 +19,7 @@
 struct rr_LibraryWorker {
   const rr_Problem *spec;
   rr_Model *model;
-  rr_Sim *sim;       /* motion: the problem's simulation settings; targets: verify tolerances */
+  rr_Sim *sim;       /* motion entries: the problem's simulation settings */
   rr_Data *data;
   double *y;         /* (nstates) */
   double *theta;     /* (n) */
@@ -53,15 +53,11 @@ rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, in
   w->spec = spec;
   w->model = rr_model_create(&spec->model, err, errlen);
   if (!w->model) goto fail;
-  rr_SimOptions so = spec->sim;
-  if (spec->library.kind == RR_LIBRARY_TARGETS) {
-    so.rtol = spec->plan.verify_rtol;
-    so.atol = spec->plan.verify_atol;
-    so.max_steps = 2000000;
+  if (spec->library.kind == RR_LIBRARY_MOTION) { /* targets entries replay the plan (price_plan) */
+    w->sim = rr_sim_create(w->model, &spec->sim, err, errlen);
+    if (!w->sim) goto fail;
+    if (rr_sim_set_energy_smoothing(w->sim, ENERGY_SMOOTHING) != RR_OK) goto fail;
   }
-  w->sim = rr_sim_create(w->model, &so, err, errlen);
-  if (!w->sim) goto fail;
-  if (rr_sim_set_energy_smoothing(w->sim, ENERGY_SMOOTHING) != RR_OK) goto fail;
   w->data = rr_data_create(w->model);
   w->y = malloc((size_t)rr_model_nstates(w->model) * sizeof(double));
   w->theta = malloc((size_t)rr_model_ncoords(w->model) * sizeof(double));
@@ -75,19 +71,9 @@ fail:
   return NULL;
 }
 
-/* theta (n) of state y at time t under gait g */
-static void coordinates(const rr_LibraryWorker *w, const rr_Gait *g, double t) {
-  const int nj = rr_model_njoints(w->model);
-  memcpy(w->theta, w->y, 3 * sizeof(double));
-  if (rr_model_drive(w->model) == RR_DRIVE_COMPLIANT)
-    memcpy(w->theta + 3, w->y + 3, (size_t)nj * sizeof(double));
-  else
-    rr_gait_reference(g, t, nj, w->theta + 3, NULL, NULL);
-}
-
 /* the body frame at the current state: centre of mass and mean link angle */
 static rr_Status body_frame(rr_LibraryWorker *w, const rr_Gait *g, double t, double frame[3]) {
-  coordinates(w, g, t);
+  rr_state_coordinates(w->model, g, t, w->y, w->theta);
   rr_Status st = rr_center_of_mass(w->model, w->data, w->theta, frame);
   if (st == RR_OK) st = rr_link_frames(w->model, w->data, w->theta, NULL, w->angle, NULL);
   if (st != RR_OK) return st;
@@ -154,8 +140,8 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
   }
   c.quads = c.frames + 3 * c.cap;
   char msg[512] = "";
-  rr_Status st = rr_initial_state(w->model, &g, 0.0, p->head, p->nominal_rates, w->y, msg,
-                                  (int)sizeof msg);
+  rr_Status st = rr_initial_state_data(w->model, w->data, &g, 0.0, p->head, p->nominal_rates,
+                                       w->y, msg, sizeof msg);
   if (st == RR_OK) {
     rr_sim_set_interrupt(w->sim, interrupt);
     st = rr_sim_reset(w->sim, 0.0, w->y, &g);
@@ -230,30 +216,24 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
   return RR_OK;
 }
 
-/* the positive work of a planned gait and its centre-of-mass displacement */
-static rr_Status price_plan(rr_LibraryWorker *w, const rr_PlanResult *pr, rr_TargetResult *r,
-                            const volatile sig_atomic_t *interrupt) {
+/* the positive work of a planned gait and its centre-of-mass displacement:
+ * the plan's verified run (rr_plan_replay_options), with an energy
+ * smoothing far below the robot's power */
+static rr_Status price_plan(rr_LibraryWorker *w, const rr_PlanProblem *prob,
+                            const rr_PlanOptions *opt, const rr_PlanResult *pr,
+                            rr_TargetResult *r, const volatile sig_atomic_t *interrupt) {
   const rr_Problem *p = w->spec;
   rr_Gait g = rr_plan_result_gait(pr);
-  double c0[2], c1[2], q[RR_NQUAD];
-  rr_Status st = rr_initial_state(w->model, &g, 0.0, p->head, p->nominal_rates, w->y, NULL, 0);
-  if (st == RR_OK) {
-    coordinates(w, &g, 0.0);
-    st = rr_center_of_mass(w->model, w->data, w->theta, c0);
-  }
-  if (st == RR_OK) {
-    rr_sim_set_interrupt(w->sim, interrupt);
-    st = rr_sim_reset(w->sim, 0.0, w->y, &g);
-  }
-  if (st == RR_OK) st = rr_sim_advance(w->sim, pr->horizon, w->y);
-  if (st == RR_OK) {
-    coordinates(w, &g, pr->horizon);
-    st = rr_center_of_mass(w->model, w->data, w->theta, c1);
-  }
+  rr_ReplayOptions ro = rr_plan_replay_options(prob, opt);
+  ro.energy_smoothing = ENERGY_SMOOTHING;
+  ro.torque_samples = 0; /* no torques needed */
+  ro.torque_step = 0.0;
+  rr_ReplayResult v;
+  rr_Status st = rr_replay(w->model, &g, pr->horizon, p->head, p->nominal_rates, &ro, NULL, NULL,
+                           interrupt, &v, NULL, 0);
   if (st != RR_OK) return st;
-  rr_sim_quadratures(w->sim, q, NULL);
-  r->energy = q[RR_QUAD_ENERGY];
-  double dist = hypot(c1[0] - c0[0], c1[1] - c0[1]);
+  r->energy = v.quad[RR_QUAD_ENERGY];
+  double dist = hypot(v.com[0] - v.com_start[0], v.com[1] - v.com_start[1]);
   double weight = rr_model_total_mass(w->model) * p->model.friction.g;
   r->cot = dist > 0 && weight > 0 ? r->energy / (weight * dist) : NAN;
   return RR_OK;
@@ -263,7 +243,7 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
                                 const volatile sig_atomic_t *interrupt, char *err, int errlen) {
   const rr_Problem *p = w->spec;
   rr_PlanProblem prob = {w->model, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+                         p->nominal_rates, p->target, NULL, 0, 0.0, &p->sim};
   memcpy(prob.target.pose, e->target, sizeof e->target);
   rr_PlanOptions opt = p->plan;
   opt.threads = 1; /* entries run in parallel instead */
@@ -306,7 +286,7 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
   if (r->nnodes > 0) e->gait = r->params[0];
   /* the plan was verified; an entry whose pricing run fails keeps energy NaN */
   if (pr.status != RR_PLAN_FAILED && r->nnodes > 0 &&
-      price_plan(w, &pr, r, interrupt) == RR_ERR_INTERRUPTED) {
+      price_plan(w, &prob, &opt, &pr, r, interrupt) == RR_ERR_INTERRUPTED) {
     rr_plan_result_free(&pr);
     snprintf(err, (size_t)errlen, "interrupted");
     return RR_ERR_INTERRUPTED;

@@ -46,10 +46,9 @@ static rr_Status rpr_motion(const rr_Model *m, rr_Data *d, rr_Observation *o,
 rr_Status rr_observe(const rr_Model *m, rr_Data *d, const rr_Gait *g, double t, const double *y,
                      const double *theta1_hint, rr_Observation *o) {
   const int n = m->n, nj = m->nj;
-  /* v1..v3 hold theta, theta_dot, theta_ddot; v4 the reference */
+  /* v1..v3 hold theta, theta_dot, theta_ddot; ref the reference */
   double *th = d->v1, *thd = d->v2, *thdd = d->v3;
-  double ref[3 * RR_MAX_LINKS];
-  double *refd = ref + nj, *refdd = refd + nj;
+  double *ref = d->ref, *refd = ref + nj, *refdd = refd + nj;
   rr_Status st;
   rr_gait_reference(g, t, nj, ref, refd, refdd);
   o->t = t;

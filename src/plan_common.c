@@ -12,7 +12,7 @@
 #endif
 
 #include "plan_impl.h"
-#include "rootless/dynamics.h"
+#include "rootless/replay.h"
 #include "rr_math.h"
 
 const char *rr_plan_status_str(rr_PlanStatus s) {
@@ -66,108 +66,51 @@ void rr__plan_errors(const rr_Target *t, const double reached[3], double *pos, d
   *head = isnan(t->pose[2]) ? 0 : wrap(reached[2] - t->pose[2]);
 }
 
-/* joint torques at (t, y): the compliant drive's, or for the prescribed drive
- * the torques that hold the joints on the reference (as in the trajectory
- * CSV, rr_observe); ref holds 3 nj, acc 3 */
-static rr_Status torques_at(const rr_Model *m, rr_Data *d, const rr_Gait *g, double t,
-                            const double *y, double *ref, double *acc, double *tau) {
-  const int nj = rr_model_njoints(m), n = nj + 3;
-  rr_gait_reference(g, t, nj, ref, ref + nj, ref + 2 * nj);
-  if (rr_model_drive(m) == RR_DRIVE_COMPLIANT) {
-    rr_drive_torques(m, y + 3, y + n + 3, ref, ref + nj, tau);
-    return RR_OK;
-  }
-  return rr_forward_dynamics_prescribed(m, d, y, y + 3, ref, ref + nj, ref + 2 * nj, acc, tau);
+rr_SimOptions rr__plan_sim_options(const rr_PlanProblem *prob, double rtol, double atol) {
+  rr_SimOptions so = prob->sim ? *prob->sim : rr_default_sim_options();
+  so.rtol = rtol;
+  so.atol = atol;
+  return so;
 }
 
-static rr_Status peak_torque(const rr_Model *m, rr_Data *d, const rr_Gait *g, double t,
-                             const double *y, double *work, rr_PlanResult *r) {
-  const int nj = rr_model_njoints(m);
-  double *tau = work + 3 * nj + 3;
-  rr_Status st = torques_at(m, d, g, t, y, work, work + 3 * nj, tau);
-  for (int j = 0; j < nj && st == RR_OK; j++)
-    if (fabs(tau[j]) > r->peak_torque || r->peak_torque_joint == 0) {
-      r->peak_torque = fabs(tau[j]);
-      r->peak_torque_time = t;
-      r->peak_torque_joint = j + 1;
-    }
-  return st;
+rr_ReplayOptions rr_plan_replay_options(const rr_PlanProblem *prob, const rr_PlanOptions *opt) {
+  rr_ReplayOptions o;
+  memset(&o, 0, sizeof o);
+  o.sim = rr__plan_sim_options(prob, opt->verify_rtol, opt->verify_atol);
+  o.energy_smoothing = opt->energy_smoothing;
+  /* the torques along the way, sampled finer than the trajectory CSV's
+   * default output step: the torque limit is a constraint at the nodes only */
+  o.torque_samples = RR_PLAN_TORQUE_SAMPLES;
+  o.torque_step = RR_PLAN_TORQUE_STEP;
+  return o;
 }
 
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
                           int errlen) {
-  const rr_Model *m = prob->model;
-  rr_SimOptions so = rr_default_sim_options();
-  so.rtol = opt->verify_rtol;
-  so.atol = opt->verify_atol;
-  so.max_steps = 2000000;
-  rr_Sim *sim = rr_sim_create(m, &so, err, errlen);
-  rr_Data *d = rr_data_create(m);
-  const int nx = rr_model_nstates(m), nj = rr_model_njoints(m);
-  double *y = malloc((size_t)(nx + 3 + nj + 4 * nj + 3) * sizeof(double)), *th = y ? y + nx : NULL;
-  double *work = y ? th + 3 + nj : NULL;
-  rr_Status st = (sim && d && y) ? RR_OK : RR_ERR_MEMORY;
+  rr_ReplayOptions ro = rr_plan_replay_options(prob, opt);
   rr_Gait g = rr_plan_result_gait(r);
-  r->peak_torque = r->peak_torque_time = 0.0;
-  r->peak_torque_joint = 0;
-  if (st == RR_OK)
-    st = rr_initial_state(m, &g, 0.0, prob->head, prob->nominal_rates, y, err, errlen);
-  if (st == RR_OK) {
-    rr_sim_set_interrupt(sim, interrupt);
-    st = rr_sim_set_energy_smoothing(sim, opt->energy_smoothing);
-  }
-  if (st == RR_OK) st = rr_sim_reset(sim, 0.0, y, &g);
-  /* the torques along the way, sampled finer than the trajectory CSV's
-   * default output step: the torque limit is a constraint at the nodes only */
-  double T = r->horizon;
-  long samples = RR_PLAN_TORQUE_SAMPLES;
-  if (T / RR_PLAN_TORQUE_STEP > (double)samples) samples = (long)ceil(T / RR_PLAN_TORQUE_STEP);
-  if (st == RR_OK) st = peak_torque(m, d, &g, 0.0, y, work, r);
-  for (long i = 1; i <= samples && st == RR_OK; i++) {
-    double t = i == samples ? T : T * (double)i / (double)samples;
-    st = rr_sim_advance(sim, t, y);
-    if (st == RR_OK) st = peak_torque(m, d, &g, t, y, work, r);
-    /* max_steps bounds each advance; the whole run gets the same bound */
-    rr_SimStats ss;
-    rr_sim_stats(sim, &ss);
-    if (st == RR_OK && ss.steps > so.max_steps) {
-      if (err)
-        snprintf(err, (size_t)errlen, "the verification run took more than %ld steps by t = %.6g s",
-                 so.max_steps, t);
-      st = RR_ERR_INTEGRATOR;
-    }
-  }
-  if (st != RR_OK) r->peak_torque = r->peak_torque_time = 0.0, r->peak_torque_joint = 0;
-  if (st != RR_OK && sim && err && err[0] == '\0') snprintf(err, (size_t)errlen, "%s", rr_sim_error(sim));
-  if (st == RR_OK) {
-    memcpy(th, y, 3 * sizeof(double));
-    if (rr_model_drive(m) == RR_DRIVE_COMPLIANT) memcpy(th + 3, y + 3, (size_t)nj * sizeof(double));
-    else rr_gait_reference(&g, r->horizon, nj, th + 3, NULL, NULL);
-    rr_head_pose(m, th, r->head);
-    st = rr_center_of_mass(m, d, th, r->com);
-  }
-  if (st == RR_OK) {
-    double q[RR_NQUAD];
-    rr_sim_quadratures(sim, q, NULL);
-    r->objective = opt->objective == RR_OBJECTIVE_EFFORT   ? q[RR_QUAD_EFFORT]
-                   : opt->objective == RR_OBJECTIVE_ENERGY ? q[RR_QUAD_ENERGY]
-                   : opt->objective == RR_OBJECTIVE_TIME   ? r->horizon
-                                                           : 0.0;
-    int com = prob->target.point == RR_TARGET_COM;
-    r->reached[0] = com ? r->com[0] : r->head[0];
-    r->reached[1] = com ? r->com[1] : r->head[1];
-    r->reached[2] = r->head[2];
-    rr__plan_errors(&prob->target, r->reached, &r->err_position, &r->err_heading);
-    rr_SimStats ss;
-    rr_sim_stats(sim, &ss);
-    r->simulations += 1.0;
-    r->rhs_evaluations += ss.rhs_evals + ss.tangent_evals;
-  }
-  free(y);
-  rr_data_destroy(d);
-  rr_sim_destroy(sim);
-  return st;
+  rr_ReplayResult v;
+  rr_Status st = rr_replay(prob->model, &g, r->horizon, prob->head, prob->nominal_rates, &ro, NULL,
+                           NULL, interrupt, &v, err, err && errlen > 0 ? (size_t)errlen : 0);
+  r->peak_torque = v.peak_torque;
+  r->peak_torque_time = v.peak_torque_time;
+  r->peak_torque_joint = v.peak_torque_joint;
+  if (st != RR_OK) return st;
+  memcpy(r->head, v.head, sizeof r->head);
+  memcpy(r->com, v.com, sizeof r->com);
+  r->objective = opt->objective == RR_OBJECTIVE_EFFORT   ? v.quad[RR_QUAD_EFFORT]
+                 : opt->objective == RR_OBJECTIVE_ENERGY ? v.quad[RR_QUAD_ENERGY]
+                 : opt->objective == RR_OBJECTIVE_TIME   ? r->horizon
+                                                         : 0.0;
+  int com = prob->target.point == RR_TARGET_COM;
+  r->reached[0] = com ? r->com[0] : r->head[0];
+  r->reached[1] = com ? r->com[1] : r->head[1];
+  r->reached[2] = r->head[2];
+  rr__plan_errors(&prob->target, r->reached, &r->err_position, &r->err_heading);
+  r->simulations += 1.0;
+  r->rhs_evaluations += v.stats.rhs_evals + v.stats.tangent_evals;
+  return RR_OK;
 }
 
 int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r) {

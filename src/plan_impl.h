@@ -9,9 +9,13 @@ int rr__plan_threads(const rr_PlanOptions *o);
 /* start k's gait: the problem's for k = 0, then spread over the bounds */
 void rr__plan_guess(const rr_PlanProblem *prob, const rr_PlanOptions *o, int k,
                     rr_GaitParams *out);
+/* the planner's integrator: the problem's simulation.* (method, linear
+ * solver, max_step, max_steps) at tolerances rtol, atol */
+rr_SimOptions rr__plan_sim_options(const rr_PlanProblem *prob, double rtol, double atol);
 /* Simulate r's gait over r->horizon at the verification tolerance; fill
  * r->head, com, reached, errors, the objective and the peak joint torque
- * (sampled along the way), and count the work. */
+ * (sampled along the way), and count the work: rr_replay with
+ * rr_plan_replay_options. */
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
                           int errlen);

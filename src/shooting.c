@@ -75,17 +75,30 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->zd = calloc((size_t)sh->nvar, sizeof(double));
   sh->x0dp = calloc((size_t)sh->maxl * (size_t)sh->nx, sizeof(double));
   {
-    /* evaluation scratch: wk for the initial state's and the terminal pose's
-     * derivatives and the node torques (used one at a time), wk_walk for the
-     * Jacobian walk (which calls the terminal pose) */
-    const size_t nxs = (size_t)sh->nx, nj = (size_t)sh->nj, ml = (size_t)sh->maxl;
+    /* the evaluation scratch, one block sized here only:
+     *   wk       used one at a time: the initial state's derivatives (2 nj ml,
+     *            or yp, ym: 2 nx), the prescribed terminal pose's reference
+     *            derivatives (nj ml), the node torques' reference (3 nj)
+     *   wk_walk  the Jacobian walk, which calls the terminal pose: c (nx),
+     *            cp (2 ml), J (3 nx), Jp (3 ml), dref (2 nj ml), ref (3 nj)
+     *   wk_pose  the terminal pose: theta (n), d com_y / d theta (n)
+     *   lw       the lift's reference at a node and its derivatives (2 nj + 2 nj ml) */
+    const size_t nxs = (size_t)sh->nx, n = (size_t)sh->n, nj = (size_t)sh->nj;
+    const size_t ml = (size_t)sh->maxl;
     size_t nwk = 2 * nj * ml;
     if (nwk < 2 * nxs) nwk = 2 * nxs;
     if (nwk < 3 * nj) nwk = 3 * nj;
-    sh->wk = calloc(nwk + 5 * nxs + 5 * ml + 2 * nj * ml + 3 * nj, sizeof(double));
+    const size_t nwalk = 4 * nxs + 5 * ml + 2 * nj * ml + 3 * nj, npose = 2 * n;
+    const size_t nlw = sh->lift ? 2 * nj + 2 * nj * ml : 0;
+    sh->wk = calloc(nwk + nwalk + npose + nlw, sizeof(double));
     sh->wk_walk = sh->wk ? sh->wk + nwk : NULL;
+    sh->wk_pose = sh->wk ? sh->wk_walk + nwalk : NULL;
+    sh->lw = sh->wk && sh->lift ? sh->wk_pose + npose : NULL;
+    /* a single-shooting schedule's K nodes, perturbed for the initial state */
+    sh->gpw = calloc((size_t)(sh->K > 2 ? sh->K : 2), sizeof(rr_GaitParams));
   }
-  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd || !sh->wk) goto oom;
+  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd || !sh->wk || !sh->gpw)
+    goto oom;
   const size_t nx = (size_t)sh->nx, ml = (size_t)sh->maxl, nd = nx + ml;
   const size_t ng = (size_t)(sh->K > 2 ? sh->K : 2);
   for (int i = 0; i < sh->S; i++) {
@@ -102,11 +115,11 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
     g->S = g->fend + nx;
     g->dq = g->S + nd * nx;
   }
-  rr_SimOptions so = rr_default_sim_options();
+  /* the problem's integrator (simulation.*: method, linear solver, step
+   * limits; max_steps per segment) at the tolerances of iterating */
+  rr_SimOptions so = prob->sim ? *prob->sim : rr_default_sim_options();
   so.rtol = opt->rtol;
   so.atol = opt->atol;
-  so.max_steps = 500000;
-  so.method = RR_METHOD_BDF;
   for (int t = 0; t < sh->nthreads; t++) {
     Thread *th = &sh->th[t];
     th->sim = rr_sim_create(sh->m, &so, err, errlen);
@@ -154,8 +167,8 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->lrow);
   free(sh->pos0);
   free(sh->prod_src);
-  free(sh->lw);
   free(sh->wk);
+  free(sh->gpw);
   free(sh);
 }
 

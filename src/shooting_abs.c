@@ -51,8 +51,8 @@ static rr_Status initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, dou
                                int npl) {
   char err[256];
   const int nx = sh->nx, n = sh->n, nj = sh->nj;
-  rr_Status st = rr_initial_state(sh->m, g, 0.0, sh->prob.head, sh->prob.nominal_rates, y, err,
-                                  sizeof err);
+  rr_Status st = rr_initial_state_data(sh->m, sh->d, g, 0.0, sh->prob.head,
+                                       sh->prob.nominal_rates, y, err, sizeof err);
   if (st != RR_OK) {
     snprintf(sh->err, sizeof sh->err, "%s", err);
     return st;
@@ -74,7 +74,7 @@ static rr_Status initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, dou
   /* momentum-free nominal rates depend on M at the initial shape: central
    * differences of this algebraic map (no integration, error ~1e-10) */
   double *yp = sh->wk, *ym = yp + nx;
-  rr_GaitParams gp[2];
+  rr_GaitParams *gp = sh->gpw; /* (K) a single-shooting schedule has K nodes */
   rr_Gait gg = *g;
   memcpy(gp, g->params, (size_t)g->nnodes * sizeof(rr_GaitParams));
   gg.params = gp;
@@ -82,10 +82,12 @@ static rr_Status initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, dou
     double *x = l < 4 * g->nnodes ? (double *)&gp[l / 4] + l % 4 : &gg.phase0;
     double x0 = *x, h = 1e-6 * fmax(1.0, fabs(x0));
     *x = x0 + h;
-    st = rr_initial_state(sh->m, &gg, 0.0, sh->prob.head, sh->prob.nominal_rates, yp, err, sizeof err);
+    st = rr_initial_state_data(sh->m, sh->d, &gg, 0.0, sh->prob.head, sh->prob.nominal_rates, yp,
+                               err, sizeof err);
     *x = x0 - h;
     if (st == RR_OK)
-      st = rr_initial_state(sh->m, &gg, 0.0, sh->prob.head, sh->prob.nominal_rates, ym, err, sizeof err);
+      st = rr_initial_state_data(sh->m, sh->d, &gg, 0.0, sh->prob.head, sh->prob.nominal_rates,
+                                 ym, err, sizeof err);
     *x = x0;
     for (int k = 0; k < nx && st == RR_OK; k++) dydp[l * nx + k] = (yp[k] - ym[k]) / (2 * h);
   }
@@ -179,11 +181,8 @@ static rr_Status terminal_pose(rr_Shooting *sh, const double *z, const double *s
   const rr_Model *m = sh->m;
   const int nx = sh->nx, n = sh->n, nj = sh->nj;
   const Segment *last = &sh->seg[sh->S - 1];
-  double th[RR_MAX_LINKS + 2], dth[(RR_MAX_LINKS + 2)];
-  (void)dth;
-  memcpy(th, sS, 3 * sizeof(double));
-  if (sh->compliant) memcpy(th + 3, sS + 3, (size_t)nj * sizeof(double));
-  else rr_gait_reference(&last->gait, horizon(sh, z), nj, th + 3, NULL, NULL);
+  double *th = sh->wk_pose, *dcomy = th + n;
+  rr_state_coordinates(m, &last->gait, horizon(sh, z), sS, th);
   double head[3];
   rr_head_pose(m, th, head);
   if (J) memset(J, 0, (size_t)(3 * nx) * sizeof(double));
@@ -207,7 +206,6 @@ static rr_Status terminal_pose(rr_Shooting *sh, const double *z, const double *s
   out[1] = com[1];
   if (!J) return RR_OK;
   double *G = sh->d->Gk, M = rr_model_total_mass(m), *dcom = sh->d->v4;
-  double dcomy[RR_MAX_LINKS + 2];
   memset(dcom, 0, (size_t)n * sizeof(double));
   memset(dcomy, 0, (size_t)n * sizeof(double));
   for (int k = 0; k < m->N; k++) {

@@ -76,8 +76,10 @@ struct rr_Shooting {
   int *pos0;               /* (nnz0 + nlim) each absolute entry's place in it */
   int nprod;               /* chain-rule products: */
   int *prod_src, *prod_pos, *prod_d; /* absolute entry, lifted place, index in D */
-  double *lw;              /* (2 nj + 2 nj maxl) reference scratch */
-  double *wk, *wk_walk;    /* evaluation scratch (rr_shooting_create says what for) */
+  /* evaluation scratch, one block (rr_shooting_create sizes it and says what for) */
+  double *wk, *wk_walk, *wk_pose;
+  double *lw;              /* (2 nj + 2 nj maxl) the lift's reference scratch, in that block */
+  rr_GaitParams *gpw;      /* (max(K, 2)) perturbed gait nodes of the initial state */
 };
 
 /* the layout of z (shooting.h) */

@@ -74,11 +74,10 @@ int rr__shooting_lift_create(rr_Shooting *sh) {
   sh->D = calloc((size_t)(S - 1) * 2 * (size_t)nj * (size_t)nd, sizeof(double));
   sh->za = calloc(2 * (size_t)sh->nvar, sizeof(double));
   sh->ja = calloc((size_t)nabs, sizeof(double));
-  sh->lw = calloc((size_t)nj * (2 + 2 * (size_t)sh->maxl), sizeof(double));
   int *arow = malloc(2 * (size_t)nabs * sizeof(int)), *acol = arow ? arow + nabs : NULL;
   int *byrow = malloc(((size_t)nabs + (size_t)sh->ncon + 1 + (size_t)sh->nvar) * sizeof(int));
   sh->pos0 = malloc((size_t)nabs * sizeof(int));
-  if (!sh->dep || !sh->D || !sh->za || !sh->ja || !sh->lw || !arow || !byrow || !sh->pos0) {
+  if (!sh->dep || !sh->D || !sh->za || !sh->ja || !arow || !byrow || !sh->pos0) {
     free(arow);
     free(byrow);
     return 0;

@@ -120,11 +120,8 @@ static rr_Gait decoded_gait(const Cost *c) {
 
 /* the reached point and heading, and the objective, of the end state in c->y */
 static rr_Status end_pose(Cost *c, const rr_Gait *g, double pose[3], double *J) {
-  const int nj = rr_model_njoints(c->m);
   double head[3], com[2], q[RR_NQUAD];
-  memcpy(c->th, c->y, 3 * sizeof(double));
-  if (rr_model_drive(c->m) == RR_DRIVE_COMPLIANT) memcpy(c->th + 3, c->y + 3, (size_t)nj * sizeof(double));
-  else rr_gait_reference(g, c->T, nj, c->th + 3, NULL, NULL);
+  rr_state_coordinates(c->m, g, c->T, c->y, c->th);
   rr_head_pose(c->m, c->th, head);
   pose[0] = head[0];
   pose[1] = head[1];
@@ -148,8 +145,8 @@ static rr_Status end_pose(Cost *c, const rr_Gait *g, double pose[3], double *J) 
 static rr_Status simulate(Cost *c, double *f, double *e) {
   char err[256] = "";
   rr_Gait g = decoded_gait(c);
-  rr_Status st = rr_initial_state(c->m, &g, 0.0, c->prob->head, c->prob->nominal_rates, c->y,
-                                  err, sizeof err);
+  rr_Status st = rr_initial_state_data(c->m, c->d, &g, 0.0, c->prob->head, c->prob->nominal_rates,
+                                       c->y, err, sizeof err);
   if (st == RR_OK && (st = rr_sim_reset(c->sim, 0.0, c->y, &g)) == RR_OK) {
     /* the work, counted once the integrator has started (the counters are its own) */
     st = rr_sim_advance(c->sim, c->T, c->y);
@@ -239,11 +236,7 @@ static rr_Status cost_init(Cost *c, const rr_PlanProblem *prob, const rr_PlanOpt
   c->time_free = opt->objective == RR_OBJECTIVE_TIME;
   c->dim = 4 * c->K + c->time_free;
   const int nx = rr_model_nstates(c->m), n = rr_model_ncoords(c->m);
-  rr_SimOptions so = rr_default_sim_options();
-  so.rtol = opt->rtol;
-  so.atol = opt->atol;
-  so.max_steps = 500000;
-  so.method = RR_METHOD_BDF;
+  rr_SimOptions so = rr__plan_sim_options(prob, opt->rtol, opt->atol);
   c->sim = rr_sim_create(c->m, &so, err, errlen);
   if (!c->sim) return RR_ERR_INPUT;
   rr_Status st = rr_sim_set_energy_smoothing(c->sim, opt->energy_smoothing);

@@ -16,6 +16,7 @@
 
 #include "rootless/gait.h"
 #include "rootless/model.h"
+#include "rootless/replay.h"
 #include "rootless/sim.h"
 #include "rootless/status.h"
 
@@ -192,7 +193,19 @@ typedef struct rr_PlanProblem {
   const rr_GaitParams *warm_params; /* (warm_nnodes) a previous result, or NULL */
   int warm_nnodes;
   double warm_horizon;      /* 0: the options' horizon */
+  const rr_SimOptions *sim; /* the integrator's method, linear_solver, max_step and
+                               max_steps (a problem's simulation.*); NULL:
+                               rr_default_sim_options(). Its tolerances, duration and
+                               output step are not used: plan.rtol / plan.atol while
+                               iterating, plan.verify_* for the verification */
 } rr_PlanProblem;
+
+/* The settings of the verification run of a plan (rr_replay): the
+ * problem's integrator at plan.verify_rtol / plan.verify_atol, the plan's
+ * energy smoothing, and the torque times of RR_PLAN_TORQUE_SAMPLES /
+ * RR_PLAN_TORQUE_STEP. Replaying a result's gait (rr_plan_result_gait) over
+ * its horizon with these repeats the run that decided its status. */
+rr_ReplayOptions rr_plan_replay_options(const rr_PlanProblem *prob, const rr_PlanOptions *opt);
 
 /* Plan. Fills *out (to free with rr_plan_result_free) unless it returns an
  * input error; a numerical failure or a missed target is reported in

@@ -16,7 +16,9 @@
 #define ROOTLESS_SIM_H
 
 #include <signal.h>
+#include <stddef.h>
 
+#include "rootless/dynamics.h"
 #include "rootless/gait.h"
 #include "rootless/model.h"
 #include "rootless/status.h"
@@ -154,7 +156,18 @@ typedef enum rr_NominalRates {
  * y: (nstates). */
 rr_Status rr_initial_state(const rr_Model *model, const rr_Gait *g, double t0,
                            const double head[3], rr_NominalRates rates,
-                           double *y, char *err, int errlen);
+                           double *y, char *err, size_t errlen);
+/* The same in the caller's workspace d (rr_data_create of the model):
+ * no allocation, for callers that make initial states often. */
+rr_Status rr_initial_state_data(const rr_Model *model, rr_Data *d, const rr_Gait *g, double t0,
+                                const double head[3], rr_NominalRates rates, double *y,
+                                char *err, size_t errlen);
+
+/* The coordinates theta (N+2) that state y (nstates) stands for at time t
+ * under gait g: the compliant state's own joints, or the prescribed drive's
+ * reference theta_s(t). */
+void rr_state_coordinates(const rr_Model *model, const rr_Gait *g, double t, const double *y,
+                          double *theta);
 
 #ifdef __cplusplus
 }

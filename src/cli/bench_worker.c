@@ -71,7 +71,7 @@ static int plan_and_report(const rr_Problem *p, const WorkerArgs *w) {
     return RR_EXIT_INPUT;
   }
   rr_PlanProblem prob = {m, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+                         p->nominal_rates, p->target, NULL, 0, 0.0, &p->sim};
   rr_PlanResult r;
   memset(&r, 0, sizeof r);
   rr_Status st = rr_plan(&prob, &p->plan, NULL, NULL, &rr_cli_interrupted, &r, err, sizeof err);

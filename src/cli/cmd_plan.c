@@ -135,13 +135,14 @@ static int row(const rr_Observation *o, const double *y, void *user) {
   return w->failed;
 }
 
-/* The verified gait's motion, simulated once more at the verification
- * tolerance: as a trajectory CSV in simulate's columns and/or an animation.
+/* The verified gait's motion: the plan's verification run (rr_replay)
+ * repeated with samples, as a trajectory CSV in simulate's columns and/or
+ * an animation.
  * Returns 0 or the exit code: RR_EXIT_INPUT when a file cannot be written
  * (a missing directory, a full device), RR_EXIT_NUMERIC when the replay
  * itself fails, RR_EXIT_INTERNAL when out of memory. */
-static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r,
-                  const char *csv, const char *html) {
+static int replay(const rr_Problem *p, const rr_PlanProblem *prob, const rr_Model *m,
+                  const rr_PlanResult *r, const char *csv, const char *html) {
   char err[512];
   rr_AtomicFile af = {0}, ah = {0};
   rr_Trajectory tr;
@@ -158,24 +159,23 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
     return ah.f ? RR_EXIT_INTERNAL : RR_EXIT_INPUT;
   }
   have_tr = html != NULL;
-  rr_Problem q = *p;
-  q.sim.duration = r->horizon;
-  if (q.sim.output_step > r->horizon) q.sim.output_step = r->horizon;
-  q.sim.rtol = p->plan.verify_rtol;
-  q.sim.atol = p->plan.verify_atol;
-  q.sim.max_steps = 2000000;
+  /* the verification run itself (rr_plan_replay_options), sampled at the
+   * problem's output step */
+  rr_ReplayOptions ro = rr_plan_replay_options(prob, &p->plan);
+  ro.sample_step = p->sim.output_step;
   rr_Gait g = rr_plan_result_gait(r);
   Rows w = {csv ? af.f : NULL, have_tr ? &tr : NULL, rr_model_njoints(m), 0, ""};
   if (csv) rr_csv_header(af.f, w.nj);
-  rr_RunResult res;
-  rr_cli_run(&q, m, &g, row, &w, NULL, &res);
-  if (res.status != RR_OK || w.failed) {
+  rr_ReplayResult v;
+  rr_Status st = rr_replay(m, &g, r->horizon, p->head, p->nominal_rates, &ro, row, &w,
+                           &rr_cli_interrupted, &v, err, sizeof err);
+  if (st != RR_OK || w.failed) {
     if (w.failed == RR_EXIT_NUMERIC)
       rr_cli_error("plan", "replaying the gait: the trajectory is not finite: %s; no %s written",
                    w.err, csv && html ? "trajectory or animation" : csv ? "trajectory" : "animation");
     else
-      rr_cli_error("plan", "replaying the gait: %s", w.failed ? w.err : res.message);
-    code = w.failed ? w.failed : rr_cli_exit_code(res.status);
+      rr_cli_error("plan", "replaying the gait: %s", w.failed ? w.err : err);
+    code = w.failed ? w.failed : rr_cli_exit_code(st);
   }
   if (!code && csv && rr_atomic_commit(&af, err, sizeof err) != 0) {
     rr_cli_error("plan", "--trajectory: %s", err);
@@ -289,7 +289,7 @@ int rr_cmd_plan(int argc, char **argv) {
     return RR_EXIT_INPUT;
   }
   rr_PlanProblem prob = {m, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+                         p->nominal_rates, p->target, NULL, 0, 0.0, &p->sim};
   if (pa.warm) {
     rr_Status st = rr_result_read_json(pa.warm, &warm, err, sizeof err);
     if (st != RR_OK) {
@@ -354,7 +354,7 @@ int rr_cmd_plan(int argc, char **argv) {
   if ((pa.trajectory || pa.animate) && r.status != RR_PLAN_FAILED) {
     /* an unwritable file is bad input (2) whatever the plan's outcome, as for
      * --out; a replay that fails numerically is a numerical failure (3) */
-    int rc = replay(p, m, &r, pa.trajectory, pa.animate);
+    int rc = replay(p, &prob, m, &r, pa.trajectory, pa.animate);
     if (rc == RR_EXIT_INPUT || rc == RR_EXIT_INTERRUPTED) code = rc;
     else if (rc) code = code ? code : rc;
   }

@@ -44,7 +44,7 @@ static int plan_once(const rr_Problem *p, const rr_PlanOptions *o, Sample *s) {
     return -1;
   }
   rr_PlanProblem prob = {m, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+                         p->nominal_rates, p->target, NULL, 0, 0.0, &p->sim};
   rr_PlanResult r;
   rr_Status st = rr_plan(&prob, o, NULL, NULL, NULL, &r, err, sizeof err);
   rr_model_destroy(m);
