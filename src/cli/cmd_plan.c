@@ -3,6 +3,7 @@
  * takes the head to a target pose, verify it, and report. */
 #include <errno.h>
 #include <getopt.h>
+#include <libfyaml.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -198,6 +199,48 @@ static int replay(const rr_Problem *p, const rr_PlanProblem *prob, const rr_Mode
   return code;
 }
 
+/* Is the warm start's robot this problem's? The result file records the
+ * problem it was planned for ("problem"); its robot (robot, friction and
+ * drive, as rr_library_robot_hash and --library compare them) must be
+ * this one's: a gait of another robot is no guess for this one. A result
+ * without that record (written by another tool) is taken as it is.
+ * Returns 0 or RR_EXIT_INPUT with the mismatch named. */
+static int warm_same_robot(const char *path, const rr_Problem *p) {
+  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET};
+  struct fy_document *doc = fy_document_build_from_file(&cfg, path);
+  struct fy_node *n = doc ? fy_node_by_path(fy_document_root(doc), "/problem", (size_t)-1,
+                                            FYNWF_DONT_FOLLOW)
+                          : NULL;
+  char *text = n && fy_node_is_mapping(n) ? fy_emit_node_to_string(n, FYECF_MODE_FLOW_ONELINE)
+                                          : NULL;
+  rr_Problem *w = NULL;
+  rr_ProblemError pe;
+  int code = 0;
+  if (text && rr_problem_parse(text, strlen(text), path, NULL, 0, &w, &pe) != RR_OK) {
+    rr_cli_error("plan", "--warm-start: %s: its \"problem\" is not a problem this version "
+                 "reads (%s), so its robot cannot be checked", path, pe.message);
+    code = RR_EXIT_INPUT;
+  }
+  char hw[17], hp[17];
+  if (w && rr_library_robot_hash(w, hw) == RR_OK && rr_library_robot_hash(p, hp) == RR_OK &&
+      strcmp(hw, hp) != 0) {
+    if (w->model.nlinks != p->model.nlinks)
+      rr_cli_error("plan", "--warm-start: %s is a plan for a robot of %d links, this problem's "
+                   "has %d (robot.links)", path, w->model.nlinks, p->model.nlinks);
+    else if (w->model.drive != p->model.drive)
+      rr_cli_error("plan", "--warm-start: %s is a plan for a robot with another drive.type",
+                   path);
+    else
+      rr_cli_error("plan", "--warm-start: %s is a plan for another robot (its robot, friction "
+                   "or drive differ from this problem's)", path);
+    code = RR_EXIT_INPUT;
+  }
+  rr_problem_free(w);
+  free(text);
+  if (doc) fy_document_destroy(doc);
+  return code;
+}
+
 static void component(char *buf, size_t len, double v) {
   if (isnan(v)) snprintf(buf, len, "free");
   else snprintf(buf, len, "%.6g", v);
@@ -219,8 +262,14 @@ static void summary(const rr_PlanResult *r, const rr_Problem *p) {
     fprintf(stderr, "  gait          A = %.6f rad, omega = %.6f rad/s, beta = %.6f rad, gamma = %.6f rad\n",
             r->params[0].amplitude, r->params[0].frequency, r->params[0].phase_lag,
             r->params[0].offset);
-  else
-    fprintf(stderr, "  gait          a schedule of %d nodes over %.4g s\n", r->nnodes, r->horizon);
+  else {
+    fprintf(stderr, "  gait          a schedule of %d nodes over %.4g s:\n", r->nnodes, r->horizon);
+    for (int i = 0; i < r->nnodes; i++)
+      fprintf(stderr, "    t = %7.4f s  A = %.6f rad, omega = %.6f rad/s, beta = %.6f rad, "
+              "gamma = %.6f rad, psi = %.6f rad\n", r->times[i], r->params[i].amplitude,
+              r->params[i].frequency, r->params[i].phase_lag, r->params[i].offset,
+              r->phases[i]);
+  }
   fprintf(stderr,
           "  objective     %.6g (%s), horizon %.4g s\n"
           "  solver        %s: %s after %d iterations (start %d of %d)\n"
@@ -297,6 +346,7 @@ int rr_cmd_plan(int argc, char **argv) {
       code = rr_cli_exit_code(st);
       goto done;
     }
+    if ((code = warm_same_robot(pa.warm, p)) != 0) goto done;
     prob.warm_params = warm.params;
     prob.warm_nnodes = warm.nnodes;
     prob.warm_horizon = warm.horizon;
@@ -324,9 +374,10 @@ int rr_cmd_plan(int argc, char **argv) {
     if (path) rr_atomic_abort(&probe);
   }
   if (!quiet)
-    fprintf(stderr, "rootless plan: %s, %s mode, %d segments, %s, %d start%s\n", p->source,
+    fprintf(stderr, "rootless plan: %s, %s mode, %d segment%s, %s, %d start%s\n", p->source,
             p->plan.mode == RR_PLAN_SCHEDULE ? "schedule" : "constant", p->plan.segments,
-            p->plan.solver, p->plan.starts, p->plan.starts > 1 ? "s" : "");
+            p->plan.segments == 1 ? "" : "s", p->plan.solver, p->plan.starts,
+            p->plan.starts > 1 ? "s" : "");
   rr_Status st = rr_plan(&prob, &p->plan, progress, &quiet, &rr_cli_interrupted, &r, err, sizeof err);
   if (st == RR_ERR_INTERRUPTED) {
     /* a start that finished before the signal has a verified gait: it is

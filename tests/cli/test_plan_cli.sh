@@ -41,6 +41,17 @@ grep -Eq '"simulations":[[:space:]]*[0-9]+(\.[0-9]{1,6})?,' "$R" || fail "simula
 grep -q '"peak_torque":' "$R" || fail "result lacks \"peak_torque\""
 [ -s "$WORK/turn.csv" ] || fail "no trajectory"
 grep -q '<canvas' "$WORK/turn.html" || fail "no animation"
+# the plan header counts its segments in English
+stderr_has "constant mode, 1 segment, ipopt"
+grep -q "1 segments" "$WORK/err" && fail "the plan header says '1 segments'"
+# the trajectory is the verification run itself: its last row is the verified head pose,
+# to every digit the CSV prints (the replay used to be a run of its own, 1e-8 m off)
+head_json=$(awk '/"head":/ { sub(/^[^[]*\[/, ""); sub(/\].*$/, ""); gsub(/[ \t]/, ""); print; exit }' "$R")
+tail -1 "$WORK/turn.csv" | awk -F, -v j="$head_json" '{
+  split(j, h, ","); for (i = 1; i <= 3; i++) if (sprintf("%.15g", h[i]) != $(i + 1)) {
+    print "column " i + 1 ": " $(i + 1) " against the verified " sprintf("%.15g", h[i]); exit 1 } }' \
+  || fail "the trajectory's last row is not the verified pose"
+
 
 # the reported gait, re-simulated by simulate with the same problem, lands there
 A=$(json "$R" amplitude); W=$(json "$R" frequency); B=$(json "$R" phase_lag); G=$(json "$R" offset)
@@ -52,6 +63,22 @@ tail -1 "$WORK/replay.csv" | awk -F, '{
   dx = $2 - (-0.35); dy = $3 - 0.40; dphi = $4 - 1.5707963267948966;
   if (sqrt(dx * dx + dy * dy) > 1e-3 || (dphi < 0 ? -dphi : dphi) > 1e-2) { print "missed: " $2 " " $3 " " $4; exit 1 } }' \
   || fail "re-simulating the planned gait misses the target"
+
+# a warm start from a result of another robot is refused, naming the difference
+run 2 -- plan "$SRC/problems/forward.yaml" --set robot.links=5 --warm-start "$R" --out "$WORK/w5.json"
+stderr_has "robot of 9 links, this problem's has 5 \(robot.links\)"; no_file "$WORK/w5.json"
+run 2 -- plan "$P" --set drive.stiffness=5000 --warm-start "$R" --out "$WORK/w5.json"
+stderr_has "another robot"; no_file "$WORK/w5.json"
+
+# the planner follows the problem's integrator settings (simulation.*): a step
+# bound no run can keep fails the plan, naming it
+run 3 -- plan "$P" --set simulation.max_steps=5 --out "$WORK/steps.json" --quiet
+grep -q "simulation.max_steps" "$WORK/steps.json" || fail "max_steps: $(json "$WORK/steps.json" message)"
+
+# a schedule's summary shows its node values
+run 0 -- plan "$SRC/problems/bench/sidestep-paper-schedule.yaml" --out "$WORK/sched.json"
+stderr_has "a schedule of [0-9]+ nodes over"
+stderr_has "^    t = +0\.0000 s  A = [0-9.]+ rad, omega = [0-9.]+ rad/s, beta = -?[0-9.]+ rad, gamma = -?[0-9.]+ rad, psi"
 
 # a warm start from that result reaches it again, in fewer iterations
 run 0 -- plan "$P" --warm-start "$R" --out "$WORK/warm.json"
