@@ -43,9 +43,9 @@ void rr_library_worker_destroy(rr_LibraryWorker *w) {
   free(w);
 }
 
-rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, int errlen) {
+rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, size_t errlen) {
   if (!spec || spec->library.kind == RR_LIBRARY_NONE) {
-    if (err && errlen > 0) snprintf(err, (size_t)errlen, "not a library spec (library.kind is none)");
+    if (err && errlen) snprintf(err, errlen, "not a library spec (library.kind is none)");
     return NULL;
   }
   rr_LibraryWorker *w = calloc(1, sizeof *w);
@@ -65,7 +65,7 @@ rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, in
   if (!w->data || !w->y || !w->theta || !w->angle) goto nomem;
   return w;
 nomem:
-  if (err && errlen > 0) snprintf(err, (size_t)errlen, "out of memory");
+  if (err && errlen) snprintf(err, errlen, "out of memory");
 fail:
   rr_library_worker_destroy(w);
   return NULL;
@@ -122,7 +122,7 @@ static rr_Status reach(Cycles *c, int j) {
 }
 
 static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
-                                const volatile sig_atomic_t *interrupt, char *err, int errlen) {
+                                const volatile sig_atomic_t *interrupt, char *err, size_t errlen) {
   const rr_Problem *p = w->spec;
   const rr_LibrarySpec *L = &p->library;
   const int K = L->cycles;
@@ -135,7 +135,7 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
   Cycles c = {w, &g, L->transient * r->period, r->period, 0, extra + K + 2, NULL, NULL};
   c.frames = malloc((size_t)c.cap * (3 + RR_NQUAD) * sizeof(double));
   if (!c.frames) {
-    snprintf(err, (size_t)errlen, "out of memory");
+    snprintf(err, errlen, "out of memory");
     return RR_ERR_MEMORY;
   }
   c.quads = c.frames + 3 * c.cap;
@@ -171,7 +171,7 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
     snprintf(msg, sizeof msg, "%s", rr_sim_error(w->sim)[0] ? rr_sim_error(w->sim) : rr_data_error(w->data));
   if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) {
     free(c.frames);
-    snprintf(err, (size_t)errlen, "%s", msg);
+    snprintf(err, errlen, "%s", msg);
     return st;
   }
   if (st != RR_OK) {
@@ -240,7 +240,7 @@ static rr_Status price_plan(rr_LibraryWorker *w, const rr_PlanProblem *prob,
 }
 
 static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
-                                const volatile sig_atomic_t *interrupt, char *err, int errlen) {
+                                const volatile sig_atomic_t *interrupt, char *err, size_t errlen) {
   const rr_Problem *p = w->spec;
   rr_PlanProblem prob = {w->model, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
                          p->nominal_rates, p->target, NULL, 0, 0.0, &p->sim};
@@ -250,10 +250,10 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
   rr_PlanResult pr;
   char msg[512] = "";
   memset(&pr, 0, sizeof pr);
-  rr_Status st = rr_plan(&prob, &opt, NULL, NULL, interrupt, &pr, msg, (int)sizeof msg);
+  rr_Status st = rr_plan(&prob, &opt, NULL, NULL, interrupt, &pr, msg, sizeof msg);
   if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY || st == RR_ERR_INPUT) {
     rr_plan_result_free(&pr); /* rr_plan clears it first, so this is always safe */
-    snprintf(err, (size_t)errlen, "%s", msg[0] ? msg : rr_status_str(st));
+    snprintf(err, errlen, "%s", msg[0] ? msg : rr_status_str(st));
     return st;
   }
   rr_TargetResult *r = &e->plan;
@@ -288,7 +288,7 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
   if (pr.status != RR_PLAN_FAILED && r->nnodes > 0 &&
       price_plan(w, &prob, &opt, &pr, r, interrupt) == RR_ERR_INTERRUPTED) {
     rr_plan_result_free(&pr);
-    snprintf(err, (size_t)errlen, "interrupted");
+    snprintf(err, errlen, "interrupted");
     return RR_ERR_INTERRUPTED;
   }
   rr_plan_result_free(&pr);
@@ -296,11 +296,11 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
 }
 
 rr_Status rr_library_compute(rr_LibraryWorker *w, long idx, const volatile sig_atomic_t *interrupt,
-                             rr_LibraryEntry *out, char *err, int errlen) {
+                             rr_LibraryEntry *out, char *err, size_t errlen) {
   char dummy[8];
   if (!err || errlen <= 0) {
     err = dummy;
-    errlen = (int)sizeof dummy;
+    errlen = sizeof dummy;
   }
   err[0] = '\0';
   if (!w || !out) return RR_ERR_INPUT;
@@ -309,7 +309,7 @@ rr_Status rr_library_compute(rr_LibraryWorker *w, long idx, const volatile sig_a
   out->idx = idx;
   out->kind = w->spec->library.kind;
   if (rr_library_point(w->spec, idx, &out->gait, out->target, out->index) != RR_OK) {
-    snprintf(err, (size_t)errlen, "grid entry %ld is outside the grid (0 .. %ld)", idx,
+    snprintf(err, errlen, "grid entry %ld is outside the grid (0 .. %ld)", idx,
              rr_library_size(w->spec) - 1);
     return RR_ERR_INPUT;
   }

@@ -55,12 +55,12 @@ rr_Target rr_default_target(void) {
 
 #define FAIL(...)                                              \
   do {                                                         \
-    if (err && errlen > 0) snprintf(err, (size_t)errlen, __VA_ARGS__); \
+    if (err && errlen) snprintf(err, errlen, __VA_ARGS__);     \
     return RR_ERR_INPUT;                                       \
   } while (0)
 
 rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
-                                int errlen) {
+                                size_t errlen) {
   static const char *names[4] = {"amplitude", "frequency", "phase_lag", "offset"};
   static const char *comp[3] = {"x", "y", "phi"};
   if (!(o->horizon > 0) || !isfinite(o->horizon)) FAIL("plan.horizon: must be a finite time > 0 s");
@@ -118,10 +118,15 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
 
 rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                   void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                  char *err, int errlen) {
+                  char *err, size_t errlen) {
+  char dummy[8]; /* err may be NULL: the planners below write to a buffer */
+  if (!err || !errlen) {
+    err = dummy;
+    errlen = sizeof dummy;
+  }
   memset(out, 0, sizeof *out);
   out->jacobian_check = -1;
-  if (err && errlen > 0) err[0] = '\0';
+  err[0] = '\0';
   rr_Status st = rr_plan_options_check(opt, &prob->target, err, errlen);
   if (st != RR_OK) return st;
   if (strcmp(opt->solver, "ipopt") != 0)

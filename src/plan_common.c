@@ -87,12 +87,12 @@ rr_ReplayOptions rr_plan_replay_options(const rr_PlanProblem *prob, const rr_Pla
 
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
-                          int errlen) {
+                          size_t errlen) {
   rr_ReplayOptions ro = rr_plan_replay_options(prob, opt);
   rr_Gait g = rr_plan_result_gait(r);
   rr_ReplayResult v;
   rr_Status st = rr_replay(prob->model, &g, r->horizon, prob->head, prob->nominal_rates, &ro, NULL,
-                           NULL, interrupt, &v, err, err && errlen > 0 ? (size_t)errlen : 0);
+                           NULL, interrupt, &v, err, errlen);
   r->peak_torque = v.peak_torque;
   r->peak_torque_time = v.peak_torque_time;
   r->peak_torque_joint = v.peak_torque_joint;

@@ -18,7 +18,7 @@ rr_SimOptions rr__plan_sim_options(const rr_PlanProblem *prob, double rtol, doub
  * rr_plan_replay_options. */
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
-                          int errlen);
+                          size_t errlen);
 /* does r's verified peak torque exceed plan.torque_limit (beyond the slack)? */
 int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r);
 /* position and heading errors of a reached pose (free components ignored) */
@@ -37,7 +37,7 @@ void rr__plan_take(rr_PlanResult *dst, rr_PlanResult *src);
 /* The planner on Ipopt (plan_ipopt.c), rr_plan's contract after its checks. */
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                         char *err, int errlen);
+                         char *err, size_t errlen);
 
 /* One start k of a plan into r (the status of the call returned). */
 typedef rr_Status (*rr__PlanStartFn)(void *ctx, int k, rr_PlanResult *r);

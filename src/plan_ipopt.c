@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "plan_impl.h"
+#include "schedule_impl.h"
 #include "shooting.h"
 #include "solve_ipopt.h"
 
@@ -45,7 +46,7 @@ static rr_Status fd_column(rr_Shooting *sh, const double *z0, int j, double *z, 
 /* The largest error of the analytic constraint Jacobian and objective
  * gradient against differences, relative to the largest entry of its row. */
 static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst, char *err,
-                                int errlen) {
+                                size_t errlen) {
   const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh), nnz = rr_shooting_nnz(sh);
   const int m1 = m + 1;
   int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
@@ -75,7 +76,7 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
       double e = fabs(fd[(size_t)i * n + j] - dense[(size_t)i * n + j]) / (rowmax[i] + 1e-12);
       if (e > *worst) *worst = e;
     }
-  if (st != RR_OK) snprintf(err, (size_t)errlen, "derivative check: %s", rr_shooting_error(sh));
+  if (st != RR_OK) snprintf(err, errlen, "derivative check: %s", rr_shooting_error(sh));
   free(row);
   free(J);
   free(z);
@@ -91,14 +92,14 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
 static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
                              const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
-                             char *err, int errlen) {
-  const int n = rr_shooting_nvar(sh), S = opt->segments;
+                             char *err, size_t errlen) {
+  const int n = rr_shooting_nvar(sh);
   double *z = malloc((size_t)n * sizeof(double));
   rr_GaitParams guess;
   const rr_GaitParams *params = &guess;
   int nnodes = 1;
   double T = opt->horizon;
-  int K = opt->mode != RR_PLAN_SCHEDULE ? 1 : S == 1 ? (opt->nodes >= 2 ? opt->nodes : 2) : S + 1;
+  int K = rr__schedule_nodes(opt);
   if (!z || !rr__plan_result_alloc(r, K)) {
     free(z);
     return RR_ERR_MEMORY;
@@ -179,7 +180,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
                    : "more plan.segments put nodes there",
              out.status);
   } else {
-    r->status = out.code == 2 /* Infeasible_Problem_Detected */ ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
+    r->status = out.infeasible ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
     snprintf(r->message, sizeof r->message,
              "the verified pose misses the target by %.3g m and %.3g rad (Ipopt: %s%s%.300s)",
              r->err_position, r->err_heading, out.status, out.eval_error[0] ? "; last failed evaluation: " : "",
@@ -226,11 +227,11 @@ static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
 
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                         char *err, int errlen) {
+                         char *err, size_t errlen) {
   double t0 = rr__plan_wall();
   rr_Status st = RR_OK;
   if (opt->torque_limit > 0 && rr_model_drive(prob->model) != RR_DRIVE_COMPLIANT) {
-    snprintf(err, (size_t)errlen, "plan.torque_limit: supported with drive.type compliant only");
+    snprintf(err, errlen, "plan.torque_limit: supported with drive.type compliant only");
     return RR_ERR_INPUT;
   }
   /* the starts: in worker processes when there are several and the cores
@@ -269,7 +270,7 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     if (sts[k] != RR_OK) {
       if (st == RR_OK) {
         st = sts[k];
-        snprintf(err, (size_t)errlen, "%s", res[k].message);
+        snprintf(err, errlen, "%s", res[k].message);
       }
       continue;
     }

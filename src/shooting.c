@@ -29,7 +29,7 @@ static void seg_layout(rr_Shooting *sh, int i) {
 /* --- creation ------------------------------------------------------------------------ */
 
 rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                                int threads, char *err, int errlen) {
+                                int threads, char *err, size_t errlen) {
   rr_Shooting *sh = calloc(1, sizeof *sh);
   if (!sh) goto oom;
   sh->m = prob->model;
@@ -41,7 +41,7 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->nj = rr_model_njoints(sh->m);
   sh->schedule = opt->mode == RR_PLAN_SCHEDULE;
   sh->single = sh->schedule && sh->S == 1;
-  sh->K = !sh->schedule ? 1 : sh->single ? (opt->nodes >= 2 ? opt->nodes : 2) : sh->S + 1;
+  sh->K = rr__schedule_nodes(opt);
   sh->maxl = !sh->schedule || sh->single ? 4 * sh->K : 9;
   sh->time_free = opt->objective == RR_OBJECTIVE_TIME;
   sh->compliant = rr_model_drive(sh->m) == RR_DRIVE_COMPLIANT;
@@ -136,7 +136,7 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   if (sh->lift && !rr__shooting_lift_create(sh)) goto oom;
   return sh;
 oom:
-  if (err) snprintf(err, (size_t)errlen, "out of memory");
+  if (err) snprintf(err, errlen, "out of memory");
   rr_shooting_destroy(sh);
   return NULL;
 }
@@ -270,7 +270,7 @@ void rr_shooting_decode(const rr_Shooting *sh, const double *z, rr_GaitParams *p
   *nnodes = K;
   for (int i = 0; i < K; i++) {
     memcpy(&params[i], z + node_var(sh, i, 0), sizeof(rr_GaitParams));
-    times[i] = i + 1 == K ? Tz : i * Tz / (K - 1);
+    times[i] = rr__schedule_time(i, K, Tz);
   }
   /* the phases as the schedule defines them: integrals of omega */
   rr_Gait g = {K, times, params, sh->prob.phase0, NULL, 0};

@@ -41,7 +41,7 @@ typedef struct rr_ShootingWork {
 } rr_ShootingWork;
 
 rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                                int threads, char *err, int errlen);
+                                int threads, char *err, size_t errlen);
 void rr_shooting_destroy(rr_Shooting *sh);
 void rr_shooting_set_interrupt(rr_Shooting *sh, const volatile sig_atomic_t *flag);
 /* Integrator tolerances, and error control of the sensitivities and the

@@ -28,7 +28,7 @@ void rr__shooting_seg_gait(rr_Shooting *sh, int i, const double *z) {
   if (sh->single) {
     /* the whole schedule, its phases the integrals of omega */
     memcpy(g->gp, z, (size_t)sh->K * sizeof(rr_GaitParams));
-    for (int k = 0; k < sh->K; k++) g->gt[k] = k + 1 == sh->K ? T : k * T / (sh->K - 1);
+    for (int k = 0; k < sh->K; k++) g->gt[k] = rr__schedule_time(k, sh->K, T);
     rr_Gait full = {sh->K, g->gt, g->gp, sh->prob.phase0, NULL, 0};
     g->gait = full;
     return;
@@ -561,9 +561,8 @@ rr_Status rr__shooting_guess_abs(rr_Shooting *sh, const rr_GaitParams *params, i
   }
   /* a guess of another node count maps by time: the nearest of its nodes */
   for (int i = 0; i < K; i++) {
-    int src = nnodes == 1 || K == 1 ? 0 : (int)lround((double)i * (nnodes - 1) / (K - 1));
-    nodes[i] = params[src];
-    times[i] = K == 1 ? 0.0 : i + 1 == K ? T : i * T / (K - 1);
+    nodes[i] = params[rr__schedule_nearest(i, K, nnodes)];
+    times[i] = rr__schedule_time(i, K, T);
   }
   for (int i = 0; i <= S; i++) seg_t[i] = i == S ? T : i * T / S;
   rr_Gait g = rr_gait_constant(&nodes[0], sh->prob.phase0);

@@ -8,6 +8,7 @@
 
 #include "data_impl.h"
 #include "rootless/dynamics.h"
+#include "schedule_impl.h"
 #include "shooting.h"
 
 #define BIG 1e19      /* Ipopt's infinity */

@@ -152,7 +152,7 @@ static int set_str(IpoptProblem p, const char *key, const char *v) {
 }
 
 static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, char *err,
-                         int errlen) {
+                         size_t errlen) {
   /* our defaults first, the problem file's plan.ipopt over them */
   set_str(p, "option_file_name", ""); /* never read an ipopt.opt from the working directory */
   set_str(p, "sb", "yes");
@@ -175,7 +175,7 @@ static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, c
                                             set_num(p, s->name, (double)s->integer))
                                          : set_str(p, s->name, s->string);
     if (!ok) {
-      snprintf(err, (size_t)errlen,
+      snprintf(err, errlen,
                "plan.ipopt.%s: Ipopt does not accept this option or value (see Ipopt's "
                "options reference)",
                s->name);
@@ -188,12 +188,12 @@ static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, c
 rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol, double *z,
                          rr_PlanCallback cb, void *user, int start, int starts,
                          const volatile sig_atomic_t *interrupt, rr_IpoptOutcome *out,
-                         char *err, int errlen) {
+                         char *err, size_t errlen) {
   const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh);
   memset(out, 0, sizeof *out);
   double *buf = malloc((size_t)(4 * n + 4 * m) * sizeof(double));
   if (!buf) {
-    snprintf(err, (size_t)errlen, "out of memory");
+    snprintf(err, errlen, "out of memory");
     return RR_ERR_MEMORY;
   }
   double *zl = buf, *zu = zl + n, *gl = zu + n, *gu = gl + m, *g = gu + m, *mult_g = g + m;
@@ -205,7 +205,7 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
                                       eval_g, eval_grad_f, eval_jac_g, eval_h);
   if (!p) {
     free(buf);
-    snprintf(err, (size_t)errlen, "Ipopt could not create the problem");
+    snprintf(err, errlen, "Ipopt could not create the problem");
     return RR_ERR_SOLVER;
   }
   if (!apply_options(p, opt, viol, err, errlen)) {
@@ -220,6 +220,7 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
   FreeIpoptProblem(p);
   free(buf);
   out->code = (int)code;
+  out->infeasible = code == Infeasible_Problem_Detected;
   snprintf(out->status, sizeof out->status, "%s", status_name((int)code));
   out->iterations = c.iterations;
   out->objective = obj;
@@ -227,7 +228,7 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
   out->eval_status = c.eval_status;
   snprintf(out->eval_error, sizeof out->eval_error, "%s", c.eval_err);
   if (code == Invalid_Option) {
-    snprintf(err, (size_t)errlen, "Ipopt rejected an option (plan.ipopt)");
+    snprintf(err, errlen, "Ipopt rejected an option (plan.ipopt)");
     return RR_ERR_INPUT;
   }
   return RR_OK;

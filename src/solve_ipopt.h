@@ -5,7 +5,8 @@
 #include "shooting.h"
 
 typedef struct rr_IpoptOutcome {
-  int code;               /* Ipopt's ApplicationReturnStatus */
+  int code;               /* Ipopt's ApplicationReturnStatus, for the record */
+  int infeasible;         /* it stopped at a point of local infeasibility */
   char status[64];        /* its name */
   int iterations;
   double objective;       /* Ipopt's final objective */
@@ -21,6 +22,6 @@ typedef struct rr_IpoptOutcome {
 rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol, double *z,
                          rr_PlanCallback cb, void *user, int start, int starts,
                          const volatile sig_atomic_t *interrupt, rr_IpoptOutcome *out,
-                         char *err, int errlen);
+                         char *err, size_t errlen);
 
 #endif

@@ -28,6 +28,7 @@
 #include <nlopt.h>
 
 #include "plan_impl.h"
+#include "schedule_impl.h"
 #include "rootless/dynamics.h"
 #include "rr_math.h"
 #include "solve_nlopt.h"
@@ -108,7 +109,7 @@ static void decode(Cost *c, const double *x) {
     c->gp[k].frequency = v[1];
     c->gp[k].phase_lag = v[2];
     c->gp[k].offset = v[3];
-    c->gt[k] = c->K == 1 ? 0.0 : k + 1 == c->K ? c->T : k * c->T / (c->K - 1);
+    c->gt[k] = rr__schedule_time(k, c->K, c->T);
   }
 }
 
@@ -221,18 +222,13 @@ static void cost_free(Cost *c) {
   rr_sim_destroy(c->sim);
 }
 
-static int nodes_of(const rr_PlanOptions *o) {
-  if (o->mode != RR_PLAN_SCHEDULE) return 1;
-  return o->segments == 1 ? (o->nodes >= 2 ? o->nodes : 2) : o->segments + 1;
-}
-
 static rr_Status cost_init(Cost *c, const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                           char *err, int errlen) {
+                           char *err, size_t errlen) {
   memset(c, 0, sizeof *c);
   c->prob = prob;
   c->opt = opt;
   c->m = prob->model;
-  c->K = nodes_of(opt);
+  c->K = rr__schedule_nodes(opt);
   c->time_free = opt->objective == RR_OBJECTIVE_TIME;
   c->dim = 4 * c->K + c->time_free;
   const int nx = rr_model_nstates(c->m), n = rr_model_ncoords(c->m);
@@ -241,7 +237,7 @@ static rr_Status cost_init(Cost *c, const rr_PlanProblem *prob, const rr_PlanOpt
   if (!c->sim) return RR_ERR_INPUT;
   rr_Status st = rr_sim_set_energy_smoothing(c->sim, opt->energy_smoothing);
   if (st != RR_OK) {
-    snprintf(err, (size_t)errlen, "plan.energy_smoothing: %s", rr_sim_error(c->sim));
+    snprintf(err, errlen, "plan.energy_smoothing: %s", rr_sim_error(c->sim));
     return st;
   }
   c->d = rr_data_create(c->m);
@@ -251,7 +247,7 @@ static rr_Status cost_init(Cost *c, const rr_PlanProblem *prob, const rr_PlanOpt
   c->y = malloc((size_t)(nx + n) * sizeof(double));
   c->best_x = malloc((size_t)c->dim * sizeof(double));
   if (!c->d || !c->free_idx || !c->full || !c->gp || !c->y || !c->best_x) {
-    snprintf(err, (size_t)errlen, "out of memory");
+    snprintf(err, errlen, "out of memory");
     return RR_ERR_MEMORY;
   }
   c->lo = c->full + c->dim;
@@ -275,9 +271,7 @@ static void start_point(Cost *c, int k, double *x) {
   for (int i = 0; i < c->K; i++) {
     rr_GaitParams p;
     if (k == 0 && prob->warm_params) {
-      int nn = prob->warm_nnodes;
-      int src = nn == 1 || c->K == 1 ? 0 : (int)lround((double)i * (nn - 1) / (c->K - 1));
-      p = prob->warm_params[src];
+      p = prob->warm_params[rr__schedule_nearest(i, c->K, prob->warm_nnodes)];
     } else {
       rr__plan_guess(prob, c->opt, k, &p);
     }
@@ -302,10 +296,10 @@ static double stop_value(const rr_PlanProblem *prob, const rr_PlanOptions *opt) 
   return s;
 }
 
-static rr_Status configure(Cost *c, const Algorithm *a, int k, char *err, int errlen) {
+static rr_Status configure(Cost *c, const Algorithm *a, int k, char *err, size_t errlen) {
   nlopt_opt o = nlopt_create(a->alg, (unsigned)c->nfree);
   if (!o) {
-    snprintf(err, (size_t)errlen, "NLopt could not create %s in %d dimensions", a->name, c->nfree);
+    snprintf(err, errlen, "NLopt could not create %s in %d dimensions", a->name, c->nfree);
     return RR_ERR_MEMORY;
   }
   double *lb = c->best_x; /* scratch until the run starts */
@@ -321,7 +315,7 @@ static rr_Status configure(Cost *c, const Algorithm *a, int k, char *err, int er
   if (r > 0) r = nlopt_set_maxtime(o, no->maxtime);
   if (r > 0) r = nlopt_set_stopval(o, stop_value(c->prob, c->opt));
   if (r <= 0) {
-    snprintf(err, (size_t)errlen, "plan.nlopt: NLopt rejected a setting for %s: %s", a->name,
+    snprintf(err, errlen, "plan.nlopt: NLopt rejected a setting for %s: %s", a->name,
              nlopt_get_errmsg(o) ? nlopt_get_errmsg(o) : nlopt_result_to_string(r));
     nlopt_destroy(o);
     return RR_ERR_INPUT;
@@ -386,7 +380,7 @@ static rr_Status judge(Cost *c, const Algorithm *a, rr_PlanResult *r) {
 }
 
 static rr_Status run_start(Cost *c, const Algorithm *a, int k, rr_PlanResult *r, char *err,
-                           int errlen) {
+                           size_t errlen) {
   double *x = malloc((size_t)(c->nfree > 0 ? c->nfree : 1) * sizeof(double));
   if (!x) return RR_ERR_MEMORY;
   c->start = k;
@@ -424,20 +418,20 @@ static rr_Status run_start(Cost *c, const Algorithm *a, int k, rr_PlanResult *r,
 /* --- the baseline ---------------------------------------------------------------- */
 
 static rr_Status check(const rr_PlanProblem *prob, const rr_PlanOptions *opt, const Algorithm **a,
-                       char *err, int errlen) {
+                       char *err, size_t errlen) {
   *a = strncmp(opt->solver, "nlopt:", 6) == 0 ? find_algorithm(opt->solver + 6) : NULL;
   if (!*a) {
-    snprintf(err, (size_t)errlen, "plan.solver: unknown NLopt algorithm '%s' (nlopt: %s)",
+    snprintf(err, errlen, "plan.solver: unknown NLopt algorithm '%s' (nlopt: %s)",
              opt->solver, rr__nlopt_names());
     return RR_ERR_INPUT;
   }
   if (opt->torque_limit > 0) {
-    snprintf(err, (size_t)errlen, "plan.torque_limit: not supported by the NLopt baselines "
+    snprintf(err, errlen, "plan.torque_limit: not supported by the NLopt baselines "
                                   "(plan.solver ipopt supports it)");
     return RR_ERR_INPUT;
   }
   if (!isnan(prob->target.pose[2]) && !(opt->nlopt.weight_heading > 0)) {
-    snprintf(err, (size_t)errlen, "plan.nlopt.weight_heading: must be > 0 when the target "
+    snprintf(err, errlen, "plan.nlopt.weight_heading: must be > 0 when the target "
                                   "constrains the heading");
     return RR_ERR_INPUT;
   }
@@ -446,7 +440,7 @@ static rr_Status check(const rr_PlanProblem *prob, const rr_PlanOptions *opt, co
 
 rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                         char *err, int errlen) {
+                         char *err, size_t errlen) {
   const Algorithm *a;
   rr_Status st = check(prob, opt, &a, err, errlen);
   if (st != RR_OK) return st;

@@ -20,6 +20,6 @@ const char *rr__nlopt_names(void);
  * any result) is returned. */
 rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                         char *err, int errlen);
+                         char *err, size_t errlen);
 
 #endif

@@ -136,6 +136,13 @@ static void test_derivatives(void **state) {
   check_derivatives(&p, &o, "centre of mass target");
   p.nominal_rates = RR_RATES_MOMENTUM_FREE;
   check_derivatives(&p, &o, "momentum-free start");
+  /* a single-shooting schedule of more than two nodes from a momentum-free
+   * start: the initial state's differences perturb every node (they were
+   * copied into room for two) */
+  o = quick_options();
+  o.mode = RR_PLAN_SCHEDULE;
+  o.nodes = 4;
+  check_derivatives(&p, &o, "momentum-free start, schedule in one segment, 4 nodes");
   rr_model_destroy(m);
 
   m = small_robot(RR_DRIVE_PRESCRIBED);

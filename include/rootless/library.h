@@ -167,14 +167,14 @@ typedef struct rr_LibraryWorker rr_LibraryWorker;
  * Targets workers run rr_plan, which uses Ipopt: keep them in separate
  * processes (Ipopt 3.11 with MUMPS is not known to be thread-safe). NULL on
  * failure, with err. */
-rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, int errlen);
+rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, size_t errlen);
 void rr_library_worker_destroy(rr_LibraryWorker *w);
 
 /* Compute entry idx into *out. A numerical failure is an entry with a
  * failed status (RR_OK is returned); RR_ERR_INTERRUPTED when interrupt (may
  * be NULL) became nonzero; other errors (input, memory) with err. */
 rr_Status rr_library_compute(rr_LibraryWorker *w, long idx, const volatile sig_atomic_t *interrupt,
-                             rr_LibraryEntry *out, char *err, int errlen);
+                             rr_LibraryEntry *out, char *err, size_t errlen);
 
 /* --- the database -------------------------------------------------------------------- */
 

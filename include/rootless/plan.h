@@ -116,7 +116,7 @@ rr_PlanOptions rr_default_plan_options(void);
 rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 rad */
 /* Check options, and the target unless t is NULL. */
 rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
-                                int errlen);
+                                size_t errlen);
 
 /* The torque limit is a constraint at the shooting nodes only. The
  * verification samples |tau_j| over the whole verified trajectory (at
@@ -213,7 +213,7 @@ rr_ReplayOptions rr_plan_replay_options(const rr_PlanProblem *prob, const rr_Pla
  * when nonzero. */
 rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                   void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                  char *err, int errlen);
+                  char *err, size_t errlen);
 
 /* The gait a result describes (pointing into r). */
 rr_Gait rr_plan_result_gait(const rr_PlanResult *r);
