@@ -134,6 +134,12 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   }
   sh->nnz0 = sh->nnz = rr__shooting_nnz_abs(sh);
   if (sh->lift && !rr__shooting_lift_create(sh)) goto oom;
+  if (sh->differences) { /* the baseline's scratch: the structure, two constraint vectors */
+    sh->drow = malloc(2 * (size_t)(sh->nnz > 0 ? sh->nnz : 1) * sizeof(int));
+    sh->gd = malloc(2 * (size_t)(sh->ncon > 0 ? sh->ncon : 1) * sizeof(double));
+    if (!sh->drow || !sh->gd) goto oom;
+    rr_shooting_jacobian_structure(sh, sh->drow, sh->drow + sh->nnz);
+  }
   return sh;
 oom:
   if (err) snprintf(err, errlen, "out of memory");
@@ -159,6 +165,7 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->zc);
   free(sh->zd);
   free(sh->gd);
+  free(sh->drow);
   free(sh->x0dp);
   free(sh->dep);
   free(sh->D);
@@ -222,13 +229,7 @@ static rr_Status gradient_differences(rr_Shooting *sh, const double *z, double *
 
 static rr_Status jacobian_differences(rr_Shooting *sh, const double *z, double *values) {
   const int n = sh->nvar, m = sh->ncon, nnz = sh->nnz;
-  int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
-  if (!sh->gd) sh->gd = malloc((size_t)(2 * m) * sizeof(double));
-  if (!row || !sh->gd) {
-    free(row);
-    return RR_ERR_MEMORY;
-  }
-  rr_shooting_jacobian_structure(sh, row, col);
+  const int *row = sh->drow, *col = sh->drow + nnz; /* the structure, from creation */
   double *gp = sh->gd, *gm = gp + m;
   memcpy(sh->zd, z, (size_t)n * sizeof(double));
   memset(values, 0, (size_t)nnz * sizeof(double));
@@ -248,7 +249,6 @@ static rr_Status jacobian_differences(rr_Shooting *sh, const double *z, double *
         if (first) values[k] = (gp[row[k]] - gm[row[k]]) / (2 * h);
       }
   }
-  free(row);
   return st;
 }
 

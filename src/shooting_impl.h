@@ -46,6 +46,7 @@ struct rr_Shooting {
   int maxl;                /* the most local gait parameters of any segment */
   int differences;         /* derivatives by central differences, not sensitivities */
   double *zd, *gd;         /* (nvar), (2 ncon) difference scratch */
+  int *drow;               /* (2 nnz) the structure, rows then columns (differences only) */
   int ngp;                 /* gait variables */
   int iT;                  /* index of T in z, or -1 */
   int is0;                 /* index of s_1 in z */

@@ -197,7 +197,8 @@ typedef struct rr_PlanProblem {
                                max_steps (a problem's simulation.*); NULL:
                                rr_default_sim_options(). Its tolerances, duration and
                                output step are not used: plan.rtol / plan.atol while
-                               iterating, plan.verify_* for the verification */
+                               iterating, plan.verify_* for the verification.
+                               Not copied: it must outlive the call */
 } rr_PlanProblem;
 
 /* The settings of the verification run of a plan (rr_replay): the
