@@ -66,7 +66,7 @@ static int on_opt(int val, const char *arg, void *user) {
 
 /* --target X,Y,PHI -> the override target.pose=[X,Y,PHI] */
 static int target_override(const char *spec, char *out, size_t len) {
-  char buf[200], *save = NULL;
+  char buf[200], warn[128], *save = NULL;
   double v;
   if (strlen(spec) >= sizeof buf) return -1;
   snprintf(buf, sizeof buf, "%s", spec);
@@ -75,6 +75,8 @@ static int target_override(const char *spec, char *out, size_t len) {
   for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save), n++) {
     while (*tok == ' ') tok++;
     if (strcmp(tok, "free") != 0 && rr_cli_parse_double(tok, &v) != 0) return -1;
+    if (n == 2 && strcmp(tok, "free") != 0 && rr_angle_suspicious("--target PHI", v, warn, sizeof warn))
+      fprintf(stderr, "rootless plan: warning: %s\n", warn);
     at += (size_t)snprintf(out + at, at < len ? len - at : 0, "%s%s", n ? "," : "", tok);
   }
   snprintf(out + at, at < len ? len - at : 0, "]");
@@ -187,8 +189,12 @@ static int replay(const rr_Problem *p, const rr_PlanProblem *prob, const rr_Mode
     rr_FigureTarget t = {!isnan(p->target.pose[0]) && !isnan(p->target.pose[1]),
                          {p->target.pose[0], p->target.pose[1], p->target.pose[2]},
                          p->target.tol_position, p->target.tol_heading};
-    if (rr_animate_write(ah.f, &tr, p->length, &t, p->name[0] ? p->name : p->source) != 0 ||
-        rr_atomic_commit(&ah, err, sizeof err) != 0) {
+    errno = 0;
+    if (rr_animate_write(ah.f, &tr, p->length, &t, p->name[0] ? p->name : p->source) != 0)
+      snprintf(err, sizeof err, "writing '%s' failed: %s", html, strerror(errno ? errno : EIO));
+    else if (rr_atomic_commit(&ah, err, sizeof err) == 0)
+      err[0] = '\0';
+    if (err[0]) {
       rr_cli_error("plan", "--animate: %s", err);
       code = RR_EXIT_INPUT;
     }
@@ -316,11 +322,19 @@ int rr_cmd_plan(int argc, char **argv) {
       return RR_EXIT_INPUT;
     }
     a.sets[a.nsets++] = pa.target_set;
+    a.warned = "target.pose[2]"; /* told above, as --target's */
   }
   if (pa.solver) {
     /* quoted, a YAML flow scalar; the loader checks the name */
     snprintf(pa.solver_set, sizeof pa.solver_set, "plan.solver=\"%.60s\"", pa.solver);
     a.sets[a.nsets++] = pa.solver_set;
+  }
+  const rr_CliFile files[] = {{"", a.problem, 0},          {"--warm-start", pa.warm, 0},
+                              {"--library", pa.library, 0}, {"--out", pa.out, 1},
+                              {"--trajectory", pa.trajectory, 1}, {"--animate", pa.animate, 1}};
+  if ((code = rr_cli_distinct_files("plan", files, 6)) != 0) {
+    rr_cli_args_free(&a);
+    return code;
   }
   rr_Problem *p = rr_cli_load_problem("plan", &a, &code);
   int quiet = a.quiet;
