@@ -9,12 +9,16 @@ int rr__plan_threads(const rr_PlanOptions *o);
 /* start k's gait: the problem's for k = 0, then spread over the bounds */
 void rr__plan_guess(const rr_PlanProblem *prob, const rr_PlanOptions *o, int k,
                     rr_GaitParams *out);
+/* the planner's integrator: the problem's simulation.* (method, linear
+ * solver, max_step, max_steps) at tolerances rtol, atol */
+rr_SimOptions rr__plan_sim_options(const rr_PlanProblem *prob, double rtol, double atol);
 /* Simulate r's gait over r->horizon at the verification tolerance; fill
  * r->head, com, reached, errors, the objective and the peak joint torque
- * (sampled along the way), and count the work. */
+ * (sampled along the way), and count the work: rr_replay with
+ * rr_plan_replay_options. */
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
-                          int errlen);
+                          size_t errlen);
 /* does r's verified peak torque exceed plan.torque_limit (beyond the slack)? */
 int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r);
 /* position and heading errors of a reached pose (free components ignored) */
@@ -33,7 +37,7 @@ void rr__plan_take(rr_PlanResult *dst, rr_PlanResult *src);
 /* The planner on Ipopt (plan_ipopt.c), rr_plan's contract after its checks. */
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                         char *err, int errlen);
+                         char *err, size_t errlen);
 
 /* One start k of a plan into r (the status of the call returned). */
 typedef rr_Status (*rr__PlanStartFn)(void *ctx, int k, rr_PlanResult *r);

@@ -16,6 +16,7 @@
 
 #include "rootless/gait.h"
 #include "rootless/model.h"
+#include "rootless/replay.h"
 #include "rootless/sim.h"
 #include "rootless/status.h"
 
@@ -115,7 +116,7 @@ rr_PlanOptions rr_default_plan_options(void);
 rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 rad */
 /* Check options, and the target unless t is NULL. */
 rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
-                                int errlen);
+                                size_t errlen);
 
 /* The torque limit is a constraint at the shooting nodes only. The
  * verification samples |tau_j| over the whole verified trajectory (at
@@ -192,7 +193,20 @@ typedef struct rr_PlanProblem {
   const rr_GaitParams *warm_params; /* (warm_nnodes) a previous result, or NULL */
   int warm_nnodes;
   double warm_horizon;      /* 0: the options' horizon */
+  const rr_SimOptions *sim; /* the integrator's method, linear_solver, max_step and
+                               max_steps (a problem's simulation.*); NULL:
+                               rr_default_sim_options(). Its tolerances, duration and
+                               output step are not used: plan.rtol / plan.atol while
+                               iterating, plan.verify_* for the verification.
+                               Not copied: it must outlive the call */
 } rr_PlanProblem;
+
+/* The settings of the verification run of a plan (rr_replay): the
+ * problem's integrator at plan.verify_rtol / plan.verify_atol, the plan's
+ * energy smoothing, and the torque times of RR_PLAN_TORQUE_SAMPLES /
+ * RR_PLAN_TORQUE_STEP. Replaying a result's gait (rr_plan_result_gait) over
+ * its horizon with these repeats the run that decided its status. */
+rr_ReplayOptions rr_plan_replay_options(const rr_PlanProblem *prob, const rr_PlanOptions *opt);
 
 /* Plan. Fills *out (to free with rr_plan_result_free) unless it returns an
  * input error; a numerical failure or a missed target is reported in
@@ -200,7 +214,7 @@ typedef struct rr_PlanProblem {
  * when nonzero. */
 rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                   void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                  char *err, int errlen);
+                  char *err, size_t errlen);
 
 /* The gait a result describes (pointing into r). */
 rr_Gait rr_plan_result_gait(const rr_PlanResult *r);
