@@ -42,6 +42,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED) # the worker pool (pool.c)
 
 set(ROOTLESS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wmissing-prototypes
     -Wstrict-prototypes -Wpointer-arith -Wcast-qual -Wundef)
@@ -75,6 +76,7 @@ add_library(rootless
   src/solve_nlopt.c
   src/plan.c
   src/plan_starts.c
+  src/pool.c
   src/result_json.c
   src/library_grid.c
   src/library_eval.c
@@ -93,7 +95,7 @@ target_link_libraries(rootless
           SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML PkgConfig::IPOPT PkgConfig::CJSON
           PkgConfig::SQLITE3
           PkgConfig::NLOPT
-          OpenMP::OpenMP_C m)
+          OpenMP::OpenMP_C Threads::Threads m)
 set_target_properties(rootless PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line program -------------------------------------------------
@@ -130,7 +132,6 @@ target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERS
   _POSIX_C_SOURCE=200809L)
 target_link_libraries(rootless_cli PRIVATE rootless PkgConfig::FYAML m)
 # library build: worker threads, and MPI ranks when MPI is there (library_mpi.c)
-find_package(Threads REQUIRED)
 target_link_libraries(rootless_cli PRIVATE Threads::Threads)
 if(ROOTLESS_MPI STREQUAL "ON")
   find_package(MPI REQUIRED COMPONENTS C)

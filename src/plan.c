@@ -527,14 +527,12 @@ static void take(rr_PlanResult *dst, rr_PlanResult *src) {
 typedef struct StartCtx {
   const rr_PlanProblem *prob;
   const rr_PlanOptions *opt;
-  rr_PlanCallback cb;
-  void *user;
   const volatile sig_atomic_t *interrupt;
   int threads;
 } StartCtx;
 
 /* one start, with its own transcription: the unit a worker process runs */
-static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
+static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr_PlanResult *r) {
   const StartCtx *c = vctx;
   char err[512] = "";
   r->jacobian_check = -1;
@@ -544,7 +542,7 @@ static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
     return RR_ERR_MEMORY;
   }
   rr_shooting_set_interrupt(sh, c->interrupt);
-  rr_Status st = ipopt_start(c->prob, c->opt, sh, k, c->cb, c->user, c->interrupt, r, err, sizeof err);
+  rr_Status st = ipopt_start(c->prob, c->opt, sh, k, cb, user, c->interrupt, r, err, sizeof err);
   if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
   rr_ShootingWork w;
   rr_shooting_work(sh, &w);
@@ -573,7 +571,7 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
    * allow (MUMPS is not thread-safe), else one after another here */
   int cores = rr__plan_threads(opt);
   int workers = opt->starts > 1 && cores > 1 ? (opt->starts < cores ? opt->starts : cores) : 1;
-  StartCtx ctx = {prob, opt, cb, user, interrupt, workers > 1 ? 1 : cores};
+  StartCtx ctx = {prob, opt, interrupt, workers > 1 ? 1 : cores};
   rr_PlanResult *res = calloc((size_t)opt->starts, sizeof *res);
   rr_Status *sts = calloc((size_t)opt->starts, sizeof *sts);
   if (!res || !sts) {
@@ -583,11 +581,12 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
   }
   int ran = opt->starts;
   if (workers > 1) {
-    st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, res, sts);
+    st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, cb, user, interrupt, res,
+                                  sts);
   } else {
     for (int k = 0; k < opt->starts; k++) {
       res[k].jacobian_check = -1;
-      sts[k] = run_start(&ctx, k, &res[k]);
+      sts[k] = run_start(&ctx, k, cb, user, &res[k]);
       if (sts[k] != RR_OK) {
         ran = k + 1;
         break;

@@ -23,11 +23,14 @@ int rr__plan_within(const rr_PlanProblem *prob, const rr_PlanResult *r);
 /* is a a better result than b? */
 int rr__plan_better(const rr_PlanResult *a, const rr_PlanResult *b);
 
-/* One start k of a plan into r (the status of the call returned). */
-typedef rr_Status (*rr__PlanStartFn)(void *ctx, int k, rr_PlanResult *r);
+/* One start k of a plan into r, reporting to cb (the status of the call returned). */
+typedef rr_Status (*rr__PlanStartFn)(void *ctx, int k, rr_PlanCallback cb, void *user,
+                                     rr_PlanResult *r);
 /* Run starts 0..starts-1 in up to `workers` processes at once (plan_starts.c):
- * results[k] and status[k] for each. */
+ * results[k] and status[k] for each; cb is called in this process. */
 rr_Status rr__plan_starts_parallel(int starts, int workers, rr__PlanStartFn fn, void *ctx,
-                                   rr_PlanResult *results, rr_Status *status);
+                                   rr_PlanCallback cb, void *user,
+                                   const volatile sig_atomic_t *interrupt, rr_PlanResult *results,
+                                   rr_Status *status);
 
 #endif

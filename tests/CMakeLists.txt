@@ -22,6 +22,7 @@ rr_add_test(test_decompose test_decompose.c)
 rr_add_test(test_nlopt test_nlopt.c)
 rr_add_test(test_plan test_plan.c)
 rr_add_test(test_library test_library.c)
+rr_add_test(test_embed test_embed.c)
 target_link_libraries(test_library PRIVATE PkgConfig::SQLITE3) # to damage databases on purpose
 
 # CLI tests: shell scripts that run the built binary

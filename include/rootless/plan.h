@@ -197,7 +197,32 @@ typedef struct rr_PlanProblem {
 /* Plan. Fills *out (to free with rr_plan_result_free) unless it returns an
  * input error; a numerical failure or a missed target is reported in
  * out->status with RR_OK returned. interrupt (may be NULL) stops the work
- * when nonzero. */
+ * when nonzero.
+ *
+ * What it does to the calling program. With plan.starts > 1 and more than
+ * one core (plan.threads, or the cores OpenMP sees) the starts run in
+ * forked worker processes, at most one per core, one process per start
+ * (Ipopt's MUMPS is not thread-safe); otherwise everything runs in the
+ * calling thread (and OpenMP threads for the segments). The workers:
+ * - are waited for by their own pids only: the caller's other children are
+ *   never reaped, and SIGCHLD's disposition is not touched (a caller that
+ *   ignores SIGCHLD loses the workers' exit status: their starts are then
+ *   reported as ended abnormally);
+ * - report progress to cb, which is called here, in the calling process and
+ *   thread, never in a worker; its nonzero return stops that start;
+ * - die with the caller (PR_SET_PDEATHSIG, SIGKILL, on Linux), inherit its
+ *   signal handlers, mask and open file descriptors (fork), and end with
+ *   _exit: no atexit handler runs, and no stdio stream of the caller is
+ *   flushed, here or there (buffered stdout and stderr are purged in the
+ *   worker, so nothing the caller buffered is written twice);
+ * - are sent SIGTERM when *interrupt becomes nonzero (the caller's handler
+ *   for it should set the flag: the worker's copy then stops its start),
+ *   and SIGKILL 5 s later.
+ * No signal handler is installed, no signal mask changed, and no file
+ * descriptor of the caller is closed or written; the one socket per worker
+ * is close-on-exec and written with MSG_NOSIGNAL (no SIGPIPE). Forking from
+ * a multithreaded caller is as safe as its other threads' locks allow: the
+ * worker runs only the planner. */
 rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                   void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
                   char *err, int errlen);
