@@ -111,6 +111,7 @@ add_executable(rootless_cli
   src/cli/cmd_plan.c
   src/cli/cmd_bench.c
   src/cli/bench_spawn.c
+  src/cli/bench_rundir.c
   src/cli/bench_worker.c
   src/cli/bench_report.c
   src/cli/trajectory_read.c

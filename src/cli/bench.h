@@ -30,14 +30,11 @@ typedef enum rr_BenchState { RR_RUN_PENDING = 0, RR_RUN_RUNNING, RR_RUN_DONE } r
 typedef struct rr_BenchRun {
   int problem, solver, rep;
   rr_BenchState state;
-  pid_t pid;
-  int fd;                 /* the read end of the worker's standard output */
   double started;         /* monotonic clock (s) */
-  int term_sent;          /* 1: SIGTERM sent (timeout or interrupt), 2: SIGKILL too */
-  double term_time;       /* when SIGTERM was sent */
+  int term_sent;          /* stopped: by the timeout or an interrupt */
   /* the outcome */
   int have_row;           /* the worker reported a plan result */
-  char status[16];        /* reached, not_reached, infeasible, failed */
+  char status[16];        /* reached, not_reached, infeasible, failed, stopped */
   double position_error, heading_error, objective, wall_time;
   long iterations;
   double simulations;
@@ -56,6 +53,7 @@ typedef struct rr_Bench {
   int repeat, jobs;
   double timeout;         /* s per run; 0: none */
   const char *out;        /* output directory */
+  char work[4200];        /* the run directory being built beside it (cmd_bench.c) */
   const char **sets;      /* --set overrides for every problem (argv storage) */
   int nsets;
   int quiet;
@@ -65,6 +63,13 @@ typedef struct rr_Bench {
   char command[2048];     /* the command line, for the summary */
   double elapsed;         /* s, the whole bench */
 } rr_Bench;
+
+/* The run directory (bench_rundir.c): make OUT and the temporary run
+ * directory b->work inside it (0, or -1 with a message on stderr); move the
+ * finished run into OUT whole (0, or -1 with err set); remove b->work. */
+int rr_bench_rundir_begin(rr_Bench *b);
+int rr_bench_rundir_commit(rr_Bench *b, char *err, int errlen);
+void rr_bench_rundir_discard(rr_Bench *b);
 
 /* File-name form of a solver ("nlopt:cobyla" -> "nlopt-cobyla"). */
 void rr_bench_solver_stem(const char *solver, char *out, size_t len);

@@ -1,35 +1,42 @@
-/* bench_spawn.c: the bench's runs as worker processes, b->jobs at a time.
+/* bench_spawn.c: the bench's runs as worker processes, b->jobs at a time,
+ * on the worker pool (pool.c).
  *
- * Each run is `rootless bench --worker PROBLEM --solver S` started with
- * posix_spawn: its standard output (one row) goes to a pipe read when it
- * ends, its standard error to OUT/runs/NAME.SOLVER.log (removed when
- * empty), and the first repeat writes OUT/runs/NAME.SOLVER.json. The
- * parent polls: it reaps finished workers, stops those past --timeout
- * (SIGTERM, then SIGKILL 5 s later), and on SIGINT/SIGTERM stops them all. */
+ * Each run is a process forked by the pool that execs `rootless bench
+ * --worker PROBLEM --solver S`: its standard output (one row) goes to the
+ * pool's socket, taken whole when it ends, its standard error to
+ * WORK/runs/NAME.SOLVER.log (removed when empty), and the first repeat
+ * writes WORK/runs/NAME.SOLVER.json, WORK being the run directory under
+ * construction (cmd_bench.c). The pool stops runs past --timeout (SIGTERM,
+ * then SIGKILL 5 s later), and on SIGINT/SIGTERM stops them all; a worker
+ * dies with the bench (PR_SET_PDEATHSIG survives the exec). */
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli/bench.h"
-
-extern char **environ;
+#include "pool.h"
 
 #define KILL_GRACE 5.0 /* s between SIGTERM and SIGKILL */
-#define POLL_NS 20000000L
 
-static void run_path(const rr_Bench *b, const rr_BenchRun *r, const char *ext, char *out,
-                     size_t len) {
+typedef struct Exec {
+  rr_Bench *b;
+  int next, done; /* runs handed out, and finished */
+  rr_Progress pg;
+} Exec;
+
+/* DIR/runs/NAME.SOLVER[.repK].EXT under dir (the run directory being built,
+ * or where it will be) */
+static void run_path(const rr_Bench *b, const char *dir, const rr_BenchRun *r, const char *ext,
+                     char *out, size_t len) {
   char stem[64], rep[16] = "";
   rr_bench_solver_stem(b->solvers[r->solver], stem, sizeof stem);
   if (r->rep > 0) snprintf(rep, sizeof rep, ".rep%d", r->rep + 1);
-  snprintf(out, len, "%s/runs/%s.%s%s.%s", b->out, b->problems[r->problem].name, stem, rep, ext);
+  snprintf(out, len, "%s/runs/%s.%s%s.%s", dir, b->problems[r->problem].name, stem, rep, ext);
 }
 
 static void free_argv(char **argv) {
@@ -66,94 +73,69 @@ static char **worker_argv(const rr_Bench *b, const rr_BenchRun *r, const char *j
   return argv;
 }
 
-static int spawn_run(rr_Bench *b, rr_BenchRun *r) {
-  char json[4096], log[4096];
-  run_path(b, r, "json", json, sizeof json);
-  run_path(b, r, "log", log, sizeof log);
+/* In the forked worker: standard input from /dev/null, output to the pool's
+ * socket (the row), errors to the log, and exec `rootless bench --worker`. */
+static void exec_run(void *state, long job, rr_PoolChannel *ch) {
+  const Exec *e = state;
+  const rr_Bench *b = e->b;
+  const rr_BenchRun *r = &b->runs[job];
+  char json[4400], log[4400];
+  run_path(b, b->work, r, "json", json, sizeof json);
+  run_path(b, b->work, r, "log", log, sizeof log);
   char **argv = worker_argv(b, r, json);
-  int pfd[2];
-  if (!argv || pipe(pfd) != 0) {
-    free_argv(argv);
-    snprintf(r->note, sizeof r->note, "cannot start a worker: %s", strerror(errno));
-    return -1;
-  }
-  fcntl(pfd[0], F_SETFD, FD_CLOEXEC);
-  fcntl(pfd[1], F_SETFD, FD_CLOEXEC);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&fa, pfd[1], 1);
-  posix_spawn_file_actions_addopen(&fa, 2, log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  int e = posix_spawn(&r->pid, b->self, &fa, NULL, argv, environ);
-  posix_spawn_file_actions_destroy(&fa);
-  free_argv(argv);
-  close(pfd[1]);
-  if (e != 0) {
-    close(pfd[0]);
-    snprintf(r->note, sizeof r->note, "cannot start a worker: %s", strerror(e));
-    return -1;
-  }
-  r->fd = pfd[0];
+  int in = open("/dev/null", O_RDONLY), errfd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (!argv || in < 0 || errfd < 0 || dup2(in, 0) < 0 || dup2(rr_pool_channel_fd(ch), 1) < 0 ||
+      dup2(errfd, 2) < 0)
+    _exit(RR_EXIT_INTERNAL);
+  execv(b->self, argv);
+  dprintf(2, "rootless bench: cannot run %s: %s\n", b->self, strerror(errno));
+  _exit(RR_EXIT_INTERNAL);
+}
+
+static long next_run(void *user) {
+  Exec *e = user;
+  rr_Bench *b = e->b;
+  if (e->next >= b->nruns || rr_cli_interrupted) return -1;
+  rr_BenchRun *r = &b->runs[e->next];
   r->state = RR_RUN_RUNNING;
   r->started = rr_cli_now();
-  return 0;
+  return e->next++;
 }
 
 /* the worker's row, its exit, and its log (kept only when it says something) */
-static void finish_run(const rr_Bench *b, rr_BenchRun *r, int wstatus) {
-  char buf[2048], log[4096];
-  size_t len = 0;
-  ssize_t k;
-  while (len + 1 < sizeof buf && (k = read(r->fd, buf + len, sizeof buf - 1 - len)) != 0) {
-    if (k < 0 && errno == EINTR) continue;
-    if (k < 0) break;
-    len += (size_t)k;
-  }
+static void finish_run(const rr_Bench *b, rr_BenchRun *r, const rr_PoolOutcome *o) {
+  char buf[2048], log[4400], shown[4400];
+  size_t len = o->data ? (o->len < sizeof buf - 1 ? o->len : sizeof buf - 1) : 0;
+  if (len) memcpy(buf, o->data, len);
   buf[len] = '\0';
-  close(r->fd);
   r->state = RR_RUN_DONE;
-  double elapsed = rr_cli_now() - r->started;
-  r->exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
-  run_path(b, r, "log", log, sizeof log);
-  if (r->exit_code == 0 && rr_bench_parse_row(buf, r) == 0) {
+  int wstatus = o->wstatus;
+  r->exit_code = o->start_error ? RR_EXIT_INTERNAL : WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+  run_path(b, b->work, r, "log", log, sizeof log);
+  run_path(b, b->out, r, "log", shown, sizeof shown); /* where it will be */
+  if (!o->start_error && r->exit_code == 0 && rr_bench_parse_row(buf, r) == 0) {
     struct stat sb;
     if (stat(log, &sb) == 0 && sb.st_size == 0) remove(log);
     return;
   }
   r->have_row = 0;
-  snprintf(r->status, sizeof r->status, "failed");
-  r->wall_time = elapsed;
-  if (r->term_sent && !r->note[0])
-    snprintf(r->note, sizeof r->note, "stopped after %.0f s", elapsed);
-  else if (WIFSIGNALED(wstatus) && !r->note[0])
-    snprintf(r->note, sizeof r->note, "the worker died of signal %d (see %.80s)", WTERMSIG(wstatus), log);
-  else if (!r->note[0])
-    snprintf(r->note, sizeof r->note, "the worker exited with %d (see %.80s)", r->exit_code, log);
-}
-
-static rr_BenchRun *running_pid(rr_Bench *b, pid_t pid) {
-  for (int i = 0; i < b->nruns; i++)
-    if (b->runs[i].state == RR_RUN_RUNNING && b->runs[i].pid == pid) return &b->runs[i];
-  return NULL;
-}
-
-/* timeouts, and stopping everything on an interrupt */
-static void police(rr_Bench *b, int stop_all) {
-  double now = rr_cli_now();
-  for (int i = 0; i < b->nruns; i++) {
-    rr_BenchRun *r = &b->runs[i];
-    if (r->state != RR_RUN_RUNNING) continue;
-    int late = b->timeout > 0 && now - r->started > b->timeout;
-    if (!r->term_sent && (late || stop_all)) {
-      kill(r->pid, SIGTERM);
-      r->term_sent = 1;
-      r->term_time = now;
-      if (late) snprintf(r->note, sizeof r->note, "timed out after %.3g s (--timeout)", b->timeout);
-    } else if (r->term_sent == 1 && now - r->term_time > KILL_GRACE) {
-      kill(r->pid, SIGKILL);
-      r->term_sent = 2;
-    }
-  }
+  r->wall_time = o->elapsed;
+  r->term_sent = o->stopped || o->timed_out;
+  /* stopped by the user (SIGINT/SIGTERM reached the worker, or the bench
+   * passed it on): not a failure of the run */
+  int stopped = !o->timed_out && (o->stopped || rr_cli_interrupted || r->exit_code == RR_EXIT_INTERRUPTED);
+  snprintf(r->status, sizeof r->status, "%s", stopped ? "stopped" : "failed");
+  if (stopped) r->term_sent = 1;
+  if (o->start_error)
+    snprintf(r->note, sizeof r->note, "cannot start a worker: %s", strerror(o->start_error));
+  else if (o->timed_out)
+    snprintf(r->note, sizeof r->note, "timed out after %.3g s (--timeout)", b->timeout);
+  else if (stopped)
+    snprintf(r->note, sizeof r->note, "stopped by an interrupt after %.1f s", o->elapsed);
+  else if (WIFSIGNALED(wstatus))
+    snprintf(r->note, sizeof r->note, "the worker died of signal %d (see %.80s)", WTERMSIG(wstatus), shown);
+  else
+    snprintf(r->note, sizeof r->note, "the worker exited with %d (see %.80s)", r->exit_code, shown);
 }
 
 static void announce(const rr_Bench *b, const rr_BenchRun *r, int done, rr_Progress *pg) {
@@ -189,38 +171,44 @@ static void show_progress(const rr_Bench *b, int done, rr_Progress *pg) {
   rr_progress_update(pg, (double)done / (b->nruns > 0 ? b->nruns : 1), detail);
 }
 
+static void run_done(void *user, const rr_PoolOutcome *o) {
+  Exec *e = user;
+  rr_BenchRun *r = &e->b->runs[o->job];
+  finish_run(e->b, r, o);
+  announce(e->b, r, ++e->done, &e->pg);
+}
+
 int rr_bench_execute(rr_Bench *b) {
-  rr_Progress pg;
-  rr_progress_start(&pg, "rootless bench:", b->quiet);
-  int next = 0, running = 0, done = 0;
-  const struct timespec pause = {0, POLL_NS};
-  while (done < b->nruns) {
-    int stop = rr_cli_interrupted != 0;
-    while (!stop && running < b->jobs && next < b->nruns) {
-      rr_BenchRun *r = &b->runs[next++];
-      if (spawn_run(b, r) == 0) {
-        running++;
-        continue;
-      }
-      r->state = RR_RUN_DONE;
-      snprintf(r->status, sizeof r->status, "failed");
-      r->exit_code = RR_EXIT_INTERNAL;
-      announce(b, r, ++done, &pg);
-    }
-    if (stop && running == 0) break;
-    int wstatus;
-    pid_t pid = waitpid(-1, &wstatus, WNOHANG);
-    rr_BenchRun *r = pid > 0 ? running_pid(b, pid) : NULL;
-    if (r) {
-      finish_run(b, r, wstatus);
-      running--;
-      announce(b, r, ++done, &pg);
-      continue;
-    }
-    police(b, stop);
-    show_progress(b, done, &pg);
-    nanosleep(&pause, NULL);
+  Exec e = {b, 0, 0, {0}};
+  rr_progress_start(&e.pg, "rootless bench:", b->quiet);
+  rr_PoolConfig c;
+  memset(&c, 0, sizeof c);
+  c.kind = RR_POOL_PROCESSES;
+  c.workers = b->jobs;
+  c.depth = 0; /* a process for each run */
+  c.raw = 1;   /* its standard output is the row */
+  c.timeout = b->timeout;
+  c.grace = KILL_GRACE;
+  c.ctx = &e;
+  c.job = exec_run;
+  c.user = &e;
+  c.next = next_run;
+  c.done = run_done;
+  char err[256];
+  rr_Pool *p = rr_pool_create(&c, err, sizeof err);
+  if (!p) {
+    rr_cli_error("bench", "%s", err);
+    return RR_EXIT_INTERNAL;
   }
-  rr_progress_end(&pg);
+  int stopping = 0;
+  while (rr_pool_step(p, 100)) {
+    if (rr_cli_interrupted && !stopping) {
+      rr_pool_stop(p, 1); /* SIGTERM now, SIGKILL after the grace */
+      stopping = 1;
+    }
+    show_progress(b, e.done, &e.pg);
+  }
+  rr_pool_destroy(p);
+  rr_progress_end(&e.pg);
   return rr_cli_interrupted ? RR_EXIT_INTERRUPTED : 0;
 }

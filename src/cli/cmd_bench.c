@@ -29,7 +29,9 @@ static void usage(FILE *f) {
           "medians, ratios to Ipopt). A problem that does not load is reported by name and\n"
           "skipped; the rest still run. When none loads (a mistyped path, a --set that\n"
           "fails for every problem) nothing runs and nothing in DIR is touched. Each run's\n"
-          "plan result and messages are kept in DIR/runs/.\n\n"
+          "plan result and messages are kept in DIR/runs/. The run (bench.csv, summary.md\n"
+          "and runs/) is built beside them and replaces the earlier one whole at the end:\n"
+          "an interrupted or failed bench leaves the earlier run as it was.\n\n"
           "options:\n"
           "  --solvers LIST     comma-separated (default: all): ipopt, nlopt:cobyla, nlopt:bobyqa,\n"
           "                     nlopt:neldermead, nlopt:sbplx, nlopt:direct, nlopt:crs2, nlopt:isres\n"
@@ -332,32 +334,13 @@ static int make_runs(rr_Bench *b) {
         r->problem = p;
         r->solver = s;
         r->rep = k;
-        r->fd = -1;
       }
   return 0;
 }
 
 /* --- the output directory and the program ------------------------------------- */
 
-static int make_dir(const char *path) {
-  char buf[4096];
-  snprintf(buf, sizeof buf, "%s", path);
-  for (char *c = buf + 1; *c; c++) {
-    if (*c != '/') continue;
-    *c = '\0';
-    if (mkdir(buf, 0755) != 0 && errno != EEXIST) return -1;
-    *c = '/';
-  }
-  return mkdir(buf, 0755) != 0 && errno != EEXIST ? -1 : 0;
-}
-
-static int prepare_out(rr_Bench *b) {
-  char runs[4096];
-  snprintf(runs, sizeof runs, "%s/runs", b->out);
-  if (make_dir(b->out) != 0 || make_dir(runs) != 0) {
-    rr_cli_error("bench", "--out: cannot make %s: %s", runs, strerror(errno));
-    return -1;
-  }
+static int find_self(rr_Bench *b) {
   ssize_t n = readlink("/proc/self/exe", b->self, sizeof b->self - 1);
   if (n <= 0) {
     rr_cli_error("bench", "cannot find this program (/proc/self/exe): %s", strerror(errno));
@@ -417,21 +400,23 @@ static int run_bench(rr_Bench *b, const BenchArgs *a, int argc, char **argv) {
    * which may hold a committed bench, is left as it is */
   if (report_skips(b) != 0) return RR_EXIT_INPUT;
   if (code == RR_EXIT_INPUT) skipped++; /* a directory that could not be read */
-  if (prepare_out(b) != 0) return RR_EXIT_INPUT;
+  if (find_self(b) != 0 || rr_bench_rundir_begin(b) != 0) return RR_EXIT_INPUT;
   command_line(b, argc, argv);
   double t0 = rr_cli_now();
   if (rr_bench_execute(b) == RR_EXIT_INTERRUPTED) {
-    rr_cli_error("bench", "interrupted; no bench.csv or summary written");
+    rr_cli_error("bench", "interrupted; nothing written: the earlier run in %s, if any, is as it was",
+                 b->out);
     return RR_EXIT_INTERRUPTED;
   }
   b->elapsed = rr_cli_now() - t0;
-  char path[4200], err[512];
-  snprintf(path, sizeof path, "%s/bench.csv", b->out);
+  char path[4400], err[512];
+  snprintf(path, sizeof path, "%s/bench.csv", b->work);
   int bad = rr_bench_write_csv(b, path, err, sizeof err);
   if (!bad) {
-    snprintf(path, sizeof path, "%s/summary.md", b->out);
+    snprintf(path, sizeof path, "%s/summary.md", b->work);
     bad = rr_bench_write_summary(b, path, err, sizeof err);
   }
+  if (!bad) bad = rr_bench_rundir_commit(b, err, sizeof err);
   if (bad) {
     rr_cli_error("bench", "--out: %s", err);
     return RR_EXIT_INPUT;
@@ -460,6 +445,7 @@ int rr_cmd_bench(int argc, char **argv) {
     code = run_bench(&b, &a, argc, argv);
   }
   free(a.inputs);
+  rr_bench_rundir_discard(&b); /* an unfinished run directory */
   bench_free(&b);
   return code;
 }
