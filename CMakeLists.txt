@@ -124,6 +124,7 @@ add_executable(rootless_cli
   src/cli/cmd_library.c
   src/cli/library_build.c
   src/cli/library_mpi.c
+  src/cli/library_lock.c
 )
 set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)
 target_include_directories(rootless_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

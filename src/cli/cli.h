@@ -90,12 +90,18 @@ typedef struct rr_Progress {
   double start, last;     /* wall clock (s) */
   int tty, shown;
   int quiet;
+  int bar;                /* draw a bar of the fraction (set after start) */
+  double log_every;       /* not on a terminal: a plain line this often (s); 0: silent */
 } rr_Progress;
 
 void rr_progress_start(rr_Progress *p, const char *label, int quiet);
 /* Report the fraction done with a short detail; throttled to 5 Hz, drawn
- * only when stderr is a terminal and the work has run for a second. */
+ * only when stderr is a terminal and the work has run for a second (or as a
+ * line every log_every s when it is not). The ETA is extrapolated from the
+ * fraction. */
 void rr_progress_update(rr_Progress *p, double fraction, const char *detail);
+/* The same with the ETA given (s; negative: not known yet). */
+void rr_progress_report(rr_Progress *p, double fraction, double eta, const char *detail);
 void rr_progress_end(rr_Progress *p);
 
 /* --- trajectories (trajectory_csv.c) ------------------------------------------- */

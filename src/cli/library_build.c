@@ -9,100 +9,58 @@
  *              not established; forked workers share nothing)
  *   MPI ranks  (under mpirun: ranks > 0 take tasks from rank 0 and send the
  *              entries back; see library_mpi.c)
- * Local workers of either kind speak the same protocol over two pipes: a
- * task is a grid index (a long; -1 or end of file: stop), a reply an
- * rr_Reply. The writer keeps two tasks in flight per worker of a motion
- * library, so a worker never waits for a commit (one for targets, whose
- * entries take seconds: a queued task would only unbalance the work).
+ * Local workers of either kind are the worker pool's (pool.c): a task is a
+ * grid index, a reply an rr_Reply. The writer keeps two tasks in flight per
+ * worker of a motion library, so a worker never waits for a commit (one for
+ * targets, whose entries take seconds: a queued task would only unbalance
+ * the work). A worker process that dies is replaced (64 times at most); it
+ * dies with the build (PR_SET_PDEATHSIG).
  *
  * Resuming: the entries already stored are read first and skipped. Each
  * entry commits in its own transaction as its reply arrives, so a build
  * killed at any moment loses only the entries in flight, and the next run
- * computes exactly those. A lock file (FILE.db.lock, an fcntl lock) keeps a
- * second build off the same database. */
-#include <errno.h>
-#include <fcntl.h>
+ * computes exactly those. A lock file (FILE.db.lock, library_lock.c) keeps
+ * a second build off the same database. */
 #include <getopt.h>
 #include <math.h>
-#include <poll.h>
-#include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#ifdef __linux__
-#include <sys/prctl.h>
-#endif
 
 #include "cli/cli.h"
 #include "cli/library_build.h"
+#include "pool.h"
 
 /* tasks in flight per worker: 2 hides the commit behind the next entry of a
  * motion library (entries of milliseconds); a targets entry takes seconds,
  * and a second task queued behind a slow plan would only unbalance the work */
 enum { DEPTH = 2, MAX_RESPAWNS = 64 };
 
-typedef enum WorkerKind { W_THREAD = 0, W_PROCESS = 1 } WorkerKind;
-
-typedef struct Slot {
-  int rank;          /* 0: a local worker; > 0: an MPI rank */
-  int task_fd;       /* local: the parent writes tasks here (-1: closed) */
-  int result_fd;     /* local: and reads replies here */
-  pid_t pid;         /* process workers */
-  pthread_t thread;  /* thread workers */
-  int alive, has_thread;
+typedef struct Rank {
+  int rank;          /* an MPI rank > 0 */
   int inflight;      /* tasks sent whose replies have not arrived */
-  long queue[DEPTH]; /* those tasks, oldest first */
-} Slot;
+} Rank;
 
 typedef struct Build {
   const rr_Problem *spec;
   rr_Library *lib;
   const char *db;
-  WorkerKind kind;
+  rr_PoolKind kind;
   int jobs, nranks, quiet, depth, sync_full;
   long size, limit;
   long *todo, ntodo, next;
   long stored, failed, already, lost;
-  int fatal, stopping, respawns;
+  int fatal, stopping;
   char fatal_msg[1024];
-  Slot *slots;
-  int nslots;
+  rr_Pool *pool;     /* the local workers */
+  Rank *ranks;       /* the remote ones */
+  int nremote;
   rr_Reply *reply;   /* scratch for one reply */
-  double t0, last_show;
-  int tty, shown;
+  double t0;
+  rr_Progress pg;
 } Build;
-
-/* --- pipes ------------------------------------------------------------------------------ */
-
-static int write_full(int fd, const void *buf, size_t n) {
-  const char *p = buf;
-  while (n > 0) {
-    ssize_t w = write(fd, p, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return -1;
-    p += w;
-    n -= (size_t)w;
-  }
-  return 0;
-}
-
-/* 0: all n bytes; 1: end of file before the first byte; -1: error or a short read */
-static int read_full(int fd, void *buf, size_t n) {
-  char *p = buf;
-  size_t got = 0;
-  while (got < n) {
-    ssize_t r = read(fd, p + got, n - got);
-    if (r < 0 && errno == EINTR) continue;
-    if (r < 0) return -1;
-    if (r == 0) return got == 0 ? 1 : -1;
-    got += (size_t)r;
-  }
-  return 0;
-}
 
 /* --- workers ------------------------------------------------------------------------------ */
 
@@ -123,149 +81,44 @@ void rr_library_reply(rr_LibraryWorker *w, const char *werr, long idx, rr_Reply 
     snprintf(r->err, sizeof r->err, "entry %ld: %s", idx, rr_status_str(st));
 }
 
-/* a worker's life: tasks in, replies out, until the task pipe ends */
-static void worker_loop(const rr_Problem *spec, int tfd, int rfd) {
-  char err[512] = "";
-  rr_LibraryWorker *w = rr_library_worker_create(spec, err, (int)sizeof err);
-  rr_Reply *r = calloc(1, sizeof *r); /* every byte defined: it goes through a pipe or MPI whole */
-  long idx;
-  while (r && read_full(tfd, &idx, sizeof idx) == 0 && idx >= 0) {
-    rr_library_reply(w, err, idx, r);
-    if (write_full(rfd, r, sizeof *r) != 0) break;
-  }
-  free(r);
-  rr_library_worker_destroy(w);
+/* a worker's state: its rr_LibraryWorker (or why there is none) and a reply */
+typedef struct WorkerState {
+  rr_LibraryWorker *w;
+  char err[400];
+  rr_Reply r; /* every byte defined: it goes through a socket or MPI whole */
+} WorkerState;
+
+static void *worker_begin(void *ctx) {
+  WorkerState *s = calloc(1, sizeof *s);
+  if (s) s->w = rr_library_worker_create(((const Build *)ctx)->spec, s->err, (int)sizeof s->err);
+  return s;
 }
 
-typedef struct ThreadArg {
-  const rr_Problem *spec;
-  int tfd, rfd;
-} ThreadArg;
-
-static void *thread_main(void *arg) {
-  ThreadArg a = *(ThreadArg *)arg;
-  free(arg);
-  worker_loop(a.spec, a.tfd, a.rfd);
-  close(a.tfd);
-  close(a.rfd);
-  return NULL;
+static void worker_end(void *state) {
+  WorkerState *s = state;
+  if (s) rr_library_worker_destroy(s->w);
+  free(s);
 }
 
-/* Start local worker s (its pipes and its thread or process). */
-static int start_worker(Build *b, Slot *s, char *err, size_t errlen) {
-  int tp[2], rp[2];
-  memset(s, 0, sizeof *s);
-  s->task_fd = s->result_fd = -1;
-  if (pipe(tp) != 0) goto fail;
-  if (pipe(rp) != 0) {
-    close(tp[0]);
-    close(tp[1]);
-    goto fail;
-  }
-  if (b->kind == W_THREAD) {
-    ThreadArg *a = malloc(sizeof *a);
-    if (a) *a = (ThreadArg){b->spec, tp[0], rp[1]};
-    if (!a || pthread_create(&s->thread, NULL, thread_main, a) != 0) {
-      free(a);
-      close(tp[0]), close(tp[1]), close(rp[0]), close(rp[1]);
-      goto fail;
-    }
-    s->has_thread = 1;
-  } else {
-    fflush(NULL);
-    pid_t pid = fork();
-    if (pid < 0) {
-      close(tp[0]), close(tp[1]), close(rp[0]), close(rp[1]);
-      goto fail;
-    }
-    if (pid == 0) {
-#ifdef __linux__
-      prctl(PR_SET_PDEATHSIG, SIGKILL); /* no orphan keeps computing after a kill -9 */
-#endif
-      if (getppid() == 1) _exit(1);
-      close(tp[1]);
-      close(rp[0]);
-      for (int i = 0; i < b->nslots; i++) {
-        if (b->slots[i].task_fd >= 0) close(b->slots[i].task_fd);
-        if (b->slots[i].result_fd >= 0) close(b->slots[i].result_fd);
-      }
-      /* never touch the parent's database connection: compute and go */
-      worker_loop(b->spec, tp[0], rp[1]);
-      _exit(0);
-    }
-    s->pid = pid;
-    close(tp[0]);
-    close(rp[1]);
-    s->task_fd = tp[1];
-    s->result_fd = rp[0];
-    s->alive = 1;
-    return 0;
-  }
-  s->task_fd = tp[1];
-  s->result_fd = rp[0];
-  s->alive = 1;
-  return 0;
-fail:
-  snprintf(err, errlen, "cannot start a worker: %s", strerror(errno));
-  return -1;
-}
-
-static void close_tasks(Slot *s) {
-  if (s->rank == 0 && s->task_fd >= 0) {
-    close(s->task_fd);
-    s->task_fd = -1;
-  }
-}
-
-/* Wait for a local worker to end (its task pipe closed). */
-static void reap(Build *b, Slot *s, int *status) {
-  close_tasks(s);
-  if (s->result_fd >= 0) close(s->result_fd);
-  s->result_fd = -1;
-  if (b->kind == W_THREAD && s->has_thread) {
-    pthread_join(s->thread, NULL);
-    s->has_thread = 0;
-  } else if (b->kind == W_PROCESS && s->pid > 0) {
-    int st = 0;
-    while (waitpid(s->pid, &st, 0) < 0 && errno == EINTR) {
-    }
-    if (status) *status = st;
-    s->pid = 0;
-  }
-  s->alive = 0;
+/* never touches the parent's database connection: compute and reply */
+static void worker_job(void *state, long idx, rr_PoolChannel *ch) {
+  WorkerState *s = state;
+  if (!s) return; /* no memory: a reply of nothing, an error below */
+  rr_library_reply(s->w, s->err, idx, &s->r);
+  rr_pool_result(ch, &s->r, sizeof s->r);
 }
 
 /* --- progress ------------------------------------------------------------------------------ */
 
-static void show(Build *b, int last) {
-  if (b->quiet) return;
-  double now = rr_cli_now(), el = now - b->t0;
-  if (!last && now - b->last_show < (b->tty ? 0.2 : 10.0)) return;
-  b->last_show = now;
+static void show(Build *b) {
+  double el = rr_cli_now() - b->t0;
   long done = b->already + b->stored, total = b->size;
   double frac = total > 0 ? (double)done / (double)total : 1.0;
   double rate = el > 0 ? b->stored / el : 0.0;
   long left = b->ntodo - b->stored - b->lost; /* of this run's, not yet stored */
-  double eta = rate > 0 ? left / rate : 0.0;
-  char eta_s[32];
-  if (rate > 0) snprintf(eta_s, sizeof eta_s, "%.0f s", ceil(eta));
-  else snprintf(eta_s, sizeof eta_s, "?");
-  if (b->tty) {
-    char bar[31];
-    int fill = (int)(frac * 30.0);
-    for (int i = 0; i < 30; i++) bar[i] = i < fill ? '#' : '.';
-    bar[30] = '\0';
-    fprintf(stderr, "\r[%s] %5.1f%%  %ld/%ld  %.2f entries/s  ETA %s\033[K", bar, 100.0 * frac, done,
-            total, rate, eta_s);
-    b->shown = 1;
-    if (last) {
-      fputc('\n', stderr);
-      b->shown = 0;
-    }
-  } else if (!last) {
-    fprintf(stderr, "rootless library build: %ld/%ld entries (%.1f%%), %.2f entries/s, ETA %s\n",
-            done, total, 100.0 * frac, rate, eta_s);
-  }
+  char detail[128];
+  snprintf(detail, sizeof detail, "%ld/%ld entries, %.2f entries/s", done, total, rate);
+  rr_progress_report(&b->pg, frac, rate > 0 ? ceil(left / rate) : -1.0, detail);
 }
 
 /* --- the writer ------------------------------------------------------------------------------ */
@@ -276,12 +129,8 @@ static void set_fatal(Build *b, const char *msg) {
   snprintf(b->fatal_msg, sizeof b->fatal_msg, "%s", msg);
 }
 
-/* One reply from slot s. */
-static void handle(Build *b, Slot *s, const rr_Reply *r) {
-  if (s->inflight > 0) {
-    memmove(s->queue, s->queue + 1, (size_t)(DEPTH - 1) * sizeof s->queue[0]);
-    s->inflight--;
-  }
+/* One reply, from a local worker or a rank. */
+static void handle(Build *b, const rr_Reply *r) {
   if (r->code == RR_REPLY_INTERRUPTED) return; /* left for the next run */
   if (r->code == RR_REPLY_ERROR) {
     char msg[700];
@@ -299,6 +148,26 @@ static void handle(Build *b, Slot *s, const rr_Reply *r) {
     b->failed++;
 }
 
+static long next_task(void *user) {
+  Build *b = user;
+  return !b->stopping && b->next < b->ntodo ? b->todo[b->next++] : -1;
+}
+
+/* a local worker's reply, or a task its worker took with it */
+static void local_done(void *user, const rr_PoolOutcome *o) {
+  Build *b = user;
+  if (o->data && o->len == sizeof *b->reply) {
+    memcpy(b->reply, o->data, sizeof *b->reply);
+    handle(b, b->reply);
+  } else if (o->ended) {
+    b->lost++; /* left for the next run (not retried now: it may be what killed it) */
+  } else {
+    char msg[128];
+    snprintf(msg, sizeof msg, "entry %ld: its worker sent no reply (out of memory?)", o->job);
+    set_fatal(b, msg);
+  }
+}
+
 static const char *death_text(int status, char *buf, size_t n) {
   if (WIFSIGNALED(status)) snprintf(buf, n, "killed by signal %d", WTERMSIG(status));
   else if (WIFEXITED(status)) snprintf(buf, n, "exited with code %d", WEXITSTATUS(status));
@@ -306,180 +175,93 @@ static const char *death_text(int status, char *buf, size_t n) {
   return buf;
 }
 
-/* A local worker ended without being told to: its tasks in flight are left
- * for the next run (not retried now, in case they are what killed it), and
- * a process is replaced. */
-static void died(Build *b, Slot *s) {
-  int status = 0;
-  long first = s->inflight > 0 ? s->queue[0] : -1, pid = (long)s->pid;
-  int lost = s->inflight;
-  reap(b, s, &status);
-  b->lost += lost;
-  if (b->stopping) return;
+static void local_died(void *user, pid_t pid, int wstatus, long first, int n, int respawned) {
+  Build *b = user;
+  (void)respawned;
+  if (b->stopping || b->quiet) return;
   char how[64];
-  if (!b->quiet) {
-    if (b->shown) fputc('\n', stderr);
-    b->shown = 0;
-    fprintf(stderr,
-            "rootless library build: a worker (pid %ld) %s; %d entr%s (from %ld) left for the next run\n",
-            pid, death_text(status, how, sizeof how), lost, lost == 1 ? "y" : "ies", first);
-  }
-  char err[256];
-  if (b->kind == W_PROCESS && b->respawns < MAX_RESPAWNS && start_worker(b, s, err, sizeof err) == 0)
-    b->respawns++;
+  rr_progress_end(&b->pg);
+  fprintf(stderr,
+          "rootless library build: a worker (pid %ld) %s; %d entr%s (from %ld) left for the next run\n",
+          (long)pid, death_text(wstatus, how, sizeof how), n, n == 1 ? "y" : "ies", first);
 }
 
-static int slot_busy(const Build *b) {
-  for (int i = 0; i < b->nslots; i++)
-    if (b->slots[i].alive && b->slots[i].inflight > 0) return 1;
+static int start_pool(Build *b, int nlocal, char *err, size_t errlen) {
+  rr_PoolConfig c;
+  memset(&c, 0, sizeof c);
+  c.kind = b->kind;
+  c.workers = nlocal;
+  c.depth = b->depth;
+  c.max_respawns = MAX_RESPAWNS;
+  c.ctx = b; /* the workers read b->spec alone */
+  c.begin = worker_begin;
+  c.end = worker_end;
+  c.job = worker_job;
+  c.user = b;
+  c.next = next_task;
+  c.done = local_done;
+  c.died = local_died;
+  b->pool = rr_pool_create(&c, err, errlen);
+  return b->pool ? 0 : -1;
+}
+
+static int ranks_busy(const Build *b) {
+  for (int i = 0; i < b->nremote; i++)
+    if (b->ranks[i].inflight > 0) return 1;
   return 0;
 }
 
-static int any_alive(const Build *b) {
-  for (int i = 0; i < b->nslots; i++)
-    if (b->slots[i].alive) return 1;
-  return 0;
-}
-
-static void dispatch(Build *b) {
-  for (int i = 0; i < b->nslots; i++) {
-    Slot *s = &b->slots[i];
-    while (s->alive && s->inflight < b->depth && b->next < b->ntodo) {
-      long idx = b->todo[b->next];
-      int ok = s->rank == 0 ? write_full(s->task_fd, &idx, sizeof idx) == 0
-                            : rr_mpi_send_task(s->rank, idx) == 0;
-      if (!ok) {
-        if (s->rank > 0) set_fatal(b, "MPI: cannot send a task");
-        else died(b, s);
-        break;
+static void dispatch_ranks(Build *b) {
+  for (int i = 0; i < b->nremote; i++) {
+    Rank *r = &b->ranks[i];
+    while (r->inflight < b->depth && b->next < b->ntodo) {
+      if (rr_mpi_send_task(r->rank, b->todo[b->next]) != 0) {
+        set_fatal(b, "MPI: cannot send a task");
+        return;
       }
-      s->queue[s->inflight++] = idx;
+      r->inflight++;
       b->next++;
     }
   }
 }
 
-/* Stop handing out work; ask every worker to end after what it holds. */
+/* Stop handing out work; ask every worker to end after what it holds (and
+ * the local processes to stop now, after an interrupt). */
 static void stop_all(Build *b) {
   b->stopping = 1;
-  for (int i = 0; i < b->nslots; i++) {
-    Slot *s = &b->slots[i];
-    if (!s->alive) continue;
-    if (s->rank == 0) {
-      close_tasks(s);
-      if (rr_cli_interrupted && b->kind == W_PROCESS && s->pid > 0) kill(s->pid, SIGTERM);
-    }
-  }
+  if (b->pool) rr_pool_stop(b->pool, rr_cli_interrupted && b->kind == RR_POOL_PROCESSES);
 }
 
-static void read_local(Build *b, Slot *s) {
-  int rc = read_full(s->result_fd, b->reply, sizeof *b->reply);
-  if (rc != 0) {
-    died(b, s);
-    return;
+static void poll_ranks(Build *b) {
+  int from = 0, got;
+  while ((got = rr_mpi_poll_reply(b->reply, &from)) == 1) {
+    for (int i = 0; i < b->nremote; i++)
+      if (b->ranks[i].rank == from && b->ranks[i].inflight > 0) b->ranks[i].inflight--;
+    handle(b, b->reply);
   }
-  handle(b, s, b->reply);
+  if (got < 0) set_fatal(b, "MPI: cannot receive a reply");
 }
 
 static void run(Build *b) {
-  struct pollfd *pfd = calloc((size_t)b->nslots + 1, sizeof *pfd);
-  int *which = calloc((size_t)b->nslots + 1, sizeof *which);
   double stop_time = 0;
-  if (!pfd || !which) {
-    set_fatal(b, "out of memory");
-    free(pfd);
-    free(which);
-    return;
-  }
   for (;;) {
     if ((rr_cli_interrupted || b->fatal) && !b->stopping) {
       stop_all(b);
       stop_time = rr_cli_now();
     }
-    if (!b->stopping) dispatch(b);
-    if (!slot_busy(b) && (b->stopping || b->next >= b->ntodo)) break;
-    if (!any_alive(b)) {
+    if (!b->stopping) dispatch_ranks(b);
+    if (b->pool) rr_pool_step(b->pool, b->nranks > 1 ? 2 : 200);
+    if (b->nranks > 1) poll_ranks(b);
+    int busy = (b->pool && rr_pool_inflight(b->pool) > 0) || ranks_busy(b);
+    if (!busy && (b->stopping || b->next >= b->ntodo)) break;
+    if ((!b->pool || rr_pool_alive(b->pool) == 0) && b->nremote == 0) {
       set_fatal(b, "every worker died");
       break;
     }
     /* remote ranks of an interrupted run may be gone: do not wait for ever */
     if (b->stopping && b->nranks > 1 && rr_cli_now() - stop_time > 5.0) break;
-    int n = 0;
-    for (int i = 0; i < b->nslots; i++)
-      if (b->slots[i].alive && b->slots[i].rank == 0) {
-        pfd[n].fd = b->slots[i].result_fd;
-        pfd[n].events = POLLIN;
-        which[n++] = i;
-      }
-    int rc = poll(pfd, (nfds_t)n, b->nranks > 1 ? 2 : 200);
-    for (int k = 0; rc > 0 && k < n; k++)
-      if (pfd[k].revents & (POLLIN | POLLHUP | POLLERR)) read_local(b, &b->slots[which[k]]);
-    if (b->nranks > 1) {
-      int from = 0, got;
-      while ((got = rr_mpi_poll_reply(b->reply, &from)) == 1) {
-        Slot *s = NULL;
-        for (int i = 0; i < b->nslots; i++)
-          if (b->slots[i].rank == from) s = &b->slots[i];
-        if (s) handle(b, s, b->reply);
-      }
-      if (got < 0) set_fatal(b, "MPI: cannot receive a reply");
-    }
-    show(b, 0);
+    show(b);
   }
-  free(pfd);
-  free(which);
-}
-
-/* --- the lock file --------------------------------------------------------------------------- */
-
-/* An fcntl write lock on DB.lock, made sure to be on the file that is at
- * that path (a build that ends removes it). */
-static int take_lock(const char *db, char *path, size_t n, int *fd_out) {
-  snprintf(path, n, "%s.lock", db);
-  for (int tries = 0; tries < 20; tries++) {
-    int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0) {
-      rr_cli_error("library", "%s: cannot create the lock file: %s", path, strerror(errno));
-      return RR_EXIT_INPUT;
-    }
-    struct flock fl;
-    memset(&fl, 0, sizeof fl);
-    fl.l_type = F_WRLCK;
-    fl.l_whence = SEEK_SET;
-    if (fcntl(fd, F_SETLK, &fl) != 0) {
-      int e = errno;
-      memset(&fl, 0, sizeof fl);
-      fl.l_type = F_WRLCK;
-      fl.l_whence = SEEK_SET;
-      long pid = fcntl(fd, F_GETLK, &fl) == 0 && fl.l_type != F_UNLCK ? (long)fl.l_pid : -1;
-      close(fd);
-      if (e == EACCES || e == EAGAIN) {
-        rr_cli_error("library", "%s: another build (pid %ld) is writing this database", db, pid);
-        return RR_EXIT_INPUT;
-      }
-      rr_cli_error("library", "%s: cannot lock: %s", path, strerror(e));
-      return RR_EXIT_INPUT;
-    }
-    struct stat a, c;
-    if (fstat(fd, &a) == 0 && stat(path, &c) == 0 && a.st_dev == c.st_dev && a.st_ino == c.st_ino) {
-      char pid[32];
-      int len = snprintf(pid, sizeof pid, "%ld\n", (long)getpid());
-      if (ftruncate(fd, 0) == 0 && write_full(fd, pid, (size_t)len) != 0) {
-        /* the pid in the file is for people; the lock is what counts */
-      }
-      *fd_out = fd;
-      return 0;
-    }
-    close(fd); /* removed by a build that just ended: take the new one */
-  }
-  rr_cli_error("library", "%s: cannot take the lock", path);
-  return RR_EXIT_INTERNAL;
-}
-
-static void drop_lock(const char *path, int fd) {
-  if (fd < 0) return;
-  unlink(path);
-  close(fd);
 }
 
 /* --- the command ---------------------------------------------------------------------------- */
@@ -587,11 +369,11 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
                  (*spec)->source);
     return RR_EXIT_INPUT;
   }
-  b->kind = (*spec)->library.kind == RR_LIBRARY_TARGETS ? W_PROCESS : W_THREAD;
+  b->kind = (*spec)->library.kind == RR_LIBRARY_TARGETS ? RR_POOL_PROCESSES : RR_POOL_THREADS;
   b->depth = (*spec)->library.kind == RR_LIBRARY_TARGETS ? 1 : DEPTH;
   if (ba->workers) {
     if (!strcmp(ba->workers, "processes") || !strcmp(ba->workers, "process")) {
-      b->kind = W_PROCESS;
+      b->kind = RR_POOL_PROCESSES;
     } else if (!strcmp(ba->workers, "threads") || !strcmp(ba->workers, "thread")) {
       if ((*spec)->library.kind == RR_LIBRARY_TARGETS) {
         rr_cli_error("library build",
@@ -599,7 +381,7 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
                      "are not known to be thread-safe; it uses worker processes");
         return RR_EXIT_INPUT;
       }
-      b->kind = W_THREAD;
+      b->kind = RR_POOL_THREADS;
     } else {
       rr_cli_error("library build", "--workers: expected threads or processes, got '%s'", ba->workers);
       return RR_EXIT_INPUT;
@@ -629,8 +411,7 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   b.db = ba.db;
   b.quiet = a.quiet;
   b.nranks = nranks;
-  b.tty = isatty(fileno(stderr));
-  code = take_lock(b.db, lockpath, sizeof lockpath, &lockfd);
+  code = rr_library_take_lock(b.db, lockpath, sizeof lockpath, &lockfd);
   if (code != 0) goto out;
   rr_Status st = rr_library_create(b.db, spec, &b.lib, err, (int)sizeof err);
   if (st != RR_OK) {
@@ -687,24 +468,23 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   }
   /* the workers: jobs local ones, then one slot per remote rank */
   int nlocal = b.ntodo > 0 ? (b.jobs < b.ntodo ? b.jobs : (int)b.ntodo) : 0;
-  b.slots = calloc((size_t)nlocal + (size_t)nranks, sizeof *b.slots);
-  if (!b.slots) {
+  b.ranks = calloc((size_t)nranks, sizeof *b.ranks);
+  if (!b.ranks) {
     code = RR_EXIT_INTERNAL;
     goto out;
   }
-  signal(SIGPIPE, SIG_IGN);
   /* worker processes are forked with the database closed, so that none holds
    * a copy of the connection (the lock file stays held) */
-  if (b.kind == W_PROCESS && nlocal > 0) {
+  if (b.kind == RR_POOL_PROCESSES && nlocal > 0) {
     rr_library_close(b.lib);
     b.lib = NULL;
   }
-  for (int i = 0; i < nlocal; i++, b.nslots++)
-    if (start_worker(&b, &b.slots[i], err, sizeof err) != 0) {
-      rr_cli_error("library build", "%s", err);
-      code = RR_EXIT_INTERNAL;
-      goto stop;
-    }
+  signal(SIGPIPE, SIG_IGN);
+  if (nlocal > 0 && start_pool(&b, nlocal, err, sizeof err) != 0) {
+    rr_cli_error("library build", "%s", err);
+    code = RR_EXIT_INTERNAL;
+    goto stop;
+  }
   if (!b.lib) {
     st = rr_library_create(b.db, spec, &b.lib, err, (int)sizeof err);
     if (st == RR_OK && rr_library_set_sync(b.lib, b.sync_full) != RR_OK) st = RR_ERR_IO;
@@ -714,12 +494,11 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
       goto stop;
     }
   }
-  for (int r = 1; r < nranks; r++, b.nslots++) {
-    b.slots[b.nslots].rank = r;
-    b.slots[b.nslots].alive = 1;
-    b.slots[b.nslots].task_fd = b.slots[b.nslots].result_fd = -1;
+  for (int r = 1; r < nranks; r++) {
+    b.ranks[b.nremote].rank = r;
+    b.ranks[b.nremote++].inflight = 0;
   }
-  const char *wk = b.kind == W_THREAD ? "threads" : "processes";
+  const char *wk = b.kind == RR_POOL_THREADS ? "threads" : "processes";
   if (rr_library_run_begin(b.lib, b.jobs, nranks, wk, &run_id) != RR_OK) {
     rr_cli_error("library build", "%s", rr_library_error(b.lib));
     code = RR_EXIT_INPUT;
@@ -729,19 +508,19 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
     fprintf(stderr,
             "rootless library build: %s (%s, %ld entries): %ld stored, %ld to compute with %d %s",
             b.db, rr_library_kind_str(spec->library.kind), b.size, b.already, b.ntodo, nlocal,
-            nlocal == 1 ? (b.kind == W_THREAD ? "thread" : "process") : wk);
+            nlocal == 1 ? (b.kind == RR_POOL_THREADS ? "thread" : "process") : wk);
   if (!b.quiet && nranks > 1) fprintf(stderr, " and %d MPI rank%s", nranks - 1, nranks > 2 ? "s" : "");
   if (!b.quiet && !b.sync_full) fprintf(stderr, " (sync normal)");
   if (!b.quiet) fputc('\n', stderr);
-  b.t0 = b.last_show = rr_cli_now();
+  b.t0 = rr_cli_now();
+  rr_progress_start(&b.pg, "rootless library build:", b.quiet);
+  b.pg.bar = 1;
+  b.pg.log_every = 10.0; /* not on a terminal: a line every 10 s */
   run(&b);
-  if (b.tty) show(&b, 1); /* the bar as it ends */
 stop:
-  for (int i = 0; i < b.nslots; i++)
-    if (b.slots[i].rank == 0 && (b.slots[i].alive || b.slots[i].has_thread || b.slots[i].pid > 0))
-      reap(&b, &b.slots[i], NULL);
-  if (b.shown) fputc('\n', stderr);
-  b.shown = 0;
+  rr_pool_destroy(b.pool); /* each worker ends after what it holds, and is reaped */
+  b.pool = NULL;
+  rr_progress_end(&b.pg);
   if (code == 0) {
     double el = rr_cli_now() - b.t0;
     long left = b.size - b.already - b.stored;
@@ -776,12 +555,12 @@ out:
       for (int r = 1; r < nranks; r++) rr_mpi_send_task(r, -1);
     }
   }
-  free(b.slots);
+  free(b.ranks);
   free(b.todo);
   free(b.reply);
   free(done);
   rr_library_close(b.lib);
-  drop_lock(lockpath, lockfd);
+  rr_library_drop_lock(lockpath, lockfd);
   rr_problem_free(spec);
   rr_cli_args_free(&a);
   return code;

@@ -30,6 +30,12 @@ void rr_library_reply(rr_LibraryWorker *w, const char *werr, long idx, rr_Reply 
  * nranks > 1, the remote ranks. Returns the exit code. */
 int rr_library_build_main(int argc, char **argv, int rank, int nranks);
 
+/* The lock file DB.lock (library_lock.c): taken (0, the fd in *fd_out and
+ * its path in path) or refused with a message on stderr (the exit code). */
+int rr_library_take_lock(const char *db, char *path, size_t n, int *fd_out);
+/* Remove and release it (fd < 0: nothing). */
+void rr_library_drop_lock(const char *path, int fd);
+
 /* --- MPI (library_mpi.c; stubs without ROOTLESS_HAVE_MPI) ------------------------ */
 
 /* 1 when built with MPI. */
