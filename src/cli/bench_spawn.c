@@ -121,9 +121,9 @@ static void finish_run(const rr_Bench *b, rr_BenchRun *r, const rr_PoolOutcome *
   r->have_row = 0;
   r->wall_time = o->elapsed;
   r->term_sent = o->stopped || o->timed_out;
-  /* stopped by the user (SIGINT/SIGTERM reached the worker, or the bench
-   * passed it on): not a failure of the run */
-  int stopped = !o->timed_out && (o->stopped || rr_cli_interrupted || r->exit_code == RR_EXIT_INTERRUPTED);
+  /* stopped by the user (SIGINT/SIGTERM to the bench, which passed it on, or
+   * to its whole process group): not a failure of the run */
+  int stopped = !o->timed_out && (o->stopped || rr_cli_interrupted);
   snprintf(r->status, sizeof r->status, "%s", stopped ? "stopped" : "failed");
   if (stopped) r->term_sent = 1;
   if (o->start_error)
