@@ -79,7 +79,16 @@ add_library(rootless
   src/sim_cvodes.c
   src/linsol_structured.c
   src/sundials_fast.c
-  src/problem_yaml.c
+  src/read_bounded.c
+  src/problem_schema.c
+  src/problem_grid.c
+  src/problem_doc.c
+  src/problem_override.c
+  src/problem_read.c
+  src/problem_write.c
+  src/problem_plan.c
+  src/trajectory_csv.c
+  src/run.c
   src/shooting.c
   src/shooting_lift.c
   src/shooting_abs.c
@@ -94,6 +103,8 @@ add_library(rootless
   src/library_grid.c
   src/library_eval.c
   src/library_db.c
+  src/library_rows.c
+  src/library_query.c
 )
 add_library(rootless::rootless ALIAS rootless)
 target_include_directories(rootless
@@ -116,9 +127,10 @@ add_executable(rootless_cli
   src/cli/main.c
   src/cli/args.c
   src/cli/atomic_file.c
+  src/cli/interrupt.c
+  src/cli/outputs.c
   src/cli/progress.c
   src/cli/run.c
-  src/cli/trajectory_csv.c
   src/cli/cmd_simulate.c
   src/cli/cmd_analyze.c
   src/cli/cmd_plan.c
@@ -131,13 +143,14 @@ add_executable(rootless_cli
   src/cli/body_geometry.c
   src/cli/figure_opts.c
   src/cli/gnuplot.c
+  src/cli/gnuplot_text.c
   src/cli/cmd_plot.c
   src/cli/animate_html.c
   src/cli/cmd_animate.c
   src/cli/cmd_library.c
   src/cli/library_build.c
-  src/cli/library_mpi.c
   src/cli/library_lock.c
+  src/cli/library_mpi.c
 )
 set_target_properties(rootless_cli PROPERTIES OUTPUT_NAME rootless)
 target_include_directories(rootless_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

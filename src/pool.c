@@ -163,6 +163,7 @@ static void child_setup(rr_Pool *p) {
   __fpurge(stdout);
   __fpurge(stderr);
 #endif
+  if (p->c.after_fork) p->c.after_fork(p->c.ctx);
 }
 
 static void child_exit(void) {

@@ -68,6 +68,7 @@ typedef struct rr_PoolConfig {
   int max_respawns;     /* long-lived processes that die are replaced this often */
   /* the worker's side */
   void *ctx;
+  void (*after_fork)(void *ctx); /* in a forked worker first (close what is the parent's alone) */
   void *(*begin)(void *ctx); /* a long-lived worker's state, made in the worker; NULL: ctx */
   void (*end)(void *state);
   rr_PoolJobFn job;

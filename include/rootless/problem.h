@@ -177,6 +177,30 @@ char *rr_problem_to_json(const rr_Problem *p);
 /* The problem's constant gait: *out points at p->gait, so p must outlive it. */
 rr_Status rr_problem_gait(const rr_Problem *p, rr_Gait *out);
 
+/* The planning problem of p for m (a model made from p->model): p's gait as
+ * the initial guess, its phase0, initial head pose, nominal rates and
+ * target, no warm start. *out points into p and m, which must outlive it. */
+void rr_problem_plan_input(const rr_Problem *p, const rr_Model *m, rr_PlanProblem *out);
+
+/* Plan p with its plan options (rr_plan), on a model made and destroyed
+ * here, from warm's gait when warm (a previous result) is not NULL. *out is
+ * always initialized (rr_plan_result_free is safe); otherwise as rr_plan. */
+rr_Status rr_problem_plan(const rr_Problem *p, const rr_PlanResult *warm, rr_PlanCallback cb,
+                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                          char *err, int errlen);
+
+/* Is an angle (rad) beyond 2 pi in magnitude, as one given in degrees by
+ * mistake would be? 1 and "KEY: VALUE rad is beyond 2 pi: given in degrees?"
+ * in msg (len bytes; may be NULL), else 0. NaN (a free component) is not. */
+int rr_angle_suspicious(const char *key, double value, char *msg, size_t len);
+
+/* The warnings of a loaded problem, one call of warn(user, message) each
+ * (warn may be NULL), their number returned: every angle key (rad, the
+ * schema's; a pose's phi) beyond 2 pi, and gait.amplitude + |gait.offset|
+ * beyond plan.joint_limit. Warnings, not errors: the problem still runs. */
+int rr_problem_warnings(const rr_Problem *p, void (*warn)(void *user, const char *msg),
+                        void *user);
+
 #ifdef __cplusplus
 }
 #endif

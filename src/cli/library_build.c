@@ -19,8 +19,8 @@
  * Resuming: the entries already stored are read first and skipped. Each
  * entry commits in its own transaction as its reply arrives, so a build
  * killed at any moment loses only the entries in flight, and the next run
- * computes exactly those. A lock file (FILE.db.lock, library_lock.c) keeps
- * a second build off the same database. */
+ * computes exactly those. A lock on the database file itself
+ * (library_lock.c) keeps a second build off it, whatever name it is given. */
 #include <getopt.h>
 #include <math.h>
 #include <signal.h>
@@ -60,6 +60,7 @@ typedef struct Build {
   rr_Reply *reply;   /* scratch for one reply */
   double t0;
   rr_Progress pg;
+  int lock_fd;       /* library_lock.c's lock on the database, or -1 */
 } Build;
 
 /* --- workers ------------------------------------------------------------------------------ */
@@ -98,6 +99,12 @@ static void worker_end(void *state) {
   WorkerState *s = state;
   if (s) rr_library_worker_destroy(s->w);
   free(s);
+}
+
+/* in a forked worker: the lock stays the parent's alone */
+static void worker_after_fork(void *ctx) {
+  const Build *b = ctx;
+  if (b->lock_fd >= 0) close(b->lock_fd);
 }
 
 /* never touches the parent's database connection: compute and reply */
@@ -194,6 +201,7 @@ static int start_pool(Build *b, int nlocal, char *err, size_t errlen) {
   c.depth = b->depth;
   c.max_respawns = MAX_RESPAWNS;
   c.ctx = b; /* the workers read b->spec alone */
+  c.after_fork = worker_after_fork;
   c.begin = worker_begin;
   c.end = worker_end;
   c.job = worker_job;
@@ -342,6 +350,8 @@ static int setup(Build *b, BuildArgs *ba, rr_CommonArgs *a, int argc, char **arg
     rr_cli_error("library build", "--db FILE.db is required");
     return RR_EXIT_INPUT;
   }
+  const rr_CliFile files[] = {{"", a->problem, 0}, {"--db", ba->db, 1}};
+  if ((code = rr_cli_distinct_files("library build", files, 2)) != 0) return code;
   long jobs = 1;
   if (ba->jobs && parse_count(ba->jobs, 0, 1024, &jobs) != 0) {
     rr_cli_error("library build", "--jobs: expected an integer in [0, 1024], got '%s'", ba->jobs);
@@ -398,8 +408,9 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   memset(&b, 0, sizeof b);
   memset(&ba, 0, sizeof ba);
   rr_Problem *spec = NULL;
-  char lockpath[4200] = "", err[1024];
-  int lockfd = -1, shared = 0;
+  char err[1024];
+  int created = 0, shared = 0;
+  b.lock_fd = -1;
   long run_id = 0;
   unsigned char *done = NULL;
   int code = setup(&b, &ba, &a, argc, argv, &spec);
@@ -411,7 +422,7 @@ int rr_library_build_main(int argc, char **argv, int rank, int nranks) {
   b.db = ba.db;
   b.quiet = a.quiet;
   b.nranks = nranks;
-  code = rr_library_take_lock(b.db, lockpath, sizeof lockpath, &lockfd);
+  code = rr_library_lock(b.db, &b.lock_fd, &created);
   if (code != 0) goto out;
   rr_Status st = rr_library_create(b.db, spec, &b.lib, err, (int)sizeof err);
   if (st != RR_OK) {
@@ -560,7 +571,7 @@ out:
   free(b.reply);
   free(done);
   rr_library_close(b.lib);
-  rr_library_drop_lock(lockpath, lockfd);
+  rr_library_unlock(ba.db, b.lock_fd, created);
   rr_problem_free(spec);
   rr_cli_args_free(&a);
   return code;
