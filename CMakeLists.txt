@@ -51,6 +51,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED) # the worker pool (pool.c)
 
 set(ROOTLESS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wmissing-prototypes
     -Wstrict-prototypes -Wpointer-arith -Wcast-qual -Wundef)
@@ -98,6 +99,7 @@ add_library(rootless
   src/plan_ipopt.c
   src/plan_starts.c
   src/replay.c
+  src/pool.c
   src/result_json.c
   src/library_grid.c
   src/library_eval.c
@@ -118,7 +120,7 @@ target_link_libraries(rootless
           SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML PkgConfig::IPOPT PkgConfig::CJSON
           PkgConfig::SQLITE3
           PkgConfig::NLOPT
-          OpenMP::OpenMP_C m)
+          OpenMP::OpenMP_C Threads::Threads m)
 set_target_properties(rootless PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line program -------------------------------------------------
@@ -135,6 +137,7 @@ add_executable(rootless_cli
   src/cli/cmd_plan.c
   src/cli/cmd_bench.c
   src/cli/bench_spawn.c
+  src/cli/bench_rundir.c
   src/cli/bench_worker.c
   src/cli/bench_report.c
   src/cli/trajectory_read.c
@@ -158,7 +161,6 @@ target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERS
   _POSIX_C_SOURCE=200809L)
 target_link_libraries(rootless_cli PRIVATE rootless PkgConfig::FYAML m)
 # library build: worker threads, and MPI ranks when MPI is there (library_mpi.c)
-find_package(Threads REQUIRED)
 target_link_libraries(rootless_cli PRIVATE Threads::Threads)
 if(ROOTLESS_MPI STREQUAL "ON")
   find_package(MPI REQUIRED COMPONENTS C)

@@ -24,6 +24,7 @@ rr_add_test(test_plan test_plan.c)
 rr_add_test(test_replay test_replay.c)
 rr_add_test(test_run test_run.c)
 rr_add_test(test_library test_library.c)
+rr_add_test(test_embed test_embed.c)
 target_link_libraries(test_library PRIVATE PkgConfig::SQLITE3) # to damage databases on purpose
 
 # CLI tests: shell scripts that run the built binary
@@ -38,6 +39,7 @@ rr_add_cli_test(test_bad_input_cli)
 rr_add_cli_test(test_hostile_loader)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
+rr_add_cli_test(test_pool_cli)
 rr_add_cli_test(test_gallery_files)
 # hostile files: outputs that are inputs, modes, signals, tampered libraries
 add_executable(sql_exec tools/sql_exec.c)
