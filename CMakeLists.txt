@@ -15,6 +15,9 @@ option(ROOTLESS_MUJOCO "Time MuJoCo beside rootless in the benchmarks (libmujoco
 set(ROOTLESS_MPI AUTO CACHE STRING
   "MPI for `mpirun ... rootless library build`: AUTO (when found), ON (required) or OFF")
 set_property(CACHE ROOTLESS_MPI PROPERTY STRINGS AUTO ON OFF)
+set(ROOTLESS_PYTHON AUTO CACHE STRING
+  "The Python package (python/): AUTO (when python3 has cffi and numpy), ON (required) or OFF")
+set_property(CACHE ROOTLESS_PYTHON PROPERTY STRINGS AUTO ON OFF)
 option(ROOTLESS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROOTLESS_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
@@ -170,6 +173,12 @@ if(ROOTLESS_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# ---- the Python package (python/CMakeLists.txt) ---------------------------------
+# not with sanitizers: python3 would need their runtime preloaded
+if(NOT ROOTLESS_PYTHON STREQUAL "OFF" AND NOT ROOTLESS_SANITIZE AND NOT ROOTLESS_FUZZ)
+  add_subdirectory(python)
+endif()
+
 if(ROOTLESS_BENCHMARKS)
   add_subdirectory(tests/bench)
 endif()
