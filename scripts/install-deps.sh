@@ -18,6 +18,7 @@ PACKAGES="
   libsqlite3-dev
   libopenmpi-dev openmpi-bin
   coinor-libipopt-dev libcjson-dev
+  python3-cffi python3-numpy python3-pytest python3-matplotlib
   clang libclang-rt-14-dev libomp-14-dev clang-tidy cppcheck valgrind
 "
 if [ "$(id -u)" != 0 ]; then

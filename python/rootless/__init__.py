@@ -20,5 +20,7 @@ from ._library import Library
 from ._problem import Problem, load
 from ._trajectory import Trajectory, columns
 
+__version__ = _ffi.string(_lib.rr_version()).decode()  # the C library's (rootless/version.h)
+
 __all__ = ["load", "Problem", "Trajectory", "Library", "columns", "ProblemError",
            "RootlessError", "SimulationError", "__version__"]

@@ -59,6 +59,17 @@ static int sample(const rr_Observation *o, const double *y, void *user) {
   return 0;
 }
 
+/* Significant digits of the quadratures (work, effort) worth printing. They
+ * are integrated on the states' steps but not in CVODES' error test, so
+ * they carry about the global error of a run, (steps x rtol) relative
+ * (docs/cli.md): paper-8r's effort moved in its 4th digit with the output
+ * step, 21743 steps at rtol 1e-8 give 3 digits. */
+static int reliable_digits(long steps, double rtol) {
+  double rel = (double)(steps > 1 ? steps : 1) * rtol;
+  int d = (int)floor(-log10(rel));
+  return d < 1 ? 1 : d > 6 ? 6 : d;
+}
+
 static int copy_to_stdout(FILE *f) {
   char buf[1 << 15];
   size_t k;
@@ -145,13 +156,15 @@ int rr_cmd_simulate(int argc, char **argv) {
   }
   if (res.status == RR_OK && !s.failed && !a.quiet && code == RR_EXIT_OK) {
     const rr_SimStats *st = &res.stats;
+    const int dg = reliable_digits(st->steps, p->sim.rtol);
     fprintf(stderr,
             "rootless simulate: %s (%d links, %s, %s friction, %s drive, %s)\n"
             "  final pose    x = %.6f m, y = %.6f m, phi = %.6f rad at t = %g s\n"
             "  travelled     head %.6f m net (%.6f m along its path), centre of mass %.6f m\n"
             "  integrator    %ld steps, %ld RHS evaluations, %ld Jacobian evaluations, "
             "%ld factorizations, %ld error-test failures\n"
-            "  work          drive %.6g J, ground %.6g J, effort %.6g N^2 m^2 s\n"
+            "  work          drive %#.*g J, ground %#.*g J, effort %#.*g N^2 m^2 s\n"
+            "                (%d significant digits: quadratures are not in the error test)\n"
             "  wall time     %.3f s\n"
             "  output        %s (%ld rows)\n",
             p->source, rr_model_nlinks(m), rr_nominal_name(rr_model_nominal(m)),
@@ -159,8 +172,8 @@ int rr_cmd_simulate(int argc, char **argv) {
             p->sim.method == RR_METHOD_ADAMS ? "Adams" : "BDF", s.last[0], s.last[1], s.last[2],
             res.t_end, hypot(s.last[0] - s.first[0], s.last[1] - s.first[1]), s.path,
             hypot(s.com1[0] - s.com0[0], s.com1[1] - s.com0[1]), st->steps, st->rhs_evals,
-            st->jac_evals, st->lin_setups, st->err_fails, res.quad[RR_QUAD_DRIVE_WORK],
-            res.quad[RR_QUAD_FRICTION_WORK], res.quad[RR_QUAD_EFFORT], res.wall_time,
+            st->jac_evals, st->lin_setups, st->err_fails, dg, res.quad[RR_QUAD_DRIVE_WORK], dg,
+            res.quad[RR_QUAD_FRICTION_WORK], dg, res.quad[RR_QUAD_EFFORT], dg, res.wall_time,
             out ? out : "standard output", s.rows);
   }
   rr_model_destroy(m);

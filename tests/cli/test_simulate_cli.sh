@@ -155,6 +155,18 @@ bad "empty.yaml" -- simulate "$WORK/empty.yaml"
 run 2 -- simulate "$P" --out "$WORK/no/such/dir/x.csv"; stderr_has "no/such/dir"
 
 
+# issue 16: the summary's quadratures (work, effort) print only the digits
+# that hold: the same line whatever the output step (before, paper-8r's
+# effort read 3.8522, 3.85206 and 3.85154 at output steps 0.1, 0.01, 0.001)
+for dt in 0.1 0.01 0.001; do
+  run 0 -- simulate "$P" --set simulation.output_step=$dt --out "$WORK/q.csv"
+  stderr_has "significant digits: quadratures are not in the error test"
+  grep "^  work " "$WORK/err" >"$WORK/work-$dt"
+done
+CHECKS=$((CHECKS + 1))
+cmp -s "$WORK/work-0.1" "$WORK/work-0.01" && cmp -s "$WORK/work-0.01" "$WORK/work-0.001" ||
+  fail "the work line changes with the output step: $(cat "$WORK"/work-*)"
+
 # issue 12.8 (tests/test_run.c holds the case that failed before): SIGTERM is heard between output times so close that CVODES
 # interpolates them without calling the right-hand side (10^7 rows here):
 # exit 130 within a second or two, no output and no temporary left

@@ -82,6 +82,16 @@ def test_ctrl_c_stops_a_simulation():
         timer.cancel()
 
 
+def test_version_is_the_c_librarys():
+    out = cli("--version").stdout
+    assert out.split()[1] == rootless.__version__
+    import re
+    from conftest import SRC
+    with open(os.path.join(SRC, "include", "rootless", "version.h")) as f:
+        nums = dict(re.findall(r"#define ROOTLESS_VERSION_(MAJOR|MINOR|PATCH) (\d+)", f.read()))
+    assert rootless.__version__ == "{MAJOR}.{MINOR}.{PATCH}".format(**nums)
+
+
 def test_docstrings():
     for f in (rootless.load, rootless.Problem.simulate, rootless.Problem.plan,
               rootless.Library.query, rootless.Trajectory):
