@@ -7,24 +7,29 @@ the target, replays the planned gait, and draws the head path of both runs
 with matplotlib.
 
 As a script:    PYTHONPATH=build/python python3 examples/paper_turn.py [OUT.png]
-In a notebook:  run the cell (with build/python on sys.path); the figure shows
-                inline and is also saved to paper_turn.png.
+In a notebook:  run the file as a cell from the source tree's top directory
+                (with build/python on sys.path); the figure shows inline and is
+                also saved to paper_turn.png.
 """
 import os
 import sys
 
 import matplotlib
 
-if __name__ == "__main__" and "MPLBACKEND" not in os.environ:
+notebook = "ipykernel" in sys.modules  # a cell: draw inline, ignore the kernel's argv
+if not notebook and "MPLBACKEND" not in os.environ:
     matplotlib.use("Agg")  # a script draws to the file, needing no display
 import matplotlib.pyplot as plt
 import numpy as np
 
 import rootless
 
-here = os.path.dirname(os.path.abspath(globals().get("__file__", "examples/paper_turn.py")))
-problems = os.path.join(os.path.dirname(here), "problems")
-out = sys.argv[1] if __name__ == "__main__" and len(sys.argv) > 1 else "paper_turn.png"
+# the source tree: this file's parent, or (a notebook, which has no __file__)
+# the working directory
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__))) if "__file__" in globals() \
+    else os.getcwd()
+problems = os.path.join(root, "problems")
+out = sys.argv[1] if not notebook and len(sys.argv) > 1 else "paper_turn.png"
 
 # the paper's gait, as `rootless simulate problems/paper-8r.yaml` runs it
 paper = rootless.load(os.path.join(problems, "paper-8r.yaml"))
