@@ -9,8 +9,8 @@
 /* A group of columns: named ones (n names), or numbered ones prefix1..prefix{nj}. */
 typedef struct Group {
   const char *const *names;
-  int n;              /* 0: numbered, nj of them */
   const char *prefix;
+  int n;              /* 0: numbered, nj of them */
   int rpr;            /* defined only when o->rpr_defined */
 } Group;
 
@@ -24,10 +24,10 @@ static const char *const T[] = {"t"}, *const POSE[] = {"x", "y", "phi"},
                          *const KE[] = {"ke"};
 
 static const Group GROUPS[] = {
-    {T, 1, NULL, 0},    {POSE, 3, NULL, 0}, {NULL, 0, "q", 0},  {RATE, 3, NULL, 0},
-    {NULL, 0, "dq", 0}, {ACC, 3, NULL, 0},  {RPR, 3, NULL, 1},  {RPRD, 3, NULL, 1},
-    {RPRA, 3, NULL, 1}, {COM, 2, NULL, 0},  {COMV, 2, NULL, 0}, {NULL, 0, "tau", 0},
-    {KE, 1, NULL, 0}};
+    {T, NULL, 1, 0},    {POSE, NULL, 3, 0}, {NULL, "q", 0, 0},  {RATE, NULL, 3, 0},
+    {NULL, "dq", 0, 0}, {ACC, NULL, 3, 0},  {RPR, NULL, 3, 1},  {RPRD, NULL, 3, 1},
+    {RPRA, NULL, 3, 1}, {COM, NULL, 2, 0},  {COMV, NULL, 2, 0}, {NULL, "tau", 0, 0},
+    {KE, NULL, 1, 0}};
 enum { NGROUPS = sizeof GROUPS / sizeof GROUPS[0] };
 
 /* The values of group g in o (as many as the group has columns). */
