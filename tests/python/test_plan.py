@@ -64,3 +64,13 @@ def test_callback_exception_propagates():
 
     with pytest.raises(ZeroDivisionError, match="from the callback"):
         rootless.load(problem("turn.yaml")).plan(callback=boom)
+
+
+def test_callback_sees_every_start_here():
+    """With several starts the callback still runs in this process (the
+    starts one after another), for each of them."""
+    seen = set()
+    p = rootless.load(problem("turn.yaml"), set={"plan.starts": 2, "plan.ipopt.max_iter": 2})
+    r = p.plan(callback=lambda it: seen.add((it["start"], it["starts"])))
+    assert {s for s, _ in seen} == {0, 1} and {n for _, n in seen} == {2}
+    assert r["starts"]["run"] == 2 and r["problem"]["plan"]["threads"] == 1
