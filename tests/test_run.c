@@ -166,7 +166,11 @@ static void test_model_in_code_and_plan_input(void **state) {
   assert_true(prob.phase0 == p->phase0);
   assert_memory_equal(prob.head, p->head, sizeof prob.head);
   assert_int_equal(prob.nominal_rates, p->nominal_rates);
-  assert_memory_equal(&prob.target, &p->target, sizeof prob.target);
+  /* field by field: the struct has padding */
+  assert_memory_equal(prob.target.pose, p->target.pose, sizeof prob.target.pose);
+  assert_int_equal(prob.target.point, p->target.point);
+  assert_true(prob.target.tol_position == p->target.tol_position);
+  assert_true(prob.target.tol_heading == p->target.tol_heading);
   assert_null(prob.warm_params);
   assert_int_equal(prob.warm_nnodes, 0);
   rr_model_destroy(m);
