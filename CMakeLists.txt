@@ -117,6 +117,11 @@ add_executable(rootless_cli
   src/cli/gnuplot.c
   src/cli/gnuplot_text.c
   src/cli/cmd_plot.c
+  src/cli/plot_script.c
+  src/cli/plot_time.c
+  src/cli/plot_path.c
+  src/cli/plot_result.c
+  src/cli/plot_profile.c
   src/cli/animate_html.c
   src/cli/cmd_animate.c
   src/cli/cmd_library.c

@@ -111,6 +111,10 @@ void rr_progress_end(rr_Progress *p);
 #include "rootless/observe.h"
 #include "rootless/sim.h"
 
+/* Write the robot as `#` comment lines (which CSV readers skip), before the
+ * header row, so plot and animate need nothing but the file:
+ *   # robot.links: N / # robot.length: L1,...,LN / # nominal.type: RPR|PPR */
+void rr_csv_robot(FILE *f, const rr_Problem *p);
 /* Write the header row of a trajectory CSV for a robot with nj joints. */
 void rr_csv_header(FILE *f, int nj);
 /* 0 when every value of the row is finite; else nonzero with err naming the
@@ -148,6 +152,10 @@ typedef struct rr_Trajectory {
   long nrows, cap;
   double *v;              /* (nrows x ncols) row-major values (owned) */
   int nj;                 /* number of joint columns q1..q{nj} (links - 1) */
+  /* the robot, from the file's comment header (rr_csv_robot) when it has one */
+  int nlinks;             /* 0: not in the file */
+  double *length;         /* (nlinks) link lengths (m) (owned) */
+  char nominal[8];        /* "RPR", "PPR", or "" when not in the file */
 } rr_Trajectory;
 
 /* Read a trajectory CSV. Returns 0, or RR_EXIT_INPUT with err saying what is
@@ -195,12 +203,13 @@ typedef struct rr_FigureOpts {
   const char *plan;       /* --plan RESULT.json: target from a plan result */
 } rr_FigureOpts;
 
-/* Resolve the link lengths for a robot of nlinks links from --problem (with
- * --set) or --length into *length (malloc'd, caller frees). Without either,
- * *length is NULL and 0 is returned when !required; otherwise an exit code
- * after printing the reason as "rootless CMD: ...". */
-int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, int nlinks, int required,
-                      double **length);
+/* Resolve the link lengths of tr's robot (tr->nj + 1 links) from --problem
+ * (with --set) or --length, else from the file's robot header, into *length
+ * (malloc'd, caller frees). Without any, *length is NULL and 0 is returned
+ * when !required; otherwise an exit code after printing the reason as
+ * "rootless CMD: ...". */
+int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, const rr_Trajectory *tr,
+                      int required, double **length);
 /* Resolve the target from --plan, --target and --tolerance (later ones win).
  * Returns 0, or an exit code after printing the reason. */
 int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t);

@@ -90,7 +90,7 @@ int rr_cmd_animate(int argc, char **argv) {
     goto done;
   }
   rr_FigureTarget target;
-  if ((code = rr_figure_lengths("animate", &a.fo, tr.nj + 1, 1, &length)) != 0) goto done;
+  if ((code = rr_figure_lengths("animate", &a.fo, &tr, 1, &length)) != 0) goto done;
   if ((code = rr_figure_target("animate", &a.fo, &target)) != 0) goto done;
   /* the default title: the file name without directory and .csv */
   char stem[256];

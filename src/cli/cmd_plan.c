@@ -166,7 +166,10 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
   q.sim.max_steps = 2000000;
   rr_Gait g = rr_plan_result_gait(r);
   Rows w = {csv ? af.f : NULL, have_tr ? &tr : NULL, rr_model_njoints(m), 0, ""};
-  if (csv) rr_csv_header(af.f, w.nj);
+  if (csv) {
+    rr_csv_robot(af.f, p); /* the file alone then draws the robot (plot, animate) */
+    rr_csv_header(af.f, w.nj);
+  }
   rr_RunResult res;
   rr_cli_run(&q, m, &g, row, &w, NULL, &res);
   if (res.status != RR_OK || w.failed) {

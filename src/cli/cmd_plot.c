@@ -6,64 +6,80 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
+#include "cli/plot.h"
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: rootless plot TRAJECTORY.csv [MORE.csv...] --out FILE.svg|.png|.pdf [options]\n\n"
-          "Draw trajectory CSVs (of rootless simulate or plan) with gnuplot. Several inputs\n"
-          "share the axes (nominal, path) or get a panel each (joints, torques).\n\n"
-          "kinds (--kind):\n"
-          "  nominal   theta_1, d_2, theta_3 of the RPR nominal mechanism against time\n"
-          "            (--derivative 1: their velocities, 2: accelerations)\n"
-          "  joints    joint angles q1.. against time (--derivative 1: rates)\n"
-          "  torques   joint torques tau1.. against time\n"
-          "  path      the head's path, the whole body at regular times, the start, the end\n"
-          "            and the target with its tolerance (needs the link lengths)\n\n"
+          "usage: rootless plot INPUT [MORE...] --out FILE.svg|.png|.pdf [options]\n\n"
+          "Draw trajectory CSVs (of rootless simulate or plan), plan results or a bench.csv\n"
+          "with gnuplot. Several inputs share the axes (nominal, pose, path, schedule) or\n"
+          "get a panel each (joints, torques, joints-map).\n\n"
+          "kinds (--kind), of trajectory CSVs:\n"
+          "  nominal     theta_1, d_2, theta_3 of the RPR nominal mechanism against time\n"
+          "              (--derivative 1: their velocities, 2: accelerations); the default\n"
+          "  pose        head x, y, phi and the centre of mass against time; the default\n"
+          "              for a PPR robot's CSV\n"
+          "  joints      joint angles q1.. against time (--derivative 1: rates)\n"
+          "  joints-map  the same as a joint-by-time heat map\n"
+          "  torques     joint torques tau1.. against time\n"
+          "  path        the head's path, the whole body at regular times, the start, the\n"
+          "              end and the target with its tolerance\n"
+          "of plan results (RESULT.json):\n"
+          "  schedule    A, omega, beta, gamma over the horizon, the nodes marked\n"
+          "  convergence objective and constraint violation per iteration, every start\n"
+          "of a benchmark run (DIR/bench.csv):\n"
+          "  profile     the Dolan-More performance profile, a curve per solver\n\n"
           "options:\n"
           "  --out FILE           .svg, .png or .pdf (written atomically: whole or not at all)\n"
-          "  --kind K             nominal (default), joints, torques, path\n"
-          "  --derivative D       0 (default), 1 or 2 (nominal); 0 or 1 (joints)\n"
+          "  --kind K             one of the above\n"
+          "  --derivative D       0 (default), 1 or 2 (nominal); 0 or 1 (joints, joints-map)\n"
           "  --label TEXT         legend label of the next input (repeatable, in order;\n"
           "                       default: the file name)\n"
           "  --title TEXT         figure title\n"
-          "  --problem FILE.yaml  link lengths from this problem's robot.length ...\n"
+          "  --problem FILE.yaml  path: link lengths from this problem's robot.length ...\n"
           "  --set KEY=VALUE      ... with the same overrides as the run (repeatable)\n"
           "  --length L[,L2..]    ... or given directly (m): one for all links, or one each\n"
+          "                       (a CSV of this rootless holds its robot: neither needed)\n"
           "  --snapshots K        path: bodies drawn at K regular times (default 6; 0: none)\n"
           "  --target X,Y,PHI     path: the target head pose (m, m, rad; PHI may be `free`)\n"
           "  --tolerance P[,H]    path: its position (m) and heading (rad) tolerance\n"
           "  --plan RESULT.json   path: the target and tolerance of a plan result\n"
-          "  --time T0:T1         nominal, joints, torques: only this time window (s)\n"
+          "  --time T0:T1         the kinds against time: only this time window (s)\n"
           "  --size WxH           image size in pixels\n"
           "  --script FILE.gp     also write the gnuplot script (to restyle the figure)\n"
           "  --help               this text\n\n"
           "gnuplot is run as `gnuplot` from PATH, or as $ROOTLESS_GNUPLOT.\n"
           "exit codes: 0 ok, 1 gnuplot missing or failed (or exited 0 without a whole\n"
-          "figure: nothing is written then), 2 bad input (a CSV with missing\n"
-          "columns, rows of the wrong length or non-finite values; bad options)\n");
+          "figure: nothing is written then), 2 bad input (a CSV with missing columns,\n"
+          "rows of the wrong length or non-finite values; a --time window without\n"
+          "samples; bad options) or an output that cannot be written (a full disk),\n"
+          "130 interrupted (gnuplot is stopped, nothing is written)\n");
 }
 
-enum { KIND_NOMINAL, KIND_JOINTS, KIND_TORQUES, KIND_PATH, NKINDS };
-static const char *const kind_names[NKINDS] = {"nominal", "joints", "torques", "path"};
-#define KIND_LIST "nominal, joints, torques or path"
 
-/* line colours, one per input (or per joint in the joints panels) */
-static const char *const colours[] = {"#1f4fd0", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                                      "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"};
-#define NCOLOURS ((int)(sizeof colours / sizeof colours[0]))
-static const char *colour(int i) { return colours[i % NCOLOURS]; }
-
-typedef struct Plot {
-  int kind, derivative, snapshots, width, height;
-  double t_from, t_to;           /* --time window; t_to <= t_from: the whole run */
-  const char *title, *out, *script;
-  int ninputs;
-  const char **inputs, **labels; /* (ninputs) */
-  rr_Trajectory *traj;           /* (ninputs) */
-  double *length;                /* (N) path only */
-  rr_FigureTarget target;
-} Plot;
+/* what each kind reads and takes */
+enum { IN_TRAJECTORY, IN_RESULT, IN_BENCH };
+typedef struct Kind {
+  const char *name, *what; /* --kind, and the SVG's <title> */
+  int input, max_derivative, time_window;
+  int (*script)(FILE *f, const Plot *p, char *err, int errlen);
+} Kind;
+static int path_script(FILE *f, const Plot *p, char *err, int errlen) {
+  (void)err, (void)errlen;
+  return rr_plot_path(f, p);
+}
+static const Kind kinds[NKINDS] = {
+    [KIND_NOMINAL] = {"nominal", "Nominal joint displacements", IN_TRAJECTORY, 2, 1, rr_plot_nominal},
+    [KIND_JOINTS] = {"joints", "Joint angles", IN_TRAJECTORY, 1, 1, rr_plot_joints},
+    [KIND_TORQUES] = {"torques", "Joint torques", IN_TRAJECTORY, 0, 1, rr_plot_joints},
+    [KIND_PATH] = {"path", "Head path and body", IN_TRAJECTORY, 0, 0, path_script},
+    [KIND_POSE] = {"pose", "Head pose and centre of mass", IN_TRAJECTORY, 0, 1, rr_plot_pose},
+    [KIND_JOINTS_MAP] = {"joints-map", "Joint angles map", IN_TRAJECTORY, 1, 1, rr_plot_joints_map},
+    [KIND_SCHEDULE] = {"schedule", "Gait schedule", IN_RESULT, 0, 0, rr_plot_schedule},
+    [KIND_CONVERGENCE] = {"convergence", "Solver convergence", IN_RESULT, 0, 0, rr_plot_convergence},
+    [KIND_PROFILE] = {"profile", "Performance profile", IN_BENCH, 0, 0, rr_plot_profile},
+};
+#define KIND_LIST "nominal, joints, torques, path, pose, joints-map, schedule, convergence or profile"
 
 /* the file name without directory and .csv, as a default label */
 static const char *stem(const char *path, char *buf, size_t len) {
@@ -72,298 +88,10 @@ static const char *stem(const char *path, char *buf, size_t len) {
   snprintf(buf, len, "%s", b);
   size_t n = strlen(buf);
   if (n > 4 && !strcmp(buf + n - 4, ".csv")) buf[n - 4] = '\0';
+  if (n > 5 && !strcmp(buf + n - 5, ".json")) buf[n - 5] = '\0';
   return buf;
 }
 
-/* a datablock $NAME with time and the given columns of one trajectory */
-static void put_columns(FILE *f, const char *name, const rr_Trajectory *tr, const int *cols, int n) {
-  fprintf(f, "$%s << EOD\n", name);
-  for (long r = 0; r < tr->nrows; r++) {
-    const double *row = tr->v + (size_t)r * (size_t)tr->ncols;
-    fprintf(f, "%.10g", row[0]);
-    for (int k = 0; k < n; k++) fprintf(f, " %.10g", row[cols[k]]);
-    fputc('\n', f);
-  }
-  fputs("EOD\n", f);
-}
-
-/* the SVG's <title> (gnuplot's default: "Gnuplot"): --title, or what the
- * figure shows. The svg terminal's `name` takes letters, digits and _ only,
- * so every other run of characters becomes one _ */
-static void figure_name(const Plot *p, char *buf, size_t len) {
-  static const char *const what[3] = {"displacements", "velocities", "accelerations"};
-  char text[256];
-  if (p->title) snprintf(text, sizeof text, "%s", p->title);
-  else if (p->kind == KIND_NOMINAL) snprintf(text, sizeof text, "Nominal joint %s", what[p->derivative]);
-  else if (p->kind == KIND_JOINTS) snprintf(text, sizeof text, p->derivative ? "Joint rates" : "Joint angles");
-  else if (p->kind == KIND_TORQUES) snprintf(text, sizeof text, "Joint torques");
-  else snprintf(text, sizeof text, "Head path and body%s", p->target.set ? " with the target" : "");
-  size_t n = 0;
-  for (const char *c = text; *c && n + 2 < len; c++) {
-    int ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9');
-    if (ok) buf[n++] = *c;
-    else if (n > 0 && buf[n - 1] != '_') buf[n++] = '_';
-  }
-  while (n > 0 && buf[n - 1] == '_') n--;
-  buf[n] = '\0';
-  if (n == 0) snprintf(buf, len, "rootless_plot");
-}
-
-static void put_terminal(FILE *f, const Plot *p, rr_FigureFormat fmt) {
-  if (fmt == RR_FIGURE_PNG) {
-    fprintf(f, "set terminal pngcairo size %d,%d enhanced font 'Sans,11' background rgb 'white'\n",
-            p->width, p->height);
-  } else if (fmt == RR_FIGURE_PDF) {
-    /* the same figure as the PNG's, at 96 pixels an inch */
-    fprintf(f, "set terminal pdfcairo size %.4gin,%.4gin enhanced font 'Sans,9' background rgb 'white'\n",
-            p->width / 96.0, p->height / 96.0);
-  } else {
-    char name[128];
-    figure_name(p, name, sizeof name);
-    fprintf(f,
-            "set terminal svg size %d,%d dynamic enhanced font 'Sans,12' background rgb 'white' "
-            "name '%s'\n",
-            p->width, p->height, name);
-  }
-  fputs("set encoding utf8\nset grid lc rgb '#dddddd' lw 1\nset border lc rgb '#444444'\n"
-        "set key box opaque samplen 2 spacing 1.1\n",
-        f);
-}
-
-/* a title: the user's drawn as typed, ours with enhanced-text subscripts */
-static void put_title(FILE *f, const char *cmd, const Plot *p, const char *fallback) {
-  fprintf(f, "%s ", cmd);
-  rr_gp_string(f, p->title ? p->title : fallback);
-  fputs(p->title ? " noenhanced\n" : "\n", f);
-}
-
-/* the --time window, when given */
-static void put_xrange(FILE *f, const Plot *p) {
-  if (p->t_to > p->t_from) fprintf(f, "set xrange [%.10g:%.10g]\n", p->t_from, p->t_to);
-}
-
-/* Figs. 2-4: theta_1, d_2, theta_3 (or their rates) against time, inputs overlaid */
-static int script_nominal(FILE *f, const Plot *p, char *err, int errlen) {
-  static const char *const names[3][3] = {
-      {"th1", "d2", "th3"}, {"dth1", "dd2", "dth3"}, {"ddth1", "ddd2", "ddth3"}};
-  static const char *const ylabels[3][3] = {
-      {"θ_1 (rad)", "d_2 (m)", "θ_3 (rad)"},
-      {"dθ_1/dt (rad/s)", "dd_2/dt (m/s)", "dθ_3/dt (rad/s)"},
-      {"d^2θ_1/dt^2 (rad/s^2)", "d^2d_2/dt^2 (m/s^2)", "d^2θ_3/dt^2 (rad/s^2)"}};
-  static const char *const what[3] = {"displacements", "velocities", "accelerations"};
-  const char *const *need = names[p->derivative];
-  for (int i = 0; i < p->ninputs; i++) {
-    const char *req[4] = {need[0], need[1], need[2], NULL};
-    int code = rr_trajectory_require(&p->traj[i], req, err, errlen);
-    if (code) return code;
-    int cols[3];
-    for (int k = 0; k < 3; k++) cols[k] = rr_trajectory_col(&p->traj[i], need[k]);
-    char name[16];
-    snprintf(name, sizeof name, "D%d", i);
-    put_columns(f, name, &p->traj[i], cols, 3);
-  }
-  char fallback[256];
-  snprintf(fallback, sizeof fallback, "Nominal joint %s (RPR: θ_1, d_2, θ_3)", what[p->derivative]);
-  put_title(f, "set multiplot layout 3,1 title", p, fallback);
-  /* drawn last input first, so the first lies on top; the key keeps the order */
-  fputs("set lmargin 14\nset key top right invert\n", f);
-  put_xrange(f, p);
-  for (int k = 0; k < 3; k++) {
-    fprintf(f, "set ylabel '%s'\n", ylabels[p->derivative][k]);
-    fprintf(f, k == 2 ? "set xlabel 't (s)'\n" : "unset xlabel\n");
-    if (k > 0 && p->ninputs > 1) fputs("unset key\n", f);
-    fputs("plot ", f);
-    for (int i = p->ninputs - 1; i >= 0; i--) {
-      fprintf(f, "%s$D%d using 1:%d with lines lw 1.5 lc rgb '%s' title ",
-              i < p->ninputs - 1 ? ", " : "", i, k + 2, colour(i));
-      rr_gp_string(f, p->labels[i]);
-      fputs(" noenhanced", f);
-    }
-    fputc('\n', f);
-  }
-  fputs("unset multiplot\n", f);
-  return 0;
-}
-
-/* joint angles, rates or torques against time: a panel per input */
-static int script_joints(FILE *f, const Plot *p, char *err, int errlen) {
-  const char *prefix = p->kind == KIND_TORQUES ? "tau" : p->derivative ? "dq" : "q";
-  const char *ylabel = p->kind == KIND_TORQUES ? "joint torque (N m)"
-                       : p->derivative         ? "joint rate (rad/s)"
-                                               : "joint angle (rad)";
-  for (int i = 0; i < p->ninputs; i++) {
-    const rr_Trajectory *tr = &p->traj[i];
-    int *cols = malloc((size_t)tr->nj * sizeof *cols);
-    if (!cols) return RR_EXIT_INTERNAL;
-    for (int j = 0; j < tr->nj; j++) {
-      char name[32];
-      snprintf(name, sizeof name, "%s%d", prefix, j + 1);
-      if ((cols[j] = rr_trajectory_col(tr, name)) < 0) {
-        snprintf(err, (size_t)errlen, "%s: no column '%s' (is this a rootless trajectory CSV?)",
-                 tr->source, name);
-        free(cols);
-        return RR_EXIT_INPUT;
-      }
-    }
-    char name[16];
-    snprintf(name, sizeof name, "D%d", i);
-    put_columns(f, name, tr, cols, tr->nj);
-    free(cols);
-  }
-  const char *fallback = p->kind == KIND_TORQUES ? "Joint torques"
-                         : p->derivative         ? "Joint rates"
-                                                 : "Joint angles";
-  char cmd[64];
-  snprintf(cmd, sizeof cmd, "set multiplot layout %d,1 title", p->ninputs);
-  put_title(f, cmd, p, fallback);
-  fprintf(f, "set lmargin 12\nset rmargin 12\nset key outside right top\n"
-             "set ylabel '%s'\nset xlabel 't (s)'\n",
-          ylabel);
-  put_xrange(f, p);
-  for (int i = 0; i < p->ninputs; i++) {
-    const rr_Trajectory *tr = &p->traj[i];
-    if (p->ninputs > 1) {
-      fputs("set title ", f);
-      rr_gp_string(f, p->labels[i]);
-      fputs(" noenhanced\n", f);
-    }
-    fputs("plot ", f);
-    for (int j = 0; j < tr->nj; j++)
-      fprintf(f, "%s$D%d using 1:%d with lines lw 1.2 lc rgb '%s' title '%s%d'", j ? ", " : "", i,
-              j + 2, colour(j), prefix, j + 1);
-    fputc('\n', f);
-  }
-  fputs("unset multiplot\n", f);
-  return 0;
-}
-
-/* the row nearest time t */
-static long nearest_row(const rr_Trajectory *tr, double t) {
-  long lo = 0, hi = tr->nrows - 1;
-  while (hi - lo > 1) {
-    long mid = (lo + hi) / 2;
-    if (tr->v[(size_t)mid * (size_t)tr->ncols] <= t) lo = mid;
-    else hi = mid;
-  }
-  double tl = tr->v[(size_t)lo * (size_t)tr->ncols], th = tr->v[(size_t)hi * (size_t)tr->ncols];
-  return t - tl <= th - t ? lo : hi;
-}
-
-/* the target: its tolerance circle, heading arrow and heading tolerance lines;
- * a free heading (NaN) has the circle alone, its $TH a single point and no $TA.
- * Every datablock must end in EOD: an open one swallows the rest of the script
- * as data, and gnuplot then draws nothing and still exits 0. */
-static void script_target(FILE *f, const Plot *p, double scale) {
-  const rr_FigureTarget *t = &p->target;
-  double x = t->pose[0], y = t->pose[1], phi = t->pose[2];
-  double len = fmax(scale, 1.5 * t->position_tol);
-  fputs("$TC << EOD\n", f);
-  if (t->position_tol > 0)
-    for (int k = 0; k <= 72; k++) {
-      double a = 2 * 3.14159265358979323846 * k / 72;
-      fprintf(f, "%.10g %.10g\n", x + t->position_tol * cos(a), y + t->position_tol * sin(a));
-    }
-  else
-    fprintf(f, "%.10g %.10g\n", x, y);
-  fputs("EOD\n$TH << EOD\n", f);
-  if (t->heading_tol > 0 && !isnan(phi))
-    for (int s = -1; s <= 1; s += 2)
-      fprintf(f, "%.10g %.10g\n%.10g %.10g\n\n", x, y, x + len * cos(phi + s * t->heading_tol),
-              y + len * sin(phi + s * t->heading_tol));
-  else
-    fprintf(f, "%.10g %.10g\n", x, y);
-  fputs("EOD\n", f);
-  if (isnan(phi)) return; /* a free heading: no arrow */
-  fprintf(f, "$TA << EOD\n%.10g %.10g %.10g %.10g\nEOD\n", x, y, len * cos(phi), len * sin(phi));
-}
-
-/* the head's path, bodies at regular times, start, end and target */
-static int script_path(FILE *f, const Plot *p) {
-  int nl = p->traj[0].nj + 1;
-  double *xy = malloc(2 * (size_t)(nl + 1) * sizeof *xy);
-  if (!xy) return RR_EXIT_INTERNAL;
-  double body = 0;
-  for (int i = 0; i < nl; i++) body += p->length[i];
-  for (int i = 0; i < p->ninputs; i++) {
-    const rr_Trajectory *tr = &p->traj[i];
-    int cx = rr_trajectory_col(tr, "x"), cy = rr_trajectory_col(tr, "y");
-    int cols[2] = {cx, cy};
-    char name[16];
-    snprintf(name, sizeof name, "P%d", i);
-    put_columns(f, name, tr, cols, 2);
-    /* bodies: x, y and a colour whose alpha fades the early ones */
-    fprintf(f, "$S%d << EOD\n", i);
-    double t0 = tr->v[0], t1 = tr->v[(size_t)(tr->nrows - 1) * (size_t)tr->ncols];
-    unsigned rgb = (unsigned)strtoul(colour(i) + 1, NULL, 16);
-    for (int k = 0; k < p->snapshots; k++) {
-      double frac = p->snapshots > 1 ? (double)k / (p->snapshots - 1) : 1.0;
-      long r = nearest_row(tr, t0 + frac * (t1 - t0));
-      rr_trajectory_body(tr, r, p->length, xy);
-      unsigned alpha = (unsigned)lround(180.0 * (1.0 - (0.25 + 0.75 * frac)));
-      for (int j = 0; j <= nl; j++)
-        fprintf(f, "%.10g %.10g %u\n", xy[2 * j], xy[2 * j + 1], (alpha << 24) | rgb);
-      fputc('\n', f);
-    }
-    if (p->snapshots == 0) fprintf(f, "%.10g %.10g 0\n", tr->v[cx], tr->v[cy]);
-    fputs("EOD\n", f);
-    /* start and end of the head */
-    const double *last = tr->v + (size_t)(tr->nrows - 1) * (size_t)tr->ncols;
-    fprintf(f, "$E%d << EOD\n%.10g %.10g\n\n\n%.10g %.10g\nEOD\n", i, tr->v[cx], tr->v[cy], last[cx],
-            last[cy]);
-  }
-  free(xy);
-  if (p->target.set) script_target(f, p, p->length[0] > 0 ? fmax(p->length[0], 0.1 * body) : 0.1);
-
-  char fallback[256];
-  snprintf(fallback, sizeof fallback, "Head path and body%s", p->target.set ? " with the target" : "");
-  put_title(f, "set title", p, fallback);
-  fputs("set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
-        "set key outside right top vertical\n"
-        "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ",
-        f);
-  double dt = 0;
-  for (int i = 0; i < p->ninputs; i++) {
-    const rr_Trajectory *tr = &p->traj[i];
-    double span = tr->v[(size_t)(tr->nrows - 1) * (size_t)tr->ncols] - tr->v[0];
-    dt = p->snapshots > 1 ? span / (p->snapshots - 1) : 0;
-    const char *sep = i ? ", " : "";
-    char label[300];
-    snprintf(label, sizeof label, "%s%shead path", p->labels[i], p->ninputs > 1 ? ": " : "");
-    fprintf(f, "%s$P%d using 2:3 with lines lw 1.5 lc rgb '%s' title ", sep, i, colour(i));
-    rr_gp_string(f, p->ninputs > 1 ? label : "head path");
-    fputs(" noenhanced", f);
-    if (p->snapshots > 0) {
-      snprintf(label, sizeof label, "body every %.3g s (faded: earlier)", dt);
-      fprintf(f, ", $S%d using 1:2:3 with linespoints lw 2.5 pt 7 ps 0.45 lc rgb variable %s", i,
-              i == 0 ? "title " : "notitle");
-      if (i == 0) rr_gp_string(f, label);
-    }
-    fprintf(f, ", $E%d index 0 using 1:2 with points pt 4 ps 1.6 lw 2 lc rgb '#000000' %s", i,
-            i == 0 ? "title 'start'" : "notitle");
-    fprintf(f, ", $E%d index 1 using 1:2 with points pt 9 ps 1.6 lc rgb '%s' %s", i, colour(i),
-            i == 0 ? "title 'end'" : "notitle");
-  }
-  if (p->target.set) {
-    char label[200];
-    if (p->target.position_tol > 0)
-      snprintf(label, sizeof label, "target ±%.3g m", p->target.position_tol);
-    else
-      snprintf(label, sizeof label, "target");
-    fprintf(f, ", $TC using 1:2 with %s lw 2 lc rgb '#1a9e3a' title '%s%s'",
-            p->target.position_tol > 0 ? "lines" : "points pt 2 ps 2", label,
-            isnan(p->target.pose[2]) ? " (any heading)" : "");
-    if (!isnan(p->target.pose[2]))
-      fprintf(f, ", $TA using 1:2:3:4 with vectors head filled size screen 0.015,20 lw 2.5 "
-                 "lc rgb '#1a9e3a' title 'target heading'");
-    else if (p->target.position_tol > 0) /* no arrow to start at the point: mark it ($TH is it) */
-      fputs(", $TH using 1:2 with points pt 1 ps 2 lw 2 lc rgb '#1a9e3a' notitle", f);
-    if (p->target.heading_tol > 0 && !isnan(p->target.pose[2]))
-      fprintf(f, ", $TH using 1:2 with lines dt 2 lw 1.5 lc rgb '#1a9e3a' title 'heading ±%.3g rad'",
-              p->target.heading_tol);
-  }
-  fputc('\n', f);
-  return 0;
-}
 
 static int parse_int(const char *s, int lo, int hi, int *out) {
   double v;
@@ -395,7 +123,7 @@ static int on_opt(int c, const char *arg, void *user) {
     case 'l': p->labels[k->nlabels++] = arg; return -1;
     case 'k': {
       int kind = 0;
-      while (kind < NKINDS && strcmp(arg, kind_names[kind]) != 0) kind++;
+      while (kind < NKINDS && strcmp(arg, kinds[kind].name) != 0) kind++;
       if (kind == NKINDS) {
         rr_cli_error("plot", "--kind '%s': expected %s", arg, KIND_LIST);
         return RR_EXIT_INPUT;
@@ -452,7 +180,7 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
   opts[n++] = (struct option){"help", no_argument, NULL, 'h'};
   n = rr_figure_add_options(opts, n);
   opts[n] = (struct option){NULL, 0, NULL, 0};
-  p->kind = KIND_NOMINAL;
+  p->kind = -1; /* by the trajectory: pose for a PPR robot, else nominal */
   p->snapshots = 6;
   Parsing k = {p, fo, 0};
   int code = rr_cli_getopt("plot", argc, argv, opts, on_opt, on_arg, &k);
@@ -470,13 +198,14 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
     rr_cli_error("plot", "no --out FILE.svg, FILE.png or FILE.pdf given");
     return RR_EXIT_INPUT;
   }
-  if ((p->kind == KIND_JOINTS && p->derivative > 1) || (p->kind >= KIND_TORQUES && p->derivative)) {
-    rr_cli_error("plot", "--derivative %d does not apply to --kind %s", p->derivative,
-                 kind_names[p->kind]);
+  const Kind *kd = &kinds[p->kind < 0 ? KIND_NOMINAL : p->kind];
+  if (p->derivative > kd->max_derivative) {
+    rr_cli_error("plot", "--derivative %d does not apply to --kind %s", p->derivative, kd->name);
     return RR_EXIT_INPUT;
   }
-  if (p->kind == KIND_PATH && p->t_to > p->t_from) {
-    rr_cli_error("plot", "--time applies to nominal, joints and torques, not to --kind path");
+  if (!kd->time_window && p->t_to > p->t_from) {
+    rr_cli_error("plot", "--time applies to nominal, joints, torques, pose and joints-map, not to "
+                 "--kind %s", kd->name);
     return RR_EXIT_INPUT;
   }
   if (p->kind != KIND_PATH && (fo->target || fo->tolerance || fo->plan)) {
@@ -502,31 +231,24 @@ static int save_script(FILE *script, const char *path, char *err, int errlen) {
   return rr_atomic_commit(&af, err, errlen) != 0 ? RR_EXIT_INPUT : 0;
 }
 
-/* height over width of what a path figure shows: head paths, bodies, target */
-static double path_aspect(const Plot *p) {
-  double box[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-  int nl = p->traj[0].nj + 1;
-  double *xy = malloc(2 * (size_t)(nl + 1) * sizeof *xy);
-  if (!xy) return 0.6;
+/* a --time window must hold samples of every input: say which times it has */
+static int check_window(const Plot *p) {
+  if (!(p->t_to > p->t_from)) return 0;
   for (int i = 0; i < p->ninputs; i++) {
     const rr_Trajectory *tr = &p->traj[i];
-    long step = tr->nrows > 400 ? tr->nrows / 400 : 1;
-    for (long r = 0; r < tr->nrows; r += step) {
-      rr_trajectory_body(tr, r, p->length, xy);
-      for (int j = 0; j <= nl; j++) {
-        box[0] = fmin(box[0], xy[2 * j]), box[2] = fmax(box[2], xy[2 * j]);
-        box[1] = fmin(box[1], xy[2 * j + 1]), box[3] = fmax(box[3], xy[2 * j + 1]);
-      }
+    long n = 0;
+    for (long r = 0; r < tr->nrows; r++) {
+      double t = tr->v[(size_t)r * (size_t)tr->ncols];
+      n += t >= p->t_from && t <= p->t_to;
+    }
+    if (n < 2) {
+      rr_cli_error("plot", "%s: the --time window %g:%g s holds %s; the file has t = %g to %g s",
+                   p->inputs[i], p->t_from, p->t_to, n ? "one sample only" : "no samples", tr->v[0],
+                   tr->v[(size_t)(tr->nrows - 1) * (size_t)tr->ncols]);
+      return RR_EXIT_INPUT;
     }
   }
-  free(xy);
-  if (p->target.set) {
-    double r = fmax(p->target.position_tol, p->length[0]);
-    box[0] = fmin(box[0], p->target.pose[0] - r), box[2] = fmax(box[2], p->target.pose[0] + r);
-    box[1] = fmin(box[1], p->target.pose[1] - r), box[3] = fmax(box[3], p->target.pose[1] + r);
-  }
-  double w = box[2] - box[0], h = box[3] - box[1];
-  return w > 0 && h > 0 ? h / w : 1.0;
+  return 0;
 }
 
 static int draw(Plot *p, char *err, int errlen) {
@@ -538,25 +260,31 @@ static int draw(Plot *p, char *err, int errlen) {
     return RR_EXIT_INPUT;
   }
   if (!p->width && p->kind == KIND_PATH) {
-    /* the plot area (about width - 420 px beside the key) at the data's aspect */
-    p->width = 1100;
-    double hgt = 680 * path_aspect(p) * 1.1 + 180;
-    p->height = (int)(hgt < 380 ? 380 : hgt > 1100 ? 1100 : hgt);
+    /* the plot area (about width - 130 px: the key is below it) at the data's
+     * aspect, plus the title, the x axis and two rows of key */
+    p->width = 1000;
+    double hgt = 870 * rr_plot_path_aspect(p) + 200;
+    p->height = (int)(hgt < 380 ? 380 : hgt > 1400 ? 1400 : hgt);
   } else if (!p->width) {
+    int panels = p->kind == KIND_JOINTS || p->kind == KIND_TORQUES || p->kind == KIND_JOINTS_MAP;
     p->width = 900;
-    p->height = p->kind == KIND_NOMINAL ? 900
-                : p->kind == KIND_PATH  ? 700
-                                        : 200 + 260 * p->ninputs;
+    p->height = p->kind == KIND_NOMINAL || p->kind == KIND_POSE || p->kind == KIND_SCHEDULE ? 900
+                : panels ? 200 + 260 * p->ninputs
+                         : 600;
   }
   FILE *script = tmpfile();
   if (!script) {
     snprintf(err, (size_t)errlen, "cannot create a scratch file for the gnuplot script");
     return RR_EXIT_INTERNAL;
   }
-  put_terminal(script, p, fmt);
-  int code = p->kind == KIND_NOMINAL ? script_nominal(script, p, err, errlen)
-             : p->kind == KIND_PATH  ? script_path(script, p)
-                                     : script_joints(script, p, err, errlen);
+  static const char *const nominal_what[3] = {
+      "Nominal joint displacements", "Nominal joint velocities", "Nominal joint accelerations"};
+  const char *what = p->kind == KIND_NOMINAL ? nominal_what[p->derivative]
+                     : p->kind == KIND_JOINTS && p->derivative ? "Joint rates"
+                     : p->kind == KIND_PATH && p->target.set   ? "Head path and body with the target"
+                                                               : kinds[p->kind].what;
+  rr_plot_terminal(script, p, fmt, what);
+  int code = kinds[p->kind].script(script, p, err, errlen);
   if (!code && p->script) code = save_script(script, p->script, err, errlen);
   rr_AtomicFile af;
   if (!code && rr_atomic_open(&af, p->out, err, errlen) != 0) code = RR_EXIT_INPUT;
@@ -582,12 +310,18 @@ int rr_cmd_plot(int argc, char **argv) {
   if (code >= 0) goto done;
   code = 0;
   char stems[64][128];
-  for (int i = 0; i < p.ninputs && !code; i++) {
+  int input = kinds[p.kind < 0 ? KIND_NOMINAL : p.kind].input;
+  for (int i = 0; i < p.ninputs && !code && input == IN_TRAJECTORY; i++) {
     code = rr_trajectory_read(p.inputs[i], &p.traj[i], err, sizeof err);
     if (code) rr_cli_error("plot", "%s", err);
-    else if (!p.labels[i])
-      p.labels[i] = i < 64 ? stem(p.inputs[i], stems[i], sizeof stems[i]) : p.inputs[i];
   }
+  for (int i = 0; i < p.ninputs && !code; i++)
+    if (!p.labels[i]) p.labels[i] = i < 64 ? stem(p.inputs[i], stems[i], sizeof stems[i]) : p.inputs[i];
+  /* the default kind: the pose for a PPR robot (its RPR coordinates are about
+   * an arbitrary point), the nominal mechanism otherwise */
+  if (p.kind < 0)
+    p.kind = !code && !p.derivative && !strcmp(p.traj[0].nominal, "PPR") ? KIND_POSE : KIND_NOMINAL;
+  if (!code && kinds[p.kind].time_window) code = check_window(&p);
   if (!code && p.kind == KIND_PATH) {
     for (int i = 1; i < p.ninputs && !code; i++)
       if (p.traj[i].nj != p.traj[0].nj) {
@@ -595,7 +329,7 @@ int rr_cmd_plot(int argc, char **argv) {
                      p.inputs[i], p.traj[i].nj, p.inputs[0], p.traj[0].nj);
         code = RR_EXIT_INPUT;
       }
-    if (!code) code = rr_figure_lengths("plot", &fo, p.traj[0].nj + 1, 1, &p.length);
+    if (!code) code = rr_figure_lengths("plot", &fo, &p.traj[0], 1, &p.length);
     if (!code) code = rr_figure_target("plot", &fo, &p.target);
   } else if (!code && (fo.problem || fo.length || fo.nsets)) {
     rr_cli_error("plot", "--problem, --set and --length apply to --kind path only");
@@ -615,3 +349,4 @@ done:
   free(fo.sets);
   return code;
 }
+

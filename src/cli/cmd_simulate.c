@@ -116,6 +116,7 @@ int rr_cmd_simulate(int argc, char **argv) {
     return RR_EXIT_INTERNAL;
   }
   Sampler s = {.f = f, .nj = rr_model_njoints(m)};
+  rr_csv_robot(f, p);
   rr_csv_header(f, s.nj);
   rr_Progress prog;
   rr_progress_start(&prog, "simulate", a.quiet);

@@ -26,22 +26,30 @@ static int parse_list(const char *s, double *out, int max) {
   }
 }
 
-int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, int nlinks, int required,
-                      double **length) {
+int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, const rr_Trajectory *tr,
+                      int required, double **length) {
+  int nlinks = tr->nj + 1;
   *length = NULL;
   if (o->problem && o->length) {
     rr_cli_error(cmd, "give the link lengths once: --problem or --length, not both");
     return RR_EXIT_INPUT;
   }
-  if (!o->problem && !o->length) {
+  if (!o->problem && !o->length && !tr->nlinks) {
     if (!required) return 0;
     rr_cli_error(cmd,
-                 "the trajectory CSV does not hold the link lengths: give --problem PROBLEM.yaml "
-                 "(with the same --set overrides as the run) or --length L[,L2,...]");
+                 "%s holds no robot, so no link lengths (a CSV of an older rootless): give "
+                 "--problem PROBLEM.yaml "
+                 "(with the same --set overrides as the run) or --length L[,L2,...]",
+                 tr->source);
     return RR_EXIT_INPUT;
   }
   double *len = malloc((size_t)nlinks * sizeof *len);
   if (!len) return RR_EXIT_INTERNAL;
+  if (!o->problem && !o->length) { /* the file's own robot (checked when read) */
+    memcpy(len, tr->length, (size_t)nlinks * sizeof *len);
+    *length = len;
+    return 0;
+  }
   if (o->length) {
     int n = parse_list(o->length, len, nlinks);
     if (n == 1)

@@ -1,11 +1,24 @@
 /* trajectory_csv.c: the trajectory file of `rootless simulate` (and of
  * `rootless plan --trajectory`): one row per output time. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "cli/cli.h"
 
 static void cols(FILE *f, const char *prefix, int nj) {
   for (int j = 1; j <= nj; j++) fprintf(f, ",%s%d", prefix, j);
+}
+
+void rr_csv_robot(FILE *f, const rr_Problem *p) {
+  fprintf(f, "# robot.links: %d\n# robot.length: ", p->links);
+  for (int i = 0; i < p->links; i++) {
+    /* the shortest of %.15g and %.17g that reads back exactly */
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.15g", p->length[i]);
+    if (strtod(buf, NULL) != p->length[i]) snprintf(buf, sizeof buf, "%.17g", p->length[i]);
+    fprintf(f, "%s%s", i ? "," : "", buf);
+  }
+  fprintf(f, "\n# nominal.type: %s\n", rr_nominal_name(p->model.nominal));
 }
 
 void rr_csv_header(FILE *f, int nj) {

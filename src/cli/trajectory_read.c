@@ -22,6 +22,7 @@ void rr_trajectory_free(rr_Trajectory *tr) {
   free(tr->names);
   free(tr->v);
   free(tr->source);
+  free(tr->length);
   memset(tr, 0, sizeof *tr);
 }
 
@@ -166,6 +167,46 @@ static int parse_row(rr_Trajectory *tr, char *line, long lineno, char *err, int 
   return 0;
 }
 
+/* a robot comment of rr_csv_robot before the header row: its link lengths
+ * and nominal type. 0, or RR_EXIT_INPUT for a robot line that is wrong (any
+ * other comment is skipped) */
+static int robot_comment(rr_Trajectory *tr, const char *line, long lineno, char *err, int errlen) {
+  static const char len_key[] = "# robot.length: ", nom_key[] = "# nominal.type: ";
+  if (!strncmp(line, nom_key, sizeof nom_key - 1)) {
+    const char *v = line + sizeof nom_key - 1;
+    if (strcmp(v, "RPR") && strcmp(v, "PPR")) {
+      snprintf(err, (size_t)errlen, "%s:%ld: nominal.type '%.20s': expected RPR or PPR", tr->source,
+               lineno, v);
+      return RR_EXIT_INPUT;
+    }
+    snprintf(tr->nominal, sizeof tr->nominal, "%s", v);
+    return 0;
+  }
+  if (strncmp(line, len_key, sizeof len_key - 1) || tr->length) return 0;
+  const char *v = line + sizeof len_key - 1;
+  int n = 1;
+  for (const char *c = v; *c; c++) n += *c == ',';
+  if (n > 100000) {
+    snprintf(err, (size_t)errlen, "%s:%ld: robot.length: more than 100000 links", tr->source, lineno);
+    return RR_EXIT_INPUT;
+  }
+  if (!(tr->length = malloc((size_t)n * sizeof *tr->length))) return RR_EXIT_INTERNAL;
+  for (int i = 0; i < n; i++) {
+    char *end;
+    errno = 0;
+    tr->length[i] = strtod(v, &end);
+    if (end == v || (*end != ',' && *end != '\0') || errno == ERANGE || !(tr->length[i] > 0) ||
+        !isfinite(tr->length[i])) {
+      snprintf(err, (size_t)errlen, "%s:%ld: robot.length: link %d is not a positive length",
+               tr->source, lineno, i + 1);
+      return RR_EXIT_INPUT;
+    }
+    v = end + (*end == ',');
+  }
+  tr->nlinks = n;
+  return 0;
+}
+
 /* Reads are bounded (issue 12.6): `plot /dev/zero` must not grow without
  * end. A trajectory CSV of 10^6 rows of a 9-link robot is about 0.9 GB. */
 #define MAX_BYTES (1LL << 30) /* 1 GiB */
@@ -232,7 +273,11 @@ int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errle
       break;
     }
     while (len > 0 && line[len - 1] == '\r') line[--len] = '\0';
-    if (len == 0 || line[0] == '#') continue; /* blank lines and comments */
+    if (len == 0) continue;
+    if (line[0] == '#') { /* comments; before the header, the robot's */
+      if (!tr->names) code = robot_comment(tr, line, lineno, err, errlen);
+      continue;
+    }
     if (!tr->names) {
       if (parse_header(tr, line) != 0) code = RR_EXIT_INTERNAL;
       else code = check_columns(tr, err, errlen);
@@ -253,6 +298,11 @@ int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errle
     code = RR_EXIT_INPUT;
   } else if (!code && tr->nrows == 0) {
     snprintf(err, (size_t)errlen, "%s: a header but no rows", path);
+    code = RR_EXIT_INPUT;
+  }
+  if (!code && tr->nlinks && tr->nlinks != tr->nj + 1) {
+    snprintf(err, (size_t)errlen, "%s: its robot.length comment has %d links, its columns %d joints",
+             path, tr->nlinks, tr->nj);
     code = RR_EXIT_INPUT;
   }
   if (code == RR_EXIT_INTERNAL) snprintf(err, (size_t)errlen, "out of memory reading '%s'", path);

@@ -14,6 +14,12 @@ mkdir -p "$OUTDIR"
 L=0.1 # paper-8r's link length
 
 run 0 -- simulate "$P" --set simulation.duration=3 --quiet --out "$CSV"
+# the file alone suffices: its robot comment holds the link lengths; the
+# rest of the test takes the CSV as an older rootless wrote it (no robot)
+run 0 -- animate "$CSV" --title t --out "$WORK/self.html"
+run 0 -- animate "$CSV" --title t --problem "$P" --out "$WORK/given.html"
+cmp -s "$WORK/self.html" "$WORK/given.html" || fail "the CSV's own robot and --problem give different pages"
+grep -v '^#' "$CSV" >"$WORK/old.csv" && mv "$WORK/old.csv" "$CSV"
 
 # --- the page: self-contained, with its controls ---
 run 0 -- animate --help; stdout_has "usage: rootless animate"

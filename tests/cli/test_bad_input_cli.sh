@@ -244,7 +244,7 @@ run 0 -- simulate "$B" --quiet --out /dev/null
 echo old >"$WORK/target.csv"; ln -s "$WORK/target.csv" "$WORK/link.csv"
 run 0 -- simulate "$B" --quiet --out "$WORK/link.csv"
 [ -L "$WORK/link.csv" ] || fail "--out through a symbolic link replaced the link"
-head -1 "$WORK/target.csv" | grep -q '^t,x,y,phi' || fail "--out through a link did not write its file"
+grep -v '^#' "$WORK/target.csv" | head -1 | grep -q '^t,x,y,phi' || fail "--out through a link did not write its file"
 # a failed run keeps the old file
 echo "keep me" >"$WORK/keep.json"
 run 2 -- plan "$F" --set plan.rtol=2 --out "$WORK/keep.json"

@@ -37,6 +37,9 @@ word() { # a random string of 1..5 pieces and letters
   printf '%s' "$s"
 }
 kinds=(nominal joints path torques)
+# a file name cannot hold '/': its commands touch names in the working
+# directory, so the loop runs in $MARK, where they would be seen
+cd "$MARK" || exit 1
 for i in $(seq 0 39); do
   title=$(word); label=$(word); name=$(word | tr -d '/\0')
   [ $i -lt ${#pieces[@]} ] && title=${pieces[$i]} && label=${pieces[$i]}
@@ -54,6 +57,7 @@ for i in $(seq 0 39); do
   if marked; then fail "case $i: the --script file ran a command: $(ls "$MARK")"; rm -f "$MARK"/*; fi
   rm -f "$WORK/$name.csv"
 done
+cd "$WORK" || exit 1
 # a title is drawn as typed (quotes, backquotes and all)
 run 0 -- plot "$A" --title "it's a \`b\` \"c\" @d" --out "$WORK/t.svg"
 grep -q "it&#39;s a \`b\` &quot;c&quot; @d\|it's a \`b\` \"c\" @d" "$WORK/t.svg" || fail "the title is not drawn as typed"

@@ -68,7 +68,7 @@ stderr_has "torque limit 0.22 N m holds only at the shooting nodes: between them
 stderr_has "torque +peak \|tau_[0-9]+\| = 0\.2[0-9]* N m at t = [0-9.]+ s \(limit 0.22 N m\)"
 pk=$(awk '/"peak_torque":/ { on = 1 } on && /"value":/ { gsub(/[^0-9.e+-]/, "", $2); print $2; exit }' "$WORK/torque.json")
 # the peak agrees with the torques of the trajectory CSV (its output step is coarser)
-csvpk=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /^tau/) t[i] = 1; next }
+csvpk=$(awk -F, '/^#/ { next } !h { h = 1; for (i = 1; i <= NF; i++) if ($i ~ /^tau/) t[i] = 1; next }
   { for (i in t) { v = $i < 0 ? -$i : $i; if (v > m) m = v } } END { print m }' "$WORK/torque.csv")
 awk -v a="$pk" -v b="$csvpk" 'BEGIN { exit !(a > 0.22 * 1.001 && b <= a * (1 + 1e-6) && b >= a * 0.99) }' ||
   fail "peak_torque $pk against the trajectory's $csvpk"

@@ -24,6 +24,10 @@ fi
 
 run 0 -- simulate "$P" --set simulation.duration=1 --set gait.amplitude=0.7 --quiet --out "$B"
 run 0 -- plot --help; stdout_has "usage: rootless plot"; stdout_has "--kind"
+# R keeps the robot comment simulate writes; A and B are made the CSVs of an
+# older rootless (no robot), which the line-numbered checks below expect
+R="$WORK/robot.csv"; cp "$A" "$R"
+for f in "$A" "$B"; do grep -v '^#' "$f" >"$f.old" && mv "$f.old" "$f"; done
 
 # --- every kind, overlaid inputs with their labels ---
 run 0 -- plot "$A" "$B" --label "A = pi/6" --label "A = 0.7" --out "$WORK/nom.svg"
@@ -151,4 +155,80 @@ awk -F, -v OFS=, 'NR == 3 { $2 = "abc" } 1' "$A" >"$WORK/abc.csv"
 bad "abc.csv:3: column 2 \('x'\): 'abc' is not a number" -- "$WORK/abc.csv"
 awk -F, -v OFS=, 'NR == 9 { $1 = "0" } 1' "$A" >"$WORK/time.csv"
 bad "time.csv:9: time 0 does not increase" -- "$WORK/time.csv"
+
+# --- issue 16: the file alone suffices (its robot comment), the new kinds,
+# PDF, and a --time window outside the file ---
+# the curves of an SVG: gnuplot names each group NAME_plot_N (a letter per panel)
+svg_curves() { grep -o '<g id="[A-Za-z0-9_]*_plot_[0-9]*[a-z]*"' "$1" | sort -u | wc -l; }
+run 0 -- plot "$R" --kind path --out "$WORK/self.svg"; is_svg "$WORK/self.svg" || fail "path from the CSV's own robot: no SVG"
+run 0 -- animate "$R" --out "$WORK/self.html"
+sed 's/^# robot.length: .*/# robot.length: 0.1,-1/' "$R" >"$WORK/badrobot.csv"
+bad "badrobot.csv:2: robot.length: link 2 is not a positive length" -- "$WORK/badrobot.csv"
+sed 's/^# robot.length: .*/# robot.length: 0.1,0.1/' "$R" >"$WORK/fewrobot.csv"
+bad "robot.length comment has 2 links, its columns 8 joints" -- "$WORK/fewrobot.csv"
+bad "holds no robot, so no link lengths" -- "$A" --kind path
+T="$SRC/problems/turn.yaml"
+run 0 -- simulate "$T" --set simulation.duration=2 --set simulation.output_step=0.02 --quiet --out "$WORK/turn.csv"
+# a PPR robot's default figure is its pose: x, y (head and centre of mass), phi
+run 0 -- plot "$WORK/turn.csv" --out "$WORK/pose.svg"
+grep -q '<title>Head_pose_and_centre_of_mass</title>' "$WORK/pose.svg" || fail "PPR default: not the pose figure"
+[ "$(svg_curves "$WORK/pose.svg")" = 5 ] || fail "pose: $(svg_curves "$WORK/pose.svg") curves, expected 5"
+for s in 'centre of mass' 'head heading' 'φ (rad)'; do grep -q "$s" "$WORK/pose.svg" || fail "pose: no '$s'"; done
+run 0 -- plot "$WORK/turn.csv" "$R" --kind pose --out "$WORK/pose2.svg"
+[ "$(svg_curves "$WORK/pose2.svg")" = 10 ] || fail "pose of 2 inputs: $(svg_curves "$WORK/pose2.svg") curves, expected 10"
+grep -q '<title>Nominal_joint_displacements</title>' "$WORK/nom.svg" || fail "RPR default: not the nominal figure"
+# the joints as a heat map: a cell per joint and sample
+run 0 -- plot "$WORK/turn.csv" --kind joints-map --size 640x480 --script "$WORK/map.gp" --out "$WORK/map.png"
+is_png "$WORK/map.png" || fail "joints-map: not a PNG"
+cells=$(awk '/^\$M0 << EOD/ { on = 1; next } on && /^EOD/ { exit } on && NF == 3 { n++ } END { print n }' "$WORK/map.gp")
+[ "$cells" = $((101 * 8)) ] || fail "joints-map: $cells cells, expected 101 samples x 8 joints"
+if [ -n "$PROBE" ] && [ -x "$PROBE" ]; then
+  [ "$("$PROBE" "$WORK/map.png" --size)" = "640 480" ] || fail "joints-map --size 640x480 gave $("$PROBE" "$WORK/map.png" --size)"
+fi
+# many links: every joint drawn, only the first, middle and last named
+run 0 -- simulate "$T" --set robot.links=25 --set simulation.duration=0.2 --quiet --out "$WORK/many.csv"
+run 0 -- plot "$WORK/many.csv" --kind joints --out "$WORK/many.svg"
+[ "$(svg_curves "$WORK/many.svg")" = 24 ] || fail "joints of 25 links: $(svg_curves "$WORK/many.svg") curves, expected 24"
+named=$(grep -o '<title>q[0-9]*</title>' "$WORK/many.svg" | sort -u | tr -d '\n')
+[ "$named" = "<title>q13</title><title>q1</title><title>q24</title>" ] || fail "joints of 25 links: the key names $named, expected q1, q13, q24"
+# a --time window the file does not reach: exit 2, the times it has
+bad "turn.csv: the --time window 6:9 s holds no samples; the file has t = 0 to 2 s" -- "$WORK/turn.csv" --kind joints --time 6:9
+# PDF by the extension
+run 0 -- plot "$WORK/turn.csv" --out "$WORK/pose.pdf"
+[ "$(head -c 5 "$WORK/pose.pdf")" = "%PDF-" ] && tail -c 8 "$WORK/pose.pdf" | grep -q '%%EOF' || fail "pose.pdf: not a whole PDF"
+# a plan result's gait over its horizon: 4 panels, the nodes marked
+cat >"$WORK/sched.json" <<'EOF'
+{"horizon": 4, "gait": {"mode": "schedule", "phase0": 1.0, "nodes": [
+ {"t": 0, "amplitude": 0.5, "frequency": 3.0, "phase_lag": 2.0, "offset": 0.0, "phase": 1.0},
+ {"t": 2, "amplitude": 0.3, "frequency": 2.0, "phase_lag": 1.5, "offset": 0.2, "phase": 6.0},
+ {"t": 4, "amplitude": 0.6, "frequency": 4.0, "phase_lag": 1.0, "offset": -0.1, "phase": 12.0}]}}
+EOF
+run 0 -- plot "$WORK/sched.json" --kind schedule --script "$WORK/sched.gp" --out "$WORK/sched.svg"
+[ "$(svg_curves "$WORK/sched.svg")" = 8 ] || fail "schedule: $(svg_curves "$WORK/sched.svg") curves, expected 4 panels x (line + nodes)"
+[ "$(awk '/^\$N0 << EOD/ { on = 1; next } on && /^EOD/ { exit } on { n++ } END { print n }' "$WORK/sched.gp")" = 3 ] || fail "schedule: not 3 nodes"
+# the blend at mid-segment is the smoothstep's: A(1) = (0.5 + 0.3) / 2
+grep -q '^1 0.4 2.5 1.75 0.1$' "$WORK/sched.gp" || fail "schedule: A, omega, beta, gamma at t = 1 are not the blend's"
+bad "a.csv: .*JSON" -- "$A" --kind schedule
+# the performance profile of the shipped benchmark: a curve per solver
+BENCH="$SRC/results/bench/bench.csv"
+nsolvers=$(tail -n +2 "$BENCH" | cut -d, -f2 | sort -u | wc -l)
+run 0 -- plot "$BENCH" --kind profile --out "$WORK/profile.svg"
+[ "$(svg_curves "$WORK/profile.svg")" = "$nsolvers" ] || fail "profile: $(svg_curves "$WORK/profile.svg") curves, expected $nsolvers solvers"
+grep -q '>nlopt:cobyla<' "$WORK/profile.svg" || fail "profile: no nlopt:cobyla curve"
+printf 'problem,solver,status,wall_time_s\np1,"a`id`,b",reached,1\np1,c,reached,2\np2,c,reached,1\n' >"$WORK/b.csv"
+run 0 -- plot "$WORK/b.csv" --kind profile --script "$WORK/prof.gp" --out "$WORK/prof.svg"
+grep -q "title 'a\`id\`,b' noenhanced" "$WORK/prof.gp" || fail "profile: a quoted solver name is not kept whole and inert"
+grep -q '^2 1$' "$WORK/prof.gp" || fail "profile: c is twice as slow as the best on p1"
+bad "not a bench.csv" -- "$A" --kind profile
+# convergence: a result with an iteration history, two starts, log scale
+cat >"$WORK/conv.json" <<'EOF'
+{"history": [{"start": 0, "iteration": 0, "objective": 1.0, "infeasibility": 0.5},
+ {"start": 0, "iteration": 1, "objective": 0.5, "infeasibility": 1e-3},
+ {"start": 1, "iteration": 0, "objective": 2.0, "infeasibility": 0.9},
+ {"start": 1, "iteration": 1, "objective": 0.7, "infeasibility": 0}]}
+EOF
+run 0 -- plot "$WORK/conv.json" --kind convergence --out "$WORK/conv.svg"
+[ "$(svg_curves "$WORK/conv.svg")" = 4 ] || fail "convergence: $(svg_curves "$WORK/conv.svg") curves, expected 2 starts x 2 panels"
+grep -q '>start 2<' "$WORK/conv.svg" || fail "convergence: no start 2"
+bad "sched.json: no iteration history" -- "$WORK/sched.json" --kind convergence
 finish

@@ -32,9 +32,13 @@ run 2 -- simulate "$P" --out; stderr_has "needs a value"
 # --- the happy path: a short run with every documented column ---
 run 0 -- simulate "$P" --set simulation.duration=0.5 --out "$OUT"
 stderr_has "final pose"; stderr_has "RHS evaluations"; stderr_has "wall time"
-head -1 "$OUT" | grep -q '^t,x,y,phi,q1,q2,q3,q4,q5,q6,q7,q8,dx,dy,dphi,dq1,.*,th1,d2,th3,.*,comx,comy,.*,tau1,.*,tau8,' \
-  || fail "CSV header: $(head -1 "$OUT")"
-rows=$(($(wc -l <"$OUT") - 1))
+# the robot in `#` comments first (plot and animate need no --problem), then the header
+[ "$(head -3 "$OUT")" = "# robot.links: 9
+# robot.length: 0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1
+# nominal.type: RPR" ] || fail "CSV robot comment: $(head -3 "$OUT")"
+grep -v '^#' "$OUT" | head -1 | grep -q '^t,x,y,phi,q1,q2,q3,q4,q5,q6,q7,q8,dx,dy,dphi,dq1,.*,th1,d2,th3,.*,comx,comy,.*,tau1,.*,tau8,' \
+  || fail "CSV header: $(sed -n 4p "$OUT")"
+rows=$(($(grep -vc '^#' "$OUT") - 1))
 [ "$rows" = 51 ] || fail "expected 51 rows for 0.5 s at 0.01 s, got $rows"
 grep -qiE 'nan|inf' "$OUT" && fail "non-finite value in the trajectory"
 # standard output when no --out is given; --quiet hides the summary
@@ -42,7 +46,8 @@ run 0 -- simulate "$P" --set simulation.duration=0.05 --quiet
 stdout_has "^t,x,y,phi"; [ -s "$WORK/err" ] && fail "--quiet still printed: $(cat "$WORK/err")"
 # overrides change the robot
 run 0 -- simulate "$P" --set robot.links=5 --set nominal.type=PPR --set simulation.duration=0.1 --out "$OUT"
-head -1 "$OUT" | grep -q ',q4,dx,' || fail "robot.links=5 should give 4 joints: $(head -1 "$OUT")"
+grep -v '^#' "$OUT" | head -1 | grep -q ',q4,dx,' || fail "robot.links=5 should give 4 joints: $(sed -n 4p "$OUT")"
+grep -qx '# nominal.type: PPR' "$OUT" || fail "nominal.type=PPR is not in the CSV's robot comment"
 # an existing output is replaced only by a complete new one
 echo "keep me" >"$WORK/keep.csv"
 run 2 -- simulate "$P" --set robot.links=1 --out "$WORK/keep.csv"
