@@ -122,6 +122,7 @@ add_executable(rootless_cli
   src/cli/plot_path.c
   src/cli/plot_result.c
   src/cli/plot_profile.c
+  src/cli/plot_library.c
   src/cli/animate_html.c
   src/cli/cmd_animate.c
   src/cli/cmd_library.c

@@ -28,7 +28,12 @@ static void usage(FILE *f) {
           "  schedule    A, omega, beta, gamma over the horizon, the nodes marked\n"
           "  convergence objective and constraint violation per iteration, every start\n"
           "of a benchmark run (DIR/bench.csv):\n"
-          "  profile     the Dolan-More performance profile, a curve per solver\n\n"
+          "  profile     the Dolan-More performance profile, a curve per solver\n"
+          "of a motion library (--library FILE.db, no other input):\n"
+          "  motion-map  a heat map of --value forward|lateral|turn|speed|cot (default\n"
+          "              forward) over two gait axes (--x, --y: amplitude, frequency,\n"
+          "              phase_lag, offset; default the first two gridded), the others\n"
+          "              at their first grid value or --fix AXIS=VALUE (the nearest)\n\n"
           "options:\n"
           "  --out FILE           .svg, .png or .pdf (written atomically: whole or not at all)\n"
           "  --kind K             one of the above\n"
@@ -58,7 +63,7 @@ static void usage(FILE *f) {
 
 
 /* what each kind reads and takes */
-enum { IN_TRAJECTORY, IN_RESULT, IN_BENCH };
+enum { IN_TRAJECTORY, IN_RESULT, IN_BENCH, IN_LIBRARY };
 typedef struct Kind {
   const char *name, *what; /* --kind, and the SVG's <title> */
   int input, max_derivative, time_window;
@@ -78,8 +83,10 @@ static const Kind kinds[NKINDS] = {
     [KIND_SCHEDULE] = {"schedule", "Gait schedule", IN_RESULT, 0, 0, rr_plot_schedule},
     [KIND_CONVERGENCE] = {"convergence", "Solver convergence", IN_RESULT, 0, 0, rr_plot_convergence},
     [KIND_PROFILE] = {"profile", "Performance profile", IN_BENCH, 0, 0, rr_plot_profile},
+    [KIND_MOTION_MAP] = {"motion-map", "Motion library map", IN_LIBRARY, 0, 0, rr_plot_motion_map},
 };
-#define KIND_LIST "nominal, joints, torques, path, pose, joints-map, schedule, convergence or profile"
+#define KIND_LIST \
+  "nominal, joints, torques, path, pose, joints-map, schedule, convergence, profile or motion-map"
 
 /* the file name without directory and .csv, as a default label */
 static const char *stem(const char *path, char *buf, size_t len) {
@@ -159,6 +166,11 @@ static int on_opt(int c, const char *arg, void *user) {
       }
       return -1;
     }
+    case 'L': p->library = arg; return -1;
+    case 'X': p->xaxis = arg; return -1;
+    case 'Y': p->yaxis = arg; return -1;
+    case 'V': p->value = arg; return -1;
+    case 'F': p->fixes[p->nfixes++] = arg; return -1; /* fixes has room for argc entries */
     case 'h': usage(stdout); return RR_EXIT_OK;
     default: return RR_EXIT_INPUT; /* not reached: getopt knows only ours */
   }
@@ -166,7 +178,7 @@ static int on_opt(int c, const char *arg, void *user) {
 
 /* the command line into p and fo; -1 to go on, else the exit code */
 static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
-  struct option opts[24];
+  struct option opts[32];
   int n = 0;
   opts[n++] = (struct option){"out", required_argument, NULL, 'o'};
   opts[n++] = (struct option){"kind", required_argument, NULL, 'k'};
@@ -177,6 +189,11 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
   opts[n++] = (struct option){"size", required_argument, NULL, 'z'};
   opts[n++] = (struct option){"time", required_argument, NULL, 'w'};
   opts[n++] = (struct option){"script", required_argument, NULL, 'g'};
+  opts[n++] = (struct option){"library", required_argument, NULL, 'L'};
+  opts[n++] = (struct option){"x", required_argument, NULL, 'X'};
+  opts[n++] = (struct option){"y", required_argument, NULL, 'Y'};
+  opts[n++] = (struct option){"value", required_argument, NULL, 'V'};
+  opts[n++] = (struct option){"fix", required_argument, NULL, 'F'};
   opts[n++] = (struct option){"help", no_argument, NULL, 'h'};
   n = rr_figure_add_options(opts, n);
   opts[n] = (struct option){NULL, 0, NULL, 0};
@@ -186,8 +203,14 @@ static int parse(int argc, char **argv, Plot *p, rr_FigureOpts *fo) {
   int code = rr_cli_getopt("plot", argc, argv, opts, on_opt, on_arg, &k);
   if (code >= 0) return code;
   int nlabels = k.nlabels;
-  if (p->ninputs == 0) {
-    rr_cli_error("plot", "no trajectory given (usage: rootless plot TRAJECTORY.csv --out FILE.svg)");
+  if (p->kind == KIND_MOTION_MAP ? !p->library || p->ninputs : p->ninputs == 0) {
+    rr_cli_error("plot", p->kind == KIND_MOTION_MAP
+                             ? "--kind motion-map draws --library FILE.db (and no other input)"
+                             : "no trajectory given (usage: rootless plot TRAJECTORY.csv --out FILE.svg)");
+    return RR_EXIT_INPUT;
+  }
+  if (p->kind != KIND_MOTION_MAP && (p->library || p->xaxis || p->yaxis || p->value || p->nfixes)) {
+    rr_cli_error("plot", "--library, --x, --y, --value and --fix apply to --kind motion-map only");
     return RR_EXIT_INPUT;
   }
   if (nlabels > p->ninputs) {
@@ -305,7 +328,8 @@ int rr_cmd_plot(int argc, char **argv) {
   p.labels = calloc((size_t)argc + 1, sizeof *p.labels);
   fo.sets = calloc((size_t)argc + 1, sizeof *fo.sets);
   p.traj = calloc((size_t)argc + 1, sizeof *p.traj);
-  int code = !p.inputs || !p.labels || !fo.sets || !p.traj ? RR_EXIT_INTERNAL
+  p.fixes = calloc((size_t)argc + 1, sizeof *p.fixes);
+  int code = !p.inputs || !p.labels || !fo.sets || !p.traj || !p.fixes ? RR_EXIT_INTERNAL
                                                            : parse(argc, argv, &p, &fo);
   if (code >= 0) goto done;
   code = 0;
@@ -346,6 +370,7 @@ done:
   free(p.length);
   free(p.inputs);
   free(p.labels);
+  free(p.fixes);
   free(fo.sets);
   return code;
 }

@@ -1,6 +1,7 @@
 /* plot.h: what the files of `rootless plot` share (cmd_plot.c parses and
  * draws; plot_script.c writes the pieces every figure's script has;
- * plot_time.c, plot_path.c and plot_result.c write each kind's script). */
+ * plot_time.c, plot_path.c, plot_result.c, plot_profile.c and plot_library.c
+ * write each kind's script). */
 #ifndef ROOTLESS_CLI_PLOT_H
 #define ROOTLESS_CLI_PLOT_H
 
@@ -8,7 +9,7 @@
 
 enum {
   KIND_NOMINAL, KIND_JOINTS, KIND_TORQUES, KIND_PATH, KIND_POSE, KIND_JOINTS_MAP, KIND_SCHEDULE,
-  KIND_CONVERGENCE, KIND_PROFILE, NKINDS
+  KIND_CONVERGENCE, KIND_PROFILE, KIND_MOTION_MAP, NKINDS
 };
 
 typedef struct Plot {
@@ -20,6 +21,10 @@ typedef struct Plot {
   rr_Trajectory *traj;           /* (ninputs) trajectory kinds only */
   double *length;                /* (N) path only */
   rr_FigureTarget target;
+  /* motion-map: --library FILE.db, --x/--y AXIS, --value V, --fix AXIS=VALUE */
+  const char *library, *xaxis, *yaxis, *value;
+  const char **fixes;            /* (nfixes) argv storage */
+  int nfixes;
 } Plot;
 
 /* line colour i (cycling through ten) */
@@ -46,5 +51,6 @@ double rr_plot_path_aspect(const Plot *p);
 int rr_plot_schedule(FILE *f, const Plot *p, char *err, int errlen);
 int rr_plot_convergence(FILE *f, const Plot *p, char *err, int errlen);
 int rr_plot_profile(FILE *f, const Plot *p, char *err, int errlen);
+int rr_plot_motion_map(FILE *f, const Plot *p, char *err, int errlen);
 
 #endif

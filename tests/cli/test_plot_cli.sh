@@ -231,4 +231,26 @@ run 0 -- plot "$WORK/conv.json" --kind convergence --out "$WORK/conv.svg"
 [ "$(svg_curves "$WORK/conv.svg")" = 4 ] || fail "convergence: $(svg_curves "$WORK/conv.svg") curves, expected 2 starts x 2 panels"
 grep -q '>start 2<' "$WORK/conv.svg" || fail "convergence: no start 2"
 bad "sched.json: no iteration history" -- "$WORK/sched.json" --kind convergence
+# a motion library over two gait axes: a cell per stored gait of the slice
+DB="$WORK/motion.db"
+run 0 -- library build "$SRC/problems/library/motion.yaml" --db "$DB" --quiet --set library.grid.amplitude.count=3 \
+  --set library.grid.frequency.count=2 --set library.grid.offset.count=1 --set library.grid.offset.from=0.1 \
+  --set library.grid.offset.to=0.1 --set library.grid.phase_lag.step=2
+mm_cells() { awk '/^\$L << EOD/ { on = 1; next } on && /^EOD/ { exit } on && NF == 5 { n++ } END { print n + 0 }' "$1"; }
+run 0 -- plot --library "$DB" --kind motion-map --script "$WORK/mm.gp" --size 700x500 --out "$WORK/mm.png"
+is_png "$WORK/mm.png" || fail "motion-map: not a PNG"
+[ "$(mm_cells "$WORK/mm.gp")" = 6 ] || fail "motion-map: $(mm_cells "$WORK/mm.gp") cells, expected 3 amplitudes x 2 frequencies"
+if [ -n "$PROBE" ] && [ -x "$PROBE" ]; then
+  [ "$("$PROBE" "$WORK/mm.png" --size)" = "700 500" ] || fail "motion-map --size 700x500 gave $("$PROBE" "$WORK/mm.png" --size)"
+fi
+run 0 -- plot --library "$DB" --kind motion-map --x phase_lag --y amplitude --value turn --fix frequency=5 \
+  --script "$WORK/mm2.gp" --out "$WORK/mm2.svg"
+[ "$(mm_cells "$WORK/mm2.gp")" = 9 ] || fail "motion-map --x phase_lag --y amplitude: $(mm_cells "$WORK/mm2.gp") cells, expected 9"
+grep -q 'ω = 6' "$WORK/mm2.svg" || fail "motion-map --fix frequency=5: not the nearest grid value (6) in the title"
+bad "--value 'bogus'" -- --library "$DB" --kind motion-map --value bogus
+bad "--x 'bogus'" -- --library "$DB" --kind motion-map --x bogus
+bad "--fix 'amplitude=1'" -- --library "$DB" --kind motion-map --fix amplitude=1
+bad "motion-map draws --library" -- "$A" --kind motion-map
+bad "apply to --kind motion-map only" -- "$A" --library "$DB"
+bad "cannot open|no such" -- --library "$WORK/none.db" --kind motion-map
 finish
