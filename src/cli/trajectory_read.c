@@ -1,6 +1,7 @@
 /* trajectory_read.c: trajectory CSVs (of `rootless simulate` and
  * `rootless plan --trajectory`) read back for plots and animations, or
- * collected in memory from observations. */
+ * collected in memory from observations; and the robot comment the CSV
+ * carries, written and read here so the two never drift. */
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -165,6 +166,18 @@ static int parse_row(rr_Trajectory *tr, char *line, long lineno, char *err, int 
   }
   tr->nrows++;
   return 0;
+}
+
+void rr_csv_robot(FILE *f, const rr_Problem *p) {
+  fprintf(f, "# robot.links: %d\n# robot.length: ", p->links);
+  for (int i = 0; i < p->links; i++) {
+    /* the shortest of %.15g and %.17g that reads back exactly */
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.15g", p->length[i]);
+    if (strtod(buf, NULL) != p->length[i]) snprintf(buf, sizeof buf, "%.17g", p->length[i]);
+    fprintf(f, "%s%s", i ? "," : "", buf);
+  }
+  fprintf(f, "\n# nominal.type: %s\n", rr_nominal_name(p->model.nominal));
 }
 
 /* a robot comment of rr_csv_robot before the header row: its link lengths
