@@ -61,8 +61,9 @@ foreach(t test_plot_cli test_animate_cli test_hostile_plot)
     "ROOTLESS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/${t}")
   set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
-# the hostile-input property test runs gnuplot some 120 times: bounded
-set_tests_properties(test_hostile_plot PROPERTIES TIMEOUT 300)
+# the hostile-input property test runs gnuplot some 120 times (about 1 min,
+# 3 on a loaded machine): bounded
+set_tests_properties(test_hostile_plot PROPERTIES TIMEOUT 600)
 
 # Fuzz regressions: the fuzz targets' entry points (tests/fuzz/fuzz_*.c) run
 # by a plain driver on every input that ever crashed them
