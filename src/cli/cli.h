@@ -243,6 +243,11 @@ int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, const rr_Trajecto
 /* Resolve the target from --plan, --target and --tolerance (later ones win).
  * Returns 0, or an exit code after printing the reason. */
 int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t);
+/* A JSON file (a plan result) read with the input cap (read_bounded.h) and
+ * parsed by libfyaml into *doc (fy_document_destroy it). 0, or the exit code
+ * with err saying why ("PATH: larger than 64 MiB ..."). */
+struct fy_document;
+int rr_figure_read_json(const char *path, struct fy_document **doc, char *err, int errlen);
 /* Append the getopt_long entries of the shared options (--problem --set
  * --length --target --tolerance --plan, values 300..305) to opts at index n;
  * returns the new count. rr_figure_opt stores one; 1 when it was one of them. */

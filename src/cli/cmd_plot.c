@@ -332,15 +332,16 @@ int rr_cmd_plot(int argc, char **argv) {
   int code = !p.inputs || !p.labels || !fo.sets || !p.traj || !p.fixes ? RR_EXIT_INTERNAL
                                                            : parse(argc, argv, &p, &fo);
   if (code >= 0) goto done;
-  rr_CliFile *files = calloc((size_t)p.ninputs + 4, sizeof *files);
+  rr_CliFile *files = calloc((size_t)p.ninputs + 5, sizeof *files);
   for (int i = 0; files && i < p.ninputs; i++) files[i] = (rr_CliFile){"", p.inputs[i], 0};
   if (files) {
     files[p.ninputs] = (rr_CliFile){"--problem", fo.problem, 0};
     files[p.ninputs + 1] = (rr_CliFile){"--plan", fo.plan, 0};
     files[p.ninputs + 2] = (rr_CliFile){"--out", p.out, 1};
     files[p.ninputs + 3] = (rr_CliFile){"--script", p.script, 1};
+    files[p.ninputs + 4] = (rr_CliFile){"--library", p.library, 0};
   }
-  code = files ? rr_cli_distinct_files("plot", files, p.ninputs + 4) : RR_EXIT_INTERNAL;
+  code = files ? rr_cli_distinct_files("plot", files, p.ninputs + 5) : RR_EXIT_INTERNAL;
   free(files);
   if (code) goto done;
   char stems[64][128];

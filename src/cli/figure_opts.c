@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "read_bounded.h"
 
 /* parse "a,b,c" into at most max finite doubles; returns the count or -1 */
 static int parse_list(const char *s, double *out, int max) {
@@ -96,14 +97,32 @@ static int json_number(struct fy_document *doc, const char *path, double *out) {
   return s && rr_cli_parse_double(s, out) == 0 ? 0 : -1;
 }
 
+int rr_figure_read_json(const char *path, struct fy_document **doc, char *err, int errlen) {
+  char *text = NULL, why[256];
+  size_t len = 0;
+  *doc = NULL;
+  rr_Status st = rr__read_bounded(path, RR_READ_CAP, &rr_cli_interrupted, &text, &len, why, sizeof why);
+  if (st != RR_OK) {
+    snprintf(err, (size_t)errlen, "%s: %s", path, why);
+    return rr_cli_exit_code(st == RR_ERR_IO ? RR_ERR_INPUT : st);
+  }
+  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET};
+  if (!(*doc = fy_document_build_from_malloc_string(&cfg, text, len))) {
+    free(text);
+    snprintf(err, (size_t)errlen, "%s: cannot read it as JSON (a syntax error)", path);
+    return RR_EXIT_INPUT;
+  }
+  return 0;
+}
+
 /* the target of a plan result: target: {pose: [x, y, phi], tolerance: {position, heading}} */
 static int read_plan(const char *cmd, const char *path, rr_FigureTarget *t) {
-  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET};
-  struct fy_document *doc = fy_document_build_from_file(&cfg, path);
-  if (!doc) {
-    rr_cli_error(cmd, "--plan %s: cannot read it as JSON (%s)", path,
-                 errno ? strerror(errno) : "syntax error");
-    return RR_EXIT_INPUT;
+  struct fy_document *doc;
+  char err[512];
+  int code = rr_figure_read_json(path, &doc, err, sizeof err);
+  if (code) {
+    rr_cli_error(cmd, "--plan %s", err);
+    return code;
   }
   static const char *const pose[3] = {"/target/pose/0", "/target/pose/1", "/target/pose/2"};
   for (int i = 0; i < 3; i++)

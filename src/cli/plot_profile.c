@@ -66,6 +66,11 @@ static int read_bench(const char *path, Bench *b, char *err, int errlen) {
   long lineno = 0;
   while (!code && fgets(line, sizeof line, f)) {
     lineno++;
+    if (rr_cli_interrupted) {
+      snprintf(err, (size_t)errlen, "%s: interrupted while reading it", path);
+      code = RR_EXIT_INTERRUPTED;
+      break;
+    }
     size_t len = strlen(line);
     if (len == sizeof line - 1 && line[len - 1] != '\n') {
       snprintf(err, (size_t)errlen, "%s:%ld: a line longer than %zu bytes", path, lineno, sizeof line);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli/plot.h"
+#include "read_bounded.h"
 #include "rootless/result.h"
 
 /* the four gait parameters: result fields, axis labels */
@@ -21,7 +22,17 @@ int rr_plot_schedule(FILE *f, const Plot *p, char *err, int errlen) {
   for (int i = 0; i < p->ninputs; i++) {
     rr_PlanResult r;
     memset(&r, 0, sizeof r);
-    if (rr_result_read_json(p->inputs[i], &r, err, errlen) != RR_OK) {
+    char *text = NULL, why[256];
+    size_t len = 0;
+    rr_Status st = rr__read_bounded(p->inputs[i], RR_READ_CAP, &rr_cli_interrupted, &text, &len, why,
+                                    sizeof why);
+    if (st != RR_OK) {
+      snprintf(err, (size_t)errlen, "%s: %s", p->inputs[i], why);
+      return rr_cli_exit_code(st == RR_ERR_IO ? RR_ERR_INPUT : st);
+    }
+    st = rr_result_parse_json(text, p->inputs[i], &r, err, errlen);
+    free(text);
+    if (st != RR_OK) {
       rr_plan_result_free(&r);
       return RR_EXIT_INPUT;
     }
@@ -83,18 +94,16 @@ static int number_at(struct fy_node *root, const char *path, double *out) {
 
 /* the history rows of one input: start, iteration, objective, violation */
 static int read_history(const char *path, double **rows, int *nrows, char *err, int errlen) {
-  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET};
-  struct fy_document *doc = fy_document_build_from_file(&cfg, path);
-  struct fy_node *root = doc ? fy_document_root(doc) : NULL;
+  struct fy_document *doc;
+  int code = rr_figure_read_json(path, &doc, err, errlen);
+  if (code) return code;
+  struct fy_node *root = fy_document_root(doc);
   struct fy_node *h = root ? fy_node_by_path(root, "/history", (size_t)-1, FYNWF_DONT_FOLLOW) : NULL;
   int n = h && fy_node_is_sequence(h) ? fy_node_sequence_item_count(h) : 0;
   *rows = n > 0 ? malloc((size_t)n * 4 * sizeof **rows) : NULL;
   *nrows = n;
-  int code = 0;
   if (n == 0) {
-    snprintf(err, (size_t)errlen, "%s: %s", path,
-             !doc ? "cannot read it as JSON"
-                  : "no iteration history (`history`: a plan result of rootless plan with Ipopt)");
+    snprintf(err, (size_t)errlen, "%s: no iteration history (`history`: see docs/cli.md)", path);
     code = RR_EXIT_INPUT;
   } else if (!*rows) {
     snprintf(err, (size_t)errlen, "out of memory");
@@ -112,7 +121,7 @@ static int read_history(const char *path, double **rows, int *nrows, char *err, 
         code = RR_EXIT_INPUT;
       }
     }
-  if (doc) fy_document_destroy(doc);
+  fy_document_destroy(doc);
   if (code) free(*rows), *rows = NULL;
   return code;
 }

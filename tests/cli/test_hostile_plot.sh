@@ -119,11 +119,22 @@ for cmd in plot animate; do
     [ $code = 2 ] || fail "$LAST: exit $code, expected 2 ($(head -c 300 "$WORK/err"))"
     stderr_has "$input:1: (a NUL byte: a binary file|a line longer than 1 MiB)"; no_file "$WORK/z.svg"
   done
+  # plan results (--plan, --kind schedule, convergence) share the 64 MiB cap
+  (ulimit -v 4000000; "$ROOTLESS" $cmd "$A" --length 0.1 --plan /dev/zero --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
+  CHECKS=$((CHECKS + 1)); LAST="$cmd --plan /dev/zero"
+  [ $code = 2 ] || fail "$LAST: exit $code, expected 2 ($(head -c 300 "$WORK/err"))"
+  stderr_has "/dev/zero: .*64 MiB"; no_file "$WORK/z.svg"
   mkfifo "$WORK/fifo"
   "$ROOTLESS" $cmd "$WORK/fifo" --length 0.1 --out "$WORK/z.svg" 2>"$WORK/err" &
   pid=$!; sleep 0.3; kill -INT $pid; wait $pid; code=$?
   CHECKS=$((CHECKS + 1))
   [ $code = 130 ] || fail "$cmd FIFO, SIGINT: exit $code, expected 130 ($(cat "$WORK/err"))"
   rm -f "$WORK/fifo"
+done
+for kind in schedule convergence; do
+  (ulimit -v 4000000; "$ROOTLESS" plot /dev/zero --kind $kind --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
+  CHECKS=$((CHECKS + 1)); LAST="plot /dev/zero --kind $kind"
+  [ $code = 2 ] || fail "$LAST: exit $code, expected 2 ($(head -c 300 "$WORK/err"))"
+  stderr_has "/dev/zero: .*64 MiB"; no_file "$WORK/z.svg"
 done
 finish
