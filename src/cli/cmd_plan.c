@@ -168,7 +168,10 @@ static int replay(const rr_Problem *p, const rr_PlanProblem *prob, const rr_Mode
   ro.sample_step = p->sim.output_step;
   rr_Gait g = rr_plan_result_gait(r);
   Rows w = {csv ? af.f : NULL, have_tr ? &tr : NULL, rr_model_njoints(m), 0, ""};
-  if (csv) rr_csv_header(af.f, w.nj);
+  if (csv) {
+    rr_csv_robot(af.f, p); /* the file alone then draws the robot (plot, animate) */
+    rr_csv_header(af.f, w.nj);
+  }
   rr_ReplayResult v;
   rr_Status st = rr_replay(m, &g, r->horizon, p->head, p->nominal_rates, &ro, row, &w,
                            &rr_cli_interrupted, &v, err, sizeof err);
