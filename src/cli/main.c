@@ -70,7 +70,8 @@ static int stdout_checked(const char *cmd, int code) {
   errno = 0;
   /* a command that failed has said why (simulate and plan check their own
    * writes to standard output) */
-  if (fflush(stdout) == 0 && !ferror(stdout)) return code;
+  /* closed here, not by exit(), so that a failure of the close is heard too */
+  if (fflush(stdout) == 0 && !ferror(stdout) && fclose(stdout) == 0) return code;
   if (code != RR_EXIT_OK) return code;
   int e = errno;
   fprintf(stderr, "rootless%s%s: writing standard output failed%s%s\n", cmd ? " " : "",
