@@ -136,19 +136,26 @@ static double axis_spacing(const rr_Problem *p, int a) {
   return n > 1 ? (axis_max(p, a) - axis_min(p, a)) / (n - 1) : 0.0;
 }
 
+/* What both queries check first: the library's kind, the query (a free
+ * component only for poses), the window columns; and the default rho. */
+static rr_Status begin_query(rr_Library *L, rr_LibraryKind want, const double q[3], double *rho) {
+  int targets = want == RR_LIBRARY_TARGETS;
+  if (L->kind != want) {
+    snprintf(L->err, sizeof L->err, "%s is a %s library: query it with %s", L->path,
+             rr_library_kind_str(L->kind), targets ? "--motion" : "--target");
+    return RR_ERR_INPUT;
+  }
+  if (check_query(L, q, *rho, targets) != RR_OK) return RR_ERR_INPUT;
+  rr_Status st = window_columns(L, targets ? "x" : "forward", targets ? "y" : "lateral");
+  if (st == RR_OK && !(*rho > 0)) *rho = rr_library_default_heading_scale(L->spec);
+  return st;
+}
+
 rr_Status rr_library_nearest_target(rr_Library *L, const double pose[3], double rho,
                                     int reached_only, int k, rr_LibraryHit *hits, int *nhits) {
   *nhits = 0;
-  if (L->kind != RR_LIBRARY_TARGETS) {
-    snprintf(L->err, sizeof L->err, "%s is a %s library: query it with --motion", L->path,
-             rr_library_kind_str(L->kind));
-    return RR_ERR_INPUT;
-  }
-  if (check_query(L, pose, rho, 1) != RR_OK) return RR_ERR_INPUT;
-  if (k < 1) return RR_OK;
-  rr_Status st = window_columns(L, "x", "y");
-  if (st != RR_OK) return st;
-  if (!(rho > 0)) rho = rr_library_default_heading_scale(L->spec);
+  rr_Status st = begin_query(L, RR_LIBRARY_TARGETS, pose, &rho);
+  if (st != RR_OK || k < 1) return st;
   const rr_Problem *p = L->spec;
   const char *filter = reached_only ? "status = 'reached'" : "";
   /* a free x or y (in the query or the library) leaves nothing to window on */
@@ -164,16 +171,8 @@ rr_Status rr_library_nearest_target(rr_Library *L, const double pose[3], double 
 rr_Status rr_library_nearest_motion(rr_Library *L, const double motion[3], double rho, int k,
                                     rr_LibraryHit *hits, int *nhits) {
   *nhits = 0;
-  if (L->kind != RR_LIBRARY_MOTION) {
-    snprintf(L->err, sizeof L->err, "%s is a %s library: query it with --target", L->path,
-             rr_library_kind_str(L->kind));
-    return RR_ERR_INPUT;
-  }
-  if (check_query(L, motion, rho, 0) != RR_OK) return RR_ERR_INPUT;
-  if (k < 1) return RR_OK;
-  rr_Status st = window_columns(L, "forward", "lateral");
-  if (st != RR_OK) return st;
-  if (!(rho > 0)) rho = rr_library_default_heading_scale(L->spec);
+  rr_Status st = begin_query(L, RR_LIBRARY_MOTION, motion, &rho);
+  if (st != RR_OK || k < 1) return st;
   sqlite3_stmt *s = NULL;
   double lo[2] = {0, 0}, hi[2] = {0, 0};
   long count = 0;
