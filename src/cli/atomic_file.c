@@ -111,7 +111,8 @@ static int open_in_place(rr_AtomicFile *af, const char *path, char *err, int err
 static int open_temporary(rr_AtomicFile *af, char *err, int errlen) {
   int fd = -1;
 #ifdef O_TMPFILE
-  fd = open(af->dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  /* read-write, as mkstemp's: plot reads back what gnuplot wrote */
+  fd = open(af->dir, O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
   if (fd >= 0) af->unnamed = 1;
   else if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) {
     snprintf(err, (size_t)errlen, "cannot write '%s': %s", af->path, strerror(errno));
