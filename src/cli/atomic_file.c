@@ -260,7 +260,7 @@ int rr_atomic_commit(rr_AtomicFile *af, char *err, int errlen) {
 void rr_atomic_abort(rr_AtomicFile *af) {
   if (af->f) fclose(af->f); /* an unnamed temporary vanishes here */
   af->f = NULL;
-  if (af->named) unlink(af->tmp);
+  if (af->named && af->tmp) unlink(af->tmp);
   rr_cli_temp_forget(af->slot);
   af->slot = -1;
   free(af->tmp);
