@@ -78,7 +78,13 @@ add_library(rootless
   src/sim_cvodes.c
   src/linsol_structured.c
   src/sundials_fast.c
-  src/problem_yaml.c
+  src/read_bounded.c
+  src/problem_schema.c
+  src/problem_grid.c
+  src/problem_doc.c
+  src/problem_override.c
+  src/problem_read.c
+  src/problem_write.c
   src/problem_plan.c
   src/trajectory_csv.c
   src/run.c
@@ -134,6 +140,7 @@ add_executable(rootless_cli
   src/cli/body_geometry.c
   src/cli/figure_opts.c
   src/cli/gnuplot.c
+  src/cli/gnuplot_text.c
   src/cli/cmd_plot.c
   src/cli/animate_html.c
   src/cli/cmd_animate.c

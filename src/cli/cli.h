@@ -69,6 +69,7 @@ typedef struct rr_CommonArgs {
   const char **sets;      /* --set KEY=VALUE, in order (argv storage) */
   int nsets;
   int quiet;              /* --quiet */
+  const char *warned;     /* a key whose warnings the command gives itself (--target's phi) */
 } rr_CommonArgs;
 
 /* Parse a subcommand's arguments: one positional PROBLEM.yaml and the
@@ -80,14 +81,27 @@ struct option;
 typedef int (*rr_OptionFn)(int val, const char *arg, void *user);
 int rr_cli_parse(const char *cmd, int argc, char **argv, const struct option *extra,
                  rr_OptionFn on_opt, void *user, void (*usage)(FILE *), rr_CommonArgs *a);
+/* The one getopt loop every command's parsing goes through: options and
+ * positional arguments in any order; on_opt gets each option (its val and
+ * value), on_arg each positional; both return -1 to go on or an exit code
+ * to return now. A missing value or an unknown option is reported here
+ * ("option '--x' needs a value", "unknown option"), exit 2. */
+typedef int (*rr_ArgFn)(const char *arg, void *user);
+int rr_cli_getopt(const char *cmd, int argc, char **argv, const struct option *opts,
+                  rr_OptionFn on_opt, rr_ArgFn on_arg, void *user);
 void rr_cli_args_free(rr_CommonArgs *a);
 
 /* Print "rootless CMD: message" to stderr (printf-style). */
 void rr_cli_error(const char *cmd, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 /* Load the problem named in args; prints the diagnostic and returns NULL on
- * failure with *exit_code set. */
+ * failure with *exit_code set. Prints the problem's warnings (angles that
+ * look like degrees: rr_problem_warnings) as "rootless CMD: warning: ...". */
 rr_Problem *rr_cli_load_problem(const char *cmd, const rr_CommonArgs *args, int *exit_code);
+/* rr_problem_load, reading the file bounded (64 MiB) and interruptibly
+ * (rr_cli_interrupted: RR_ERR_INTERRUPTED). */
+rr_Status rr_cli_problem_load(const char *path, const char *const *sets, int nsets,
+                              rr_Problem **out, rr_ProblemError *perr);
 /* Exit code for a library status. */
 int rr_cli_exit_code(rr_Status st);
 /* Parse a finite double from a whole string; 0 on success. */
@@ -224,12 +238,25 @@ int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t
 int rr_figure_add_options(struct option *opts, int n);
 int rr_figure_opt(rr_FigureOpts *o, int val, const char *arg);
 
+/* The figure formats plot writes, by the output's extension. */
+typedef enum rr_FigureFormat { RR_FIGURE_SVG, RR_FIGURE_PNG, RR_FIGURE_PDF } rr_FigureFormat;
+
 /* Run gnuplot (ROOTLESS_GNUPLOT, else `gnuplot` on PATH) on the script in
- * `script` (rewound and read as its standard input) with its standard output
- * going to out_fd. Returns 0, or RR_EXIT_INTERNAL with err saying why: gnuplot
- * cannot be started (the message says how to install it) or it reported an
- * error (its message quoted); RR_EXIT_INTERRUPTED after SIGINT/SIGTERM. */
-int rr_gnuplot_run(FILE *script, int out_fd, char *err, int errlen);
+ * `script` (rewound and read as its standard input), copying its standard
+ * output into out (out_name names it in messages), which must then hold a
+ * whole figure of fmt (an SVG ending in </svg>, a PNG ending in its IEND
+ * chunk, a PDF ending in %%EOF). Returns 0; RR_EXIT_INTERNAL with err saying
+ * why when gnuplot cannot be started (the message says how to install it),
+ * reports an error (its message quoted) or exits 0 without a whole figure;
+ * RR_EXIT_INPUT when writing out fails (err with the reason: a full disk);
+ * RR_EXIT_INTERRUPTED after SIGINT/SIGTERM/SIGHUP, gnuplot ended. gnuplot
+ * never outlives the process (PR_SET_PDEATHSIG). */
+int rr_gnuplot_run(FILE *script, FILE *out, const char *out_name, rr_FigureFormat fmt, char *err,
+                   int errlen);
+/* Write text to a gnuplot script as an inert single-quoted string (no
+ * backquote, macro or new command can come of it: gnuplot_text.c). Every
+ * string of a user or a file reaches a script through this. */
+void rr_gp_string(FILE *f, const char *text);
 
 /* Write a self-contained HTML page (inline script and data, no network) that
  * plays the trajectory on a canvas: play/pause, time slider, speed, head path
