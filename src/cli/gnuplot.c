@@ -71,12 +71,12 @@ static const char *incomplete(const Copy *c, rr_FigureFormat fmt) {
   if (c->total == 0) return "no figure (an empty file)";
   switch (fmt) {
     case RR_FIGURE_PNG:
-      if (c->nhead < 8 || memcmp(c->head, png_sig, 8)) return "no PNG (no PNG signature)";
-      if (c->ntail < 12 || memcmp(c->tail + c->ntail - 12, png_iend, 12))
+      if (c->nhead < 8 || memcmp(c->head, png_sig, 8) != 0) return "no PNG (no PNG signature)";
+      if (c->ntail < 12 || memcmp(c->tail + c->ntail - 12, png_iend, 12) != 0)
         return "an incomplete PNG (no IEND chunk at its end)";
       return NULL;
     case RR_FIGURE_PDF:
-      if (c->nhead < 5 || memcmp(c->head, "%PDF-", 5)) return "no PDF (no %PDF- header)";
+      if (c->nhead < 5 || memcmp(c->head, "%PDF-", 5) != 0) return "no PDF (no %PDF- header)";
       return ends_with_text(c, "%%EOF") ? NULL : "an incomplete PDF (no %%EOF at its end)";
     default: return ends_with_text(c, "</svg>") ? NULL : "an incomplete SVG (no </svg>)";
   }

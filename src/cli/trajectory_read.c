@@ -187,7 +187,7 @@ static int robot_comment(rr_Trajectory *tr, const char *line, long lineno, char 
   static const char len_key[] = "# robot.length: ", nom_key[] = "# nominal.type: ";
   if (!strncmp(line, nom_key, sizeof nom_key - 1)) {
     const char *v = line + sizeof nom_key - 1;
-    if (strcmp(v, "RPR") && strcmp(v, "PPR")) {
+    if (strcmp(v, "RPR") != 0 && strcmp(v, "PPR") != 0) {
       snprintf(err, (size_t)errlen, "%s:%ld: nominal.type '%.20s': expected RPR or PPR", tr->source,
                lineno, v);
       return RR_EXIT_INPUT;
@@ -195,7 +195,7 @@ static int robot_comment(rr_Trajectory *tr, const char *line, long lineno, char 
     snprintf(tr->nominal, sizeof tr->nominal, "%s", v);
     return 0;
   }
-  if (strncmp(line, len_key, sizeof len_key - 1) || tr->length) return 0;
+  if (strncmp(line, len_key, sizeof len_key - 1) != 0 || tr->length) return 0;
   const char *v = line + sizeof len_key - 1;
   int n = 1;
   for (const char *c = v; *c; c++) n += *c == ',';
@@ -266,6 +266,13 @@ static int refused(const char *path, long lineno, long why, char *err, int errle
 int rr_trajectory_read(const char *path, rr_Trajectory *tr, char *err, int errlen) {
   memset(tr, 0, sizeof *tr);
   if (!(tr->source = dup_str(path, strlen(path)))) return RR_EXIT_INTERNAL;
+  /* a signal before a FIFO's open would not interrupt it: look first (a
+   * second signal ends the process in the window left) */
+  if (rr_cli_interrupted) {
+    snprintf(err, (size_t)errlen, "%s: interrupted before reading it", path);
+    rr_trajectory_free(tr);
+    return RR_EXIT_INTERRUPTED;
+  }
   FILE *f = fopen(path, "r");
   if (!f) {
     /* a FIFO nobody writes blocks the open: a signal then is an interrupt */

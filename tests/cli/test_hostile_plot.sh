@@ -17,6 +17,10 @@ run 0 -- simulate "$P" --set simulation.duration=0.5 --set simulation.output_ste
 MARK="$WORK/mark"
 mkdir "$MARK"
 is_svg() { [ -s "$1" ] && grep -q '</svg>' "$1"; }
+# an address-space limit, so a reader that is not bounded fails instead of
+# eating the machine; not under AddressSanitizer, whose shadow memory needs more
+VLIMIT=4000000
+grep -q AddressSanitizer "$ROOTLESS" && VLIMIT=unlimited
 marked() { [ -n "$(ls -A "$MARK")" ]; }
 # a process that runs (a zombie is dead: in a container nothing may reap it)
 alive() { [ -e "/proc/$1" ] && ! grep -q '^State:.*Z' "/proc/$1/status" 2>/dev/null; }
@@ -114,25 +118,29 @@ done
 head -c 3000000 /dev/zero | tr '\0' 7 >"$WORK/long.csv"
 for cmd in plot animate; do
   for input in /dev/zero "$WORK/long.csv"; do
-    (ulimit -v 4000000; "$ROOTLESS" $cmd "$input" --length 0.1 --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
+    (ulimit -v $VLIMIT; "$ROOTLESS" $cmd "$input" --length 0.1 --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
     CHECKS=$((CHECKS + 1)); LAST="$cmd $input"
     [ $code = 2 ] || fail "$LAST: exit $code, expected 2 ($(head -c 300 "$WORK/err"))"
     stderr_has "$input:1: (a NUL byte: a binary file|a line longer than 1 MiB)"; no_file "$WORK/z.svg"
   done
   # plan results (--plan, --kind schedule, convergence) share the 64 MiB cap
-  (ulimit -v 4000000; "$ROOTLESS" $cmd "$A" --length 0.1 --plan /dev/zero --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
+  kind=(); [ $cmd = plot ] && kind=(--kind path)
+  (ulimit -v $VLIMIT; "$ROOTLESS" $cmd "$A" "${kind[@]}" --length 0.1 --plan /dev/zero --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
   CHECKS=$((CHECKS + 1)); LAST="$cmd --plan /dev/zero"
   [ $code = 2 ] || fail "$LAST: exit $code, expected 2 ($(head -c 300 "$WORK/err"))"
   stderr_has "/dev/zero: .*64 MiB"; no_file "$WORK/z.svg"
   mkfifo "$WORK/fifo"
   "$ROOTLESS" $cmd "$WORK/fifo" --length 0.1 --out "$WORK/z.svg" 2>"$WORK/err" &
-  pid=$!; sleep 0.3; kill -INT $pid; wait $pid; code=$?
+  pid=$!
+  # once it waits in the FIFO's open (a loaded machine may take a while to get there)
+  for _ in $(seq 100); do grep -q wait_for_partner "/proc/$pid/wchan" 2>/dev/null && break; sleep 0.05; done
+  kill -INT $pid; wait $pid; code=$?
   CHECKS=$((CHECKS + 1))
   [ $code = 130 ] || fail "$cmd FIFO, SIGINT: exit $code, expected 130 ($(cat "$WORK/err"))"
   rm -f "$WORK/fifo"
 done
 for kind in schedule convergence; do
-  (ulimit -v 4000000; "$ROOTLESS" plot /dev/zero --kind $kind --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
+  (ulimit -v $VLIMIT; "$ROOTLESS" plot /dev/zero --kind $kind --out "$WORK/z.svg" >"$WORK/out" 2>"$WORK/err"); code=$?
   CHECKS=$((CHECKS + 1)); LAST="plot /dev/zero --kind $kind"
   [ $code = 2 ] || fail "$LAST: exit $code, expected 2 ($(head -c 300 "$WORK/err"))"
   stderr_has "/dev/zero: .*64 MiB"; no_file "$WORK/z.svg"
