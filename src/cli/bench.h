@@ -10,6 +10,17 @@
 
 #define RR_BENCH_MAX_SOLVERS 16
 
+/* The two races (issue 14.1). Reach: every solver stops at its first
+ * verified reach (plan.objective none; the baselines' reach-only cost).
+ * Effort: Ipopt minimizes the problem's objective (effort where it has
+ * none); the baselines minimize their cost with the objective weighted in
+ * (plan.nlopt.weight_objective, --effort-weight where the problem sets 0). */
+typedef enum rr_BenchMode { RR_BENCH_REACH = 0, RR_BENCH_EFFORT = 1, RR_BENCH_NMODES = 2 } rr_BenchMode;
+const char *rr_bench_mode_str(rr_BenchMode m); /* "reach", "effort" */
+/* The mode named s; -1 when there is none. */
+int rr_bench_mode_parse(const char *s);
+#define RR_BENCH_EFFORT_WEIGHT 1e-5 /* the default --effort-weight */
+
 /* One problem file of the set. */
 typedef struct rr_BenchProblem {
   char *path;             /* as found (owned) */
@@ -29,6 +40,7 @@ typedef struct rr_BenchProblem {
 typedef enum rr_BenchState { RR_RUN_PENDING = 0, RR_RUN_RUNNING, RR_RUN_DONE } rr_BenchState;
 typedef struct rr_BenchRun {
   int problem, solver, rep;
+  rr_BenchMode mode;
   rr_BenchState state;
   pid_t pid;
   int fd;                 /* the read end of the worker's standard output */
@@ -53,6 +65,9 @@ typedef struct rr_Bench {
   int nrunnable;          /* problems that loaded */
   char solvers[RR_BENCH_MAX_SOLVERS][32];
   int nsolvers;
+  rr_BenchMode modes[RR_BENCH_NMODES]; /* the races run, in order */
+  int nmodes;
+  double effort_weight;   /* the baselines' weight_objective in effort mode */
   int repeat, jobs;
   double timeout;         /* s per run; 0: none */
   const char *out;        /* output directory */
@@ -74,15 +89,15 @@ void rr_bench_solver_stem(const char *solver, char *out, size_t len);
  * RR_EXIT_INTERRUPTED after SIGINT/SIGTERM (the workers are stopped). */
 int rr_bench_execute(rr_Bench *b);
 
-/* The worker: `rootless bench --worker PROBLEM.yaml --solver S [--json FILE]
- * [--set KEY=VALUE]...`: plan once and print one tab-separated row on
+/* The worker: `rootless bench --worker PROBLEM.yaml --solver S --mode M
+ * [--effort-weight W] [--json FILE] [--set KEY=VALUE]...`: plan once and print one tab-separated row on
  * standard output. Exit 0 after any plan outcome, 2 for bad input. */
 int rr_bench_worker(int argc, char **argv);
 /* Parse a worker's row into r; 0 on success. */
 int rr_bench_parse_row(const char *line, rr_BenchRun *r);
 
-/* bench.csv (one row per problem and solver; wall time the median of the
- * repeats) and the Markdown summary. 0, or -1 with err set. */
+/* bench.csv (one row per problem, solver and mode; wall time the median of
+ * the repeats) and the Markdown summary. 0, or -1 with err set. */
 int rr_bench_write_csv(const rr_Bench *b, const char *path, char *err, int errlen);
 int rr_bench_write_summary(const rr_Bench *b, const char *path, char *err, int errlen);
 

@@ -2,8 +2,8 @@
  *
  * Each run is `rootless bench --worker PROBLEM --solver S` started with
  * posix_spawn: its standard output (one row) goes to a pipe read when it
- * ends, its standard error to OUT/runs/NAME.SOLVER.log (removed when
- * empty), and the first repeat writes OUT/runs/NAME.SOLVER.json. The
+ * ends, its standard error to OUT/runs/NAME.SOLVER.MODE.log (removed when
+ * empty), and the first repeat writes OUT/runs/NAME.SOLVER.MODE.json. The
  * parent polls: it reaps finished workers, stops those past --timeout
  * (SIGTERM, then SIGKILL 5 s later), and on SIGINT/SIGTERM stops them all. */
 #include <errno.h>
@@ -29,7 +29,8 @@ static void run_path(const rr_Bench *b, const rr_BenchRun *r, const char *ext, c
   char stem[64], rep[16] = "";
   rr_bench_solver_stem(b->solvers[r->solver], stem, sizeof stem);
   if (r->rep > 0) snprintf(rep, sizeof rep, ".rep%d", r->rep + 1);
-  snprintf(out, len, "%s/runs/%s.%s%s.%s", b->out, b->problems[r->problem].name, stem, rep, ext);
+  snprintf(out, len, "%s/runs/%s.%s.%s%s.%s", b->out, b->problems[r->problem].name, stem,
+           rr_bench_mode_str(r->mode), rep, ext);
 }
 
 static void free_argv(char **argv) {
@@ -39,7 +40,7 @@ static void free_argv(char **argv) {
 
 /* the worker's command line (NULL-terminated, each entry owned) */
 static char **worker_argv(const rr_Bench *b, const rr_BenchRun *r, const char *json) {
-  char **argv = calloc(2 * (size_t)b->nsets + 10, sizeof(char *));
+  char **argv = calloc(2 * (size_t)b->nsets + 14, sizeof(char *));
   if (!argv) return NULL;
   int n = 0;
   argv[n++] = strdup(b->self);
@@ -48,6 +49,12 @@ static char **worker_argv(const rr_Bench *b, const rr_BenchRun *r, const char *j
   argv[n++] = strdup(b->problems[r->problem].path);
   argv[n++] = strdup("--solver");
   argv[n++] = strdup(b->solvers[r->solver]);
+  char weight[32];
+  snprintf(weight, sizeof weight, "%.17g", b->effort_weight);
+  argv[n++] = strdup("--mode");
+  argv[n++] = strdup(rr_bench_mode_str(r->mode));
+  argv[n++] = strdup("--effort-weight");
+  argv[n++] = strdup(weight);
   if (r->rep == 0) {
     argv[n++] = strdup("--json");
     argv[n++] = strdup(json);
@@ -162,9 +169,9 @@ static void announce(const rr_Bench *b, const rr_BenchRun *r, int done, rr_Progr
   const rr_BenchProblem *p = &b->problems[r->problem];
   char rep[16] = "";
   if (b->repeat > 1) snprintf(rep, sizeof rep, " #%d", r->rep + 1);
-  fprintf(stderr, "rootless bench: [%*d/%d] problem %2d of %d  %-30s %-17s %-11s %8.2f s%s%s%s\n",
-          b->nruns >= 100 ? 3 : 2, done, b->nruns, p->ordinal, b->nrunnable, p->name,
-          b->solvers[r->solver], r->status, r->wall_time, rep, r->note[0] ? "  " : "", r->note);
+  fprintf(stderr, "rootless bench: [%*d/%d] problem %2d of %d  %-30s %-17s %-6s %-11s %8.2f s%s%s%s\n",
+          b->nruns >= 1000 ? 4 : b->nruns >= 100 ? 3 : 2, done, b->nruns, p->ordinal, b->nrunnable, p->name,
+          b->solvers[r->solver], rr_bench_mode_str(r->mode), r->status, r->wall_time, rep, r->note[0] ? "  " : "", r->note);
 }
 
 /* the progress line: runs finished of the total, how many are running now,
@@ -182,10 +189,10 @@ static void show_progress(const rr_Bench *b, int done, rr_Progress *pg) {
   int at = snprintf(detail, sizeof detail, "%d of %d runs finished, %d running", done, b->nruns,
                     running);
   if (oldest && at > 0 && (size_t)at < sizeof detail)
-    snprintf(detail + at, sizeof detail - (size_t)at, " (%s%s: problem %d of %d, %s %s)",
+    snprintf(detail + at, sizeof detail - (size_t)at, " (%s%s: problem %d of %d, %s %s %s)",
              running > 1 ? "longest " : "", running > 1 ? "running" : "now",
              b->problems[oldest->problem].ordinal, b->nrunnable, b->problems[oldest->problem].name,
-             b->solvers[oldest->solver]);
+             b->solvers[oldest->solver], rr_bench_mode_str(oldest->mode));
   rr_progress_update(pg, (double)done / (b->nruns > 0 ? b->nruns : 1), detail);
 }
 

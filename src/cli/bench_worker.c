@@ -6,7 +6,9 @@
  *   ROW status position_error heading_error objective wall_time iterations
  *       simulations rhs_evaluations solver_status          (tab-separated)
  *
- * and, with --json, writes the full plan result (rootless plan's JSON). */
+ * and, with --json, writes the full plan result (rootless plan's JSON).
+ * --mode sets the race (bench.h): the problem's objective and the
+ * baselines' objective weight are overridden after it loads. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,20 +37,58 @@ static int write_json(const rr_PlanResult *r, const rr_Problem *p, const char *p
   return 0;
 }
 
+const char *rr_bench_mode_str(rr_BenchMode m) { return m == RR_BENCH_EFFORT ? "effort" : "reach"; }
+
+int rr_bench_mode_parse(const char *s) {
+  if (!strcmp(s, "reach")) return RR_BENCH_REACH;
+  if (!strcmp(s, "effort")) return RR_BENCH_EFFORT;
+  return -1;
+}
+
 typedef struct WorkerArgs {
   const char *problem, *solver, *json;
   const char **sets;
   int nsets;
+  rr_BenchMode mode;
+  double effort_weight;
 } WorkerArgs;
+
+/* the race's objective: none in reach mode; in effort mode the problem's
+ * own (effort where it has none), weighted into the baselines' cost */
+static int apply_mode(rr_Problem *p, const WorkerArgs *w) {
+  rr_PlanOptions *o = &p->plan;
+  if (w->mode == RR_BENCH_REACH) {
+    o->objective = RR_OBJECTIVE_NONE;
+    o->nlopt.weight_objective = 0.0;
+  } else {
+    if (o->objective == RR_OBJECTIVE_NONE) o->objective = RR_OBJECTIVE_EFFORT;
+    if (!(o->nlopt.weight_objective > 0)) o->nlopt.weight_objective = w->effort_weight;
+  }
+  char err[512];
+  if (rr_plan_options_check(o, &p->target, err, sizeof err) != RR_OK) {
+    rr_cli_error("bench", "%s in %s mode: %s", p->source, rr_bench_mode_str(w->mode), err);
+    return -1;
+  }
+  return 0;
+}
 
 static int worker_args(int argc, char **argv, WorkerArgs *w) {
   memset(w, 0, sizeof *w);
+  w->effort_weight = RR_BENCH_EFFORT_WEIGHT;
+  const char *mode = "reach";
   w->sets = calloc((size_t)argc + 2, sizeof(char *));
   if (!w->sets) return RR_EXIT_INTERNAL;
   for (int i = 1; i < argc; i++) {
     int more = i + 1 < argc;
     if (!strcmp(argv[i], "--solver") && more) w->solver = argv[++i];
     else if (!strcmp(argv[i], "--json") && more) w->json = argv[++i];
+    else if (!strcmp(argv[i], "--mode") && more) mode = argv[++i];
+    else if (!strcmp(argv[i], "--effort-weight") && more) {
+      if (rr_cli_parse_double(argv[++i], &w->effort_weight) != 0 || !(w->effort_weight > 0)) {
+        rr_cli_error("bench", "--worker: --effort-weight: expected a number > 0, got '%s'", argv[i]);
+        return RR_EXIT_INPUT;
+      }
+    }
     else if (!strcmp(argv[i], "--set") && more) w->sets[w->nsets++] = argv[++i];
     else if (argv[i][0] != '-' && !w->problem) w->problem = argv[i];
     else {
@@ -60,6 +100,11 @@ static int worker_args(int argc, char **argv, WorkerArgs *w) {
     rr_cli_error("bench", "--worker needs PROBLEM.yaml and --solver S");
     return RR_EXIT_INPUT;
   }
+  if (rr_bench_mode_parse(mode) < 0) {
+    rr_cli_error("bench", "--worker: --mode: expected reach or effort, got '%s'", mode);
+    return RR_EXIT_INPUT;
+  }
+  w->mode = (rr_BenchMode)rr_bench_mode_parse(mode);
   return -1;
 }
 
@@ -105,7 +150,7 @@ int rr_bench_worker(int argc, char **argv) {
   rr_CommonArgs a = {w.problem, w.sets, w.nsets, 1};
   rr_Problem *p = rr_cli_load_problem("bench", &a, &code);
   if (p) {
-    code = plan_and_report(p, &w);
+    code = apply_mode(p, &w) == 0 ? plan_and_report(p, &w) : RR_EXIT_INPUT;
     rr_problem_free(p);
   }
   free(w.sets);

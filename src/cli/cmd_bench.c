@@ -1,10 +1,12 @@
-/* cmd_bench.c: `rootless bench [DIR or FILES...] [--solvers S,...] [--repeat K]
- * [--jobs J] [--timeout S] [--out DIR] [--set KEY=VALUE]...`: every problem
- * with every solver, each plan in a worker process; bench.csv and
- * summary.md in the output directory. */
+/* cmd_bench.c: `rootless bench [DIR or FILES...] [--solvers S,...] [--modes M,...]
+ * [--effort-weight W] [--repeat K] [--jobs J] [--timeout S] [--out DIR]
+ * [--set KEY=VALUE]...`: every problem with every solver in each race (reach,
+ * effort; bench.h), each plan in a worker process; bench.csv and summary.md
+ * in the output directory. */
 #include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,19 +22,27 @@
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: rootless bench [DIR or PROBLEM.yaml...] [--solvers S1,S2,...] [--repeat K]\n"
-          "                      [--jobs J] [--timeout SECONDS] [--out DIR] [--set KEY=VALUE]...\n"
-          "                      [--quiet]\n\n"
+          "usage: rootless bench [DIR or PROBLEM.yaml...] [--solvers S1,S2,...] [--modes M1,M2]\n"
+          "                      [--effort-weight W] [--repeat K] [--jobs J] [--timeout SECONDS]\n"
+          "                      [--out DIR] [--set KEY=VALUE]... [--quiet]\n\n"
           "Plan every problem (the *.yaml files of each DIR, and each file given; default\n"
-          DEFAULT_DIR ") with every solver, each plan in a process of its own, and write\n"
-          "DIR/bench.csv (one row per problem and solver) and DIR/summary.md (success rates,\n"
-          "medians, ratios to Ipopt). A problem that does not load is reported by name and\n"
-          "skipped; the rest still run. When none loads (a mistyped path, a --set that\n"
-          "fails for every problem) nothing runs and nothing in DIR is touched. Each run's\n"
+          DEFAULT_DIR ") with every solver in each race, each plan in a process of its own,\n"
+          "and write DIR/bench.csv (one row per problem, solver and mode) and DIR/summary.md\n"
+          "(per mode: success rates, medians, time ratios to Ipopt, where Ipopt loses).\n"
+          "Races: reach (every solver stops at its first verified reach: plan.objective none,\n"
+          "the baselines' reach-only cost) and effort (Ipopt minimizes the problem's\n"
+          "objective, effort where it has none; the baselines minimize their cost with the\n"
+          "objective weighted in, and the verified objectives are compared).\n\n"
+          "A problem that does not load is reported by name and skipped; the rest still\n"
+          "run. When none loads (a mistyped path, a --set that fails for every problem)\n"
+          "nothing runs and nothing in DIR is touched. Each run's\n"
           "plan result and messages are kept in DIR/runs/.\n\n"
           "options:\n"
           "  --solvers LIST     comma-separated (default: all): ipopt, nlopt:cobyla, nlopt:bobyqa,\n"
           "                     nlopt:neldermead, nlopt:sbplx, nlopt:direct, nlopt:crs2, nlopt:isres\n"
+          "  --modes LIST       comma-separated races (default reach,effort): reach, effort\n"
+          "  --effort-weight W  the baselines' plan.nlopt.weight_objective in the effort race where\n"
+          "                     the problem sets none (default %g)\n"
           "  --repeat K         run each plan K times (default 1): wall time is the median, and\n"
           "                     the repeats must agree on everything else\n"
           "  --jobs J           plans at a time, one process each (default 1)\n"
@@ -43,18 +53,21 @@ static void usage(FILE *f) {
           "  --help             this text\n\n"
           "exit codes: 0 every problem ran, 1 a worker crashed, 2 bad usage or a problem that\n"
           "did not load (the others still ran; none loaded: nothing written), 130 interrupted\n"
-          "(no output written)\n");
+          "(no output written)\n", RR_BENCH_EFFORT_WEIGHT);
 }
 
 typedef struct BenchArgs {
-  const char *solvers, *out;
+  const char *solvers, *modes, *out;
   const char **inputs;
   int ninputs;
   int repeat, jobs;
   double timeout;
 } BenchArgs;
 
-enum { OPT_SOLVERS = 256, OPT_REPEAT, OPT_JOBS, OPT_OUT, OPT_TIMEOUT, OPT_SET, OPT_QUIET, OPT_HELP };
+enum {
+  OPT_SOLVERS = 256, OPT_REPEAT, OPT_JOBS, OPT_OUT, OPT_TIMEOUT, OPT_SET, OPT_QUIET, OPT_HELP,
+  OPT_MODES, OPT_EFFORT_WEIGHT
+};
 
 static int int_arg(const char *opt, const char *s, int lo, int hi, int *out) {
   double v;
@@ -73,9 +86,13 @@ static int parse(int argc, char **argv, BenchArgs *a, rr_Bench *b) {
       {"jobs", required_argument, NULL, OPT_JOBS},       {"out", required_argument, NULL, OPT_OUT},
       {"timeout", required_argument, NULL, OPT_TIMEOUT}, {"set", required_argument, NULL, OPT_SET},
       {"quiet", no_argument, NULL, OPT_QUIET},           {"help", no_argument, NULL, OPT_HELP},
+      {"modes", required_argument, NULL, OPT_MODES},
+      {"effort-weight", required_argument, NULL, OPT_EFFORT_WEIGHT},
       {NULL, 0, NULL, 0}};
   a->solvers = DEFAULT_SOLVERS;
+  a->modes = "reach,effort";
   a->out = DEFAULT_OUT;
+  b->effort_weight = RR_BENCH_EFFORT_WEIGHT;
   a->repeat = a->jobs = 1;
   optind = 1;
   opterr = 0;
@@ -87,6 +104,14 @@ static int parse(int argc, char **argv, BenchArgs *a, rr_Bench *b) {
       case OPT_OUT: a->out = optarg; break;
       case OPT_SET: b->sets[b->nsets++] = optarg; break;
       case OPT_QUIET: b->quiet = 1; break;
+      case OPT_MODES: a->modes = optarg; break;
+      case OPT_EFFORT_WEIGHT:
+        if (rr_cli_parse_double(optarg, &b->effort_weight) != 0 || !(b->effort_weight > 0) ||
+            !isfinite(b->effort_weight)) {
+          rr_cli_error("bench", "--effort-weight: expected a number > 0, got '%s'", optarg);
+          return RR_EXIT_INPUT;
+        }
+        break;
       case OPT_HELP: usage(stdout); return RR_EXIT_OK;
       case OPT_REPEAT:
         if (int_arg("--repeat", optarg, 1, 64, &a->repeat)) return RR_EXIT_INPUT;
@@ -149,6 +174,34 @@ static int parse_solvers(const char *list, rr_Bench *b) {
         return -1;
       }
     snprintf(b->solvers[b->nsolvers++], sizeof b->solvers[0], "%s", t);
+  }
+  return 0;
+}
+
+/* --modes into b->modes: each known, none twice, none empty */
+static int parse_modes(const char *list, rr_Bench *b) {
+  char buf[256];
+  if (strlen(list) >= sizeof buf) {
+    rr_cli_error("bench", "--modes: the list is too long");
+    return -1;
+  }
+  snprintf(buf, sizeof buf, "%s", list);
+  int k = 0;
+  for (char *next = buf, *t; next; k++) {
+    t = next;
+    next = strchr(t, ',');
+    if (next) *next++ = '\0';
+    int m = rr_bench_mode_parse(t);
+    if (m < 0) {
+      rr_cli_error("bench", "--modes: mode %d of '%s' is '%s'; expected reach or effort", k + 1, list, t);
+      return -1;
+    }
+    for (int i = 0; i < b->nmodes; i++)
+      if (b->modes[i] == (rr_BenchMode)m) {
+        rr_cli_error("bench", "--modes: '%s' given twice", t);
+        return -1;
+      }
+    b->modes[b->nmodes++] = (rr_BenchMode)m;
   }
   return 0;
 }
@@ -323,17 +376,20 @@ static int report_skips(const rr_Bench *b) {
 }
 
 static int make_runs(rr_Bench *b) {
-  b->runs = calloc((size_t)(b->nproblems * b->nsolvers * b->repeat) + 1, sizeof(rr_BenchRun));
+  b->runs = calloc((size_t)(b->nproblems * b->nmodes * b->nsolvers * b->repeat) + 1,
+                   sizeof(rr_BenchRun));
   if (!b->runs) return -1;
   for (int p = 0; p < b->nproblems; p++)
-    for (int s = 0; b->problems[p].ok && s < b->nsolvers; s++)
-      for (int k = 0; k < b->repeat; k++) {
-        rr_BenchRun *r = &b->runs[b->nruns++];
-        r->problem = p;
-        r->solver = s;
-        r->rep = k;
-        r->fd = -1;
-      }
+    for (int m = 0; b->problems[p].ok && m < b->nmodes; m++)
+      for (int s = 0; s < b->nsolvers; s++)
+        for (int k = 0; k < b->repeat; k++) {
+          rr_BenchRun *r = &b->runs[b->nruns++];
+          r->problem = p;
+          r->mode = b->modes[m];
+          r->solver = s;
+          r->rep = k;
+          r->fd = -1;
+        }
   return 0;
 }
 
@@ -451,7 +507,8 @@ int rr_cmd_bench(int argc, char **argv) {
   b.sets = calloc((size_t)argc + 1, sizeof(char *));
   a.inputs = calloc((size_t)argc + 1, sizeof(char *));
   int code = b.sets && a.inputs ? parse(argc, argv, &a, &b) : RR_EXIT_INTERNAL;
-  if (code < 0 && parse_solvers(a.solvers, &b) != 0) code = RR_EXIT_INPUT;
+  if (code < 0 && (parse_solvers(a.solvers, &b) != 0 || parse_modes(a.modes, &b) != 0))
+    code = RR_EXIT_INPUT;
   if (code < 0) {
     b.repeat = a.repeat;
     b.jobs = a.jobs;
