@@ -74,9 +74,11 @@ add_library(rootless
   src/solve_ipopt.c
   src/solve_nlopt.c
   src/plan.c
+  src/plan_newton.c
   src/plan_starts.c
   src/result_json.c
   src/library_grid.c
+  src/library_interp.c
   src/library_eval.c
   src/library_db.c
 )

@@ -12,6 +12,7 @@
 #include "plan_impl.h"
 #include "rootless/dynamics.h"
 #include "rr_math.h"
+#include "plan_newton.h"
 #include "shooting.h"
 #include "solve_ipopt.h"
 #include "solve_nlopt.h"
@@ -37,6 +38,7 @@ rr_PlanOptions rr_default_plan_options(void) {
   o.verify_rtol = 1e-10;
   o.verify_atol = 1e-12;
   o.sens_errcon = 0;
+  o.warm_newton = 1;
   o.energy_smoothing = 1e-2;
   o.threads = 0;
   snprintf(o.solver, sizeof o.solver, "ipopt");
@@ -455,6 +457,16 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   /* the constraints to a tenth of the target's tolerance, or 1e-4 */
   double viol = 0.1 * prob->target.tol_position;
   if (!isnan(prob->target.pose[2])) viol = fmin(viol, 0.1 * prob->target.tol_heading);
+  /* a warm start: Gauss-Newton onto the constraints first (plan_newton.c) */
+  char newton[300] = "";
+  if (k == 0 && prob->warm_params && opt->warm_newton) {
+    int landed = rr__plan_warm_newton(prob, opt, sh, z, fmin(viol, 1e-4), interrupt, r, &st,
+                                      newton, sizeof newton);
+    if (landed || st != RR_OK) {
+      free(z);
+      return st;
+    }
+  }
   rr_IpoptOutcome out;
   st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, cb, user, k, opt->starts, interrupt, &out,
                       err, errlen);
@@ -502,6 +514,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
              out.status);
   } else {
     r->status = out.code == 2 /* Infeasible_Problem_Detected */ ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
+    newton[0] = '\0'; /* the miss is the story */
     snprintf(r->message, sizeof r->message,
              "the verified pose misses the target by %.3g m and %.3g rad (Ipopt: %s%s%.300s)",
              r->err_position, r->err_heading, out.status, out.eval_error[0] ? "; last failed evaluation: " : "",
@@ -513,6 +526,10 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
                "peaks at %.4g N m at t = %.4g s",
                opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time);
   }
+  size_t at = strlen(r->message);
+  if (newton[0] && at < sizeof r->message)
+    snprintf(r->message + at, sizeof r->message - at, "; the warm start's Gauss-Newton correction "
+             "did not land (%.200s), so Ipopt solved from it", newton);
   return RR_OK;
 }
 

@@ -845,7 +845,9 @@ rr_Status rr__shooting_guess_abs(rr_Shooting *sh, const rr_GaitParams *params, i
   if (st == RR_OK) {
     rr_SimStats ss;
     rr_sim_stats(sim, &ss);
-    sh->work.simulations += 1.0;
+    /* the part of the horizon simulated: to the last interior node (none
+     * with single shooting, where no node state is needed) */
+    sh->work.simulations += S > 1 ? seg_t[S - 1] / T : 0.0;
     sh->work.rhs_evaluations += ss.rhs_evals + ss.tangent_evals;
   }
   free(y);

@@ -246,6 +246,14 @@ typedef struct rr_LibraryHit {
 rr_Status rr_library_nearest_target(rr_Library *lib, const double pose[3], double rho,
                                     int reached_only, int k, rr_LibraryHit *hits, int *nhits);
 
+/* A warm start for pose from the k nearest reached entries of a targets
+ * library (src/library_interp.c): the nearest entry with its gait replaced
+ * by a weighted affine fit over the neighbours on the same branch of
+ * solutions (the weighted mean where the fit is degenerate), in the bounds.
+ * *used: the entries it came from (1: the nearest alone, as for an exact
+ * hit; 0: no reached entry, *out untouched). */
+rr_Status rr_library_interpolate_target(rr_Library *lib, const double pose[3], double rho, int k,
+                                        rr_LibraryEntry *out, int *used);
 /* The k entries of a motion library (status ok) nearest to a wanted motion
  * per cycle (forward, lateral, turn) by the motion metric. */
 rr_Status rr_library_nearest_motion(rr_Library *lib, const double motion[3], double rho, int k,

@@ -365,6 +365,8 @@ static int cmd_info(int argc, char **argv) {
 
 /* --- plan --library ------------------------------------------------------------------------------ */
 
+#define RR_CLI_WARM_NEIGHBOURS 4 /* reached entries a warm start is interpolated over */
+
 int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct rr_LibraryEntry *out) {
   int code = 0;
   rr_Library *lib = open_db("plan", db, &code);
@@ -398,9 +400,9 @@ int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct r
     goto done;
   }
   q[2] = isnan(t[2]) ? NAN : t[2] - h[2] + hl[2];
-  rr_LibraryHit hit;
+  /* the gait interpolated over the reached neighbours (library_interp.c) */
   int n = 0;
-  if (rr_library_nearest_target(lib, q, 0.0, 1, 1, &hit, &n) != RR_OK) {
+  if (rr_library_interpolate_target(lib, q, 0.0, RR_CLI_WARM_NEIGHBOURS, out, &n) != RR_OK) {
     rr_cli_error("plan", "--library: %s", rr_library_error(lib));
     goto done;
   }
@@ -408,17 +410,16 @@ int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct r
     rr_cli_error("plan", "--library: %s holds no entry whose plan reached its target", db);
     goto done;
   }
-  *out = hit.entry;
   if (!quiet) {
     char c[3][32];
     for (int i = 0; i < 3; i++)
-      if (isnan(hit.entry.target[i])) snprintf(c[i], sizeof c[i], "free");
-      else snprintf(c[i], sizeof c[i], "%.6g", hit.entry.target[i]);
+      if (isnan(out->target[i])) snprintf(c[i], sizeof c[i], "free");
+      else snprintf(c[i], sizeof c[i], "%.6g", out->target[i]);
     fprintf(stderr,
-            "rootless plan: warm start from %s entry %ld: target (%s, %s, %s) in the library's "
-            "frame, %.3g from this one; %d node%s, horizon %.4g s\n",
-            db, hit.entry.idx, c[0], c[1], c[2], hit.distance, hit.entry.plan.nnodes,
-            hit.entry.plan.nnodes == 1 ? "" : "s", hit.entry.plan.horizon);
+            "rootless plan: warm start from %s: nearest entry %ld, target (%s, %s, %s) in the "
+            "library's frame; the gait interpolated over %d reached entr%s; %d node%s, horizon %.4g s\n",
+            db, out->idx, c[0], c[1], c[2], n, n == 1 ? "y" : "ies", out->plan.nnodes,
+            out->plan.nnodes == 1 ? "" : "s", out->plan.horizon);
   }
   code = 0;
 done:

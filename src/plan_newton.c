@@ -1,0 +1,242 @@
+/* plan_newton.c: a warm start corrected onto the constraints by Gauss-Newton
+ * steps (issue 14.3).
+ *
+ * A warm start from a nearby solved target (a targets library's neighbours,
+ * interpolated, or --warm-start RESULT.json) is close to a gait that
+ * reaches: the terminal constraints are nearly satisfied and the map from
+ * the gait to the end pose is smooth there. Newton's method on g_E(z) = 0
+ * (the equality rows of the transcription: the terminal pose, and continuity
+ * and phase rows with several segments), with the exact Jacobian from the
+ * CVODES forward sensitivities, then converges in a few steps where the
+ * interior-point solve from the same point needs 10 or more iterations.
+ * There are more variables than equalities, so each step is the smallest in
+ * the scaled norm |D^-1 dz| (D the width of each variable's bounds, 1 where
+ * unbounded, 0 where fixed):
+ *
+ *   dz = -D^2 J^T (J D^2 J^T + mu I)^-1 r            (minimum-norm Gauss-Newton)
+ *
+ * with J the rows of the equalities and of the inequalities the iterate
+ * violates (r their distance to the bound), and mu a tiny Levenberg term
+ * (1e-12 of the mean diagonal) that only keeps the factorization defined.
+ * A step is clipped to the variable bounds and halved (at most
+ * MAX_HALVINGS times) until the violation decreases. The objective is not
+ * minimized: the correction keeps the gait as close to the warm start as
+ * the constraints allow, so a warm start interpolated between optimal
+ * neighbours stays near optimal (to second order in the distance to them).
+ * Each iterate costs one sensitivity run (the values come with it). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "data_impl.h"
+#include "plan_impl.h"
+#include "plan_newton.h"
+
+#define MAX_HALVINGS 3
+
+/* the worst violation of the rows at g, and which rows enter the step
+ * (rows[0..*nr-1], resid their signed distance to the bound) */
+static double violation(int m, const double *g, const double *gl, const double *gu, int *rows,
+                        double *resid, int *nr) {
+  double worst = 0;
+  int n = 0;
+  for (int i = 0; i < m; i++) {
+    double r = 0;
+    int take = gl[i] == gu[i];
+    if (take) r = g[i] - gl[i];
+    else if (g[i] < gl[i]) r = g[i] - gl[i], take = 1;
+    else if (g[i] > gu[i]) r = g[i] - gu[i], take = 1;
+    if (!isfinite(g[i])) return HUGE_VAL;
+    if (fabs(r) > worst) worst = fabs(r);
+    if (take && rows) {
+      rows[n] = i;
+      resid[n++] = r;
+    }
+  }
+  if (nr) *nr = n;
+  return worst;
+}
+
+typedef struct Work {
+  int n, m, nnz;
+  double *zl, *zu, *gl, *gu, *g, *D2;
+  int *row, *col, *rows, *map;
+  double *vals, *resid, *Jr, *A, *L, *dz, *ztry, *y;
+} Work;
+
+static void work_free(Work *w) {
+  free(w->zl);
+  free(w->row);
+}
+
+static int work_alloc(Work *w, rr_Shooting *sh) {
+  memset(w, 0, sizeof *w);
+  w->n = rr_shooting_nvar(sh);
+  w->m = rr_shooting_ncon(sh);
+  w->nnz = rr_shooting_nnz(sh);
+  const size_t n = (size_t)w->n, m = (size_t)w->m, nnz = (size_t)w->nnz;
+  /* one block of doubles, one of ints */
+  w->zl = malloc((2 * n + 3 * m + n + nnz + m + m * n + 2 * m * m + 2 * n + m) * sizeof(double));
+  w->row = malloc((2 * nnz + 2 * m + 1) * sizeof(int));
+  if (!w->zl || !w->row) {
+    work_free(w);
+    return -1;
+  }
+  w->zu = w->zl + n;
+  w->gl = w->zu + n;
+  w->gu = w->gl + m;
+  w->g = w->gu + m;
+  w->D2 = w->g + m;
+  w->vals = w->D2 + n;
+  w->resid = w->vals + nnz;
+  w->Jr = w->resid + m;      /* (nr x n) the step's rows of J */
+  w->A = w->Jr + m * n;      /* (nr x nr) */
+  w->L = w->A + m * m;
+  w->dz = w->L + m * m;
+  w->ztry = w->dz + n;
+  w->y = w->ztry + n;
+  w->col = w->row + nnz;
+  w->rows = w->col + nnz;
+  w->map = w->rows + m; /* row of g -> row of the step, -1 when out */
+  rr_shooting_bounds(sh, w->zl, w->zu, w->gl, w->gu);
+  rr_shooting_jacobian_structure(sh, w->row, w->col);
+  for (size_t j = 0; j < n; j++) {
+    double width = w->zu[j] - w->zl[j];
+    w->D2[j] = width == 0 ? 0.0 : width < 1e18 ? width * width : 1.0;
+  }
+  return 0;
+}
+
+/* the minimum-norm step dz for the nr rows at z (J evaluated there); 0, or
+ * -1 when J D^2 J^T cannot be factored */
+static int step(Work *w, int nr) {
+  const int n = w->n;
+  for (int i = 0; i < w->m; i++) w->map[i] = -1;
+  for (int k = 0; k < nr; k++) w->map[w->rows[k]] = k;
+  memset(w->Jr, 0, (size_t)nr * (size_t)n * sizeof(double));
+  for (int k = 0; k < w->nnz; k++)
+    if (w->map[w->row[k]] >= 0) w->Jr[(size_t)w->map[w->row[k]] * n + w->col[k]] += w->vals[k];
+  double trace = 0;
+  for (int a = 0; a < nr; a++)
+    for (int b = 0; b <= a; b++) {
+      double s = 0;
+      for (int j = 0; j < n; j++) s += w->Jr[(size_t)a * n + j] * w->D2[j] * w->Jr[(size_t)b * n + j];
+      w->A[a * nr + b] = w->A[b * nr + a] = s;
+      if (a == b) trace += s;
+    }
+  double mu = 1e-12 * (trace > 0 ? trace / nr : 1.0);
+  for (int a = 0; a < nr; a++) w->A[a * nr + a] += mu;
+  if (rru_cholesky(nr, w->A, w->L) != 0) return -1;
+  double *y = w->y; /* (J D^2 J^T)^-1 r */
+  memcpy(y, w->resid, (size_t)nr * sizeof(double));
+  rru_cholesky_solve(nr, w->L, y);
+  for (int j = 0; j < n; j++) {
+    double s = 0;
+    for (int a = 0; a < nr; a++) s += w->Jr[(size_t)a * n + j] * y[a];
+    w->dz[j] = -w->D2[j] * s;
+  }
+  return 0;
+}
+
+rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out) {
+  memset(out, 0, sizeof *out);
+  out->violation = HUGE_VAL;
+  Work w;
+  if (work_alloc(&w, sh) != 0) return RR_ERR_MEMORY;
+  rr_Status st = RR_OK;
+  int nr = 0, halvings = 0;
+  double before = HUGE_VAL, f = 1.0;
+  for (;;) {
+    /* the Jacobian first: the values at z come with the sensitivity run */
+    st = rr_shooting_jacobian(sh, z, w.vals);
+    if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
+    double v = st == RR_OK ? violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr) : HUGE_VAL;
+    if (st == RR_ERR_INTERRUPTED) break;
+    if (v <= tol) {
+      out->violation = v;
+      out->converged = 1;
+      break;
+    }
+    if (out->iterations > 0 && !(v < before)) {
+      /* the last step did not lower the violation: back along it */
+      if (halvings == MAX_HALVINGS) {
+        snprintf(out->why, sizeof out->why, "no step lowered the violation %.3g (wanted %.3g)%s%.160s",
+                 before, tol, st != RR_OK ? "; the last trial failed: " : "",
+                 st != RR_OK ? rr_shooting_error(sh) : "");
+        break;
+      }
+      halvings++;
+      f *= 0.5;
+      for (int j = 0; j < w.n; j++) z[j] = fmin(fmax(w.ztry[j] + f * w.dz[j], w.zl[j]), w.zu[j]);
+      continue;
+    }
+    if (st != RR_OK) {
+      snprintf(out->why, sizeof out->why, "a sensitivity run failed: %.200s", rr_shooting_error(sh));
+      break;
+    }
+    out->violation = before = v;
+    if (out->iterations == maxit) {
+      snprintf(out->why, sizeof out->why, "%d steps left a violation of %.3g (wanted %.3g)", maxit, v, tol);
+      break;
+    }
+    if (nr == 0 || step(&w, nr) != 0) {
+      snprintf(out->why, sizeof out->why, "the constraint Jacobian is rank-deficient");
+      break;
+    }
+    /* the full step, clipped to the bounds; judged at the next iterate */
+    out->iterations++;
+    halvings = 0;
+    f = 1.0;
+    memcpy(w.ztry, z, (size_t)w.n * sizeof(double)); /* the point the step starts from */
+    for (int j = 0; j < w.n; j++) z[j] = fmin(fmax(w.ztry[j] + w.dz[j], w.zl[j]), w.zu[j]);
+  }
+  work_free(&w);
+  return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
+}
+
+int rr__plan_warm_newton(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
+                         const double *z0, double tol, const volatile sig_atomic_t *interrupt,
+                         rr_PlanResult *r, rr_Status *st, char *why, size_t whylen) {
+  const int n = rr_shooting_nvar(sh);
+  double *z = malloc((size_t)n * sizeof(double));
+  *st = z ? RR_OK : RR_ERR_MEMORY;
+  if (!z) return 0;
+  memcpy(z, z0, (size_t)n * sizeof(double));
+  rr__NewtonOutcome nw;
+  *st = rr__plan_newton(sh, tol, RR_PLAN_NEWTON_STEPS, z, &nw);
+  if (*st != RR_OK || !nw.converged) {
+    snprintf(why, whylen, "%s", *st != RR_OK ? rr_status_str(*st) : nw.why);
+    free(z);
+    return 0;
+  }
+  int nn;
+  rr_shooting_decode(sh, z, r->params, r->times, r->phases, &nn, &r->horizon);
+  free(z);
+  r->mode = opt->mode;
+  r->phase0 = prob->phase0;
+  char verr[256] = "";
+  *st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
+  if (*st != RR_OK) {
+    snprintf(why, whylen, "the verification run failed: %.200s", verr);
+    if (*st != RR_ERR_INTERRUPTED) *st = RR_OK;
+    return 0;
+  }
+  if (!rr__plan_within(prob, r) || rr__plan_torque_exceeded(opt, r)) {
+    snprintf(why, whylen, "the corrected gait verified %.3g m and %.3g rad off%s", r->err_position,
+             r->err_heading, rr__plan_torque_exceeded(opt, r) ? ", over the torque limit" : "");
+    return 0;
+  }
+  snprintf(r->solver, sizeof r->solver, "ipopt");
+  r->solver_code = 0;
+  snprintf(r->solver_status, sizeof r->solver_status, "Warm_Newton_Converged");
+  r->iterations = nw.iterations;
+  r->solver_objective = r->objective;
+  r->status = RR_PLAN_REACHED;
+  snprintf(r->message, sizeof r->message,
+           "verified within the tolerance: the warm start corrected onto the constraints by %d "
+           "Gauss-Newton step%s (the objective not minimized further; plan.warm_newton: false "
+           "for the full solve)",
+           nw.iterations, nw.iterations == 1 ? "" : "s");
+  return 1;
+}

@@ -1,0 +1,33 @@
+/* plan_newton.h: Gauss-Newton correction of a warm start (plan_newton.c; internal). */
+#ifndef ROOTLESS_PLAN_NEWTON_H
+#define ROOTLESS_PLAN_NEWTON_H
+
+#include "shooting.h"
+
+typedef struct rr__NewtonOutcome {
+  int converged;    /* every constraint within tol at z */
+  int iterations;   /* steps taken */
+  double violation; /* the worst constraint violation at the last accepted iterate */
+  char why[256];    /* why it did not converge */
+} rr__NewtonOutcome;
+
+/* Minimum-norm Gauss-Newton steps on the equalities (and the violated
+ * inequalities) of sh from z (n; updated in place: the converged point, or
+ * the last iterate tried), at most maxit steps, until the worst violation is at
+ * most tol. RR_OK whether or not it converged (out says); RR_ERR_INTERRUPTED
+ * or RR_ERR_MEMORY otherwise. */
+rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out);
+
+/* Steps a warm start may take before the full solve takes over. */
+#define RR_PLAN_NEWTON_STEPS 6
+
+/* The warm start z0 (n) of start 0, corrected by rr__plan_newton to tol and
+ * verified: 1 when r then holds a reached plan (status, gait, message; the
+ * work is counted by the caller from sh and by the verification into r);
+ * 0 with why, for the full solve to take over. *st: RR_OK, or
+ * RR_ERR_INTERRUPTED / RR_ERR_MEMORY to stop. */
+int rr__plan_warm_newton(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
+                         const double *z0, double tol, const volatile sig_atomic_t *interrupt,
+                         rr_PlanResult *r, rr_Status *st, char *why, size_t whylen);
+
+#endif
