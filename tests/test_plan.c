@@ -174,6 +174,7 @@ static void test_warm_start_order(void **state) {
   o.ipopt.items = &none;
   o.threads = 1; /* one process: every start's progress reaches the callback */
   o.starts = 2;
+  o.warm_newton = 0; /* start 0 goes to Ipopt too, not to the Gauss-Newton correction */
   FirstObjectives cold = {{0}}, warm = {{0}};
   rr_PlanResult r;
   char err[512];
@@ -240,6 +241,71 @@ static void test_reaches_target(void **state) {
   assert_non_null(strstr(r.message, "holds only at the shooting nodes"));
   assert_non_null(strstr(r.message, "plan.segments"));
   rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+/* A warm start from a plan to a nearby target lands by Gauss-Newton steps
+ * on the terminal constraints: at most 6 simulations, the verification
+ * included (issue 14.3); the full solve from the same warm start takes more. */
+static void test_warm_newton(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  end_pose(&p, o.horizon, p.target.pose);
+  p.gait.amplitude = 0.4;
+  p.gait.phase_lag = -0.8;
+  rr_PlanResult cold, r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &cold, err, sizeof err), RR_OK);
+  assert_int_equal(cold.status, RR_PLAN_REACHED);
+  /* 4 mm and 3 mm away (the robot crawls ~0.1 m in the horizon) */
+  p.target.pose[0] += 0.004;
+  p.target.pose[1] -= 0.003;
+  p.warm_params = cold.params;
+  p.warm_nnodes = cold.nnodes;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  if (r.status != RR_PLAN_REACHED) fail_msg("warm: %s", r.message);
+  assert_string_equal(r.solver_status, "Warm_Newton_Converged");
+  if (!(r.simulations <= 6)) fail_msg("warm start: %g simulations", r.simulations);
+  assert_true(r.iterations >= 1 && r.err_position <= p.target.tol_position);
+  double newton_sims = r.simulations;
+  rr_plan_result_free(&r);
+  o.warm_newton = 0;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_equal(r.status, RR_PLAN_REACHED);
+  assert_string_not_equal(r.solver_status, "Warm_Newton_Converged");
+  assert_true(r.simulations > newton_sims);
+  rr_plan_result_free(&r);
+  rr_plan_result_free(&cold);
+  rr_model_destroy(m);
+}
+
+/* When the correction cannot land (here: a target out of reach), the full
+ * solve takes over from the warm start and says so. */
+static void test_warm_newton_fallback(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  p.target.pose[0] = 5.0;
+  p.target.pose[1] = 0.0;
+  rr_GaitParams warm = p.gait;
+  p.warm_params = &warm;
+  p.warm_nnodes = 1;
+  rr_SolverOption cap = {"max_iter", RR_OPT_INTEGER, 0, 30, ""};
+  o.ipopt.n = 1;
+  o.ipopt.items = &cap;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_not_equal(r.status, RR_PLAN_REACHED);
+  assert_string_not_equal(r.solver_status, "Warm_Newton_Converged");
+  assert_true(r.iterations > 0);
+  /* the Newton trials are counted too: more than Ipopt's own iterations */
+  assert_true(r.simulations > r.iterations);
+  rr_plan_result_free(&r);
+
   rr_model_destroy(m);
 }
 
@@ -346,6 +412,7 @@ int main(void) {
       cmocka_unit_test(test_derivatives),      cmocka_unit_test(test_reaches_target),
       cmocka_unit_test(test_unreachable),      cmocka_unit_test(test_bad_options),
       cmocka_unit_test(test_result_round_trip), cmocka_unit_test(test_warm_start_order),
+      cmocka_unit_test(test_warm_newton), cmocka_unit_test(test_warm_newton_fallback),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

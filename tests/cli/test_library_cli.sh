@@ -218,12 +218,31 @@ for q in "0.22,0.01" "0.3,-0.2" "0.2,0.05"; do
   tail -n +2 "$WORK/out" | awk '$4 != "reached" { exit 1 }' || fail "--reached listed an unreached entry"
 done
 run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --out "$WORK/warm.json"
-stderr_has "warm start from .*targets.db entry [0-9]+: target \(0.25, 0, free\)"
+stderr_has "warm start from .*targets.db: nearest entry [0-9]+, target \(0.25, 0, free\)"
 stderr_has "-> reached"
+# a target inside the grid, between entries that reached: the gait interpolated
+# over them and corrected by Gauss-Newton steps, in at most 6 simulations with
+# the verification (issue 14.3); the full solve from it takes more
+run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --target 0.23,-0.02,free --out "$WORK/inside.json"
+stderr_has "interpolated over [0-9]+ reached entr"
+stderr_has "-> reached"
+grep -q '"status":	"Warm_Newton_Converged"' "$WORK/inside.json" || fail "inside the grid: not landed by Newton"
+SIMS=$(grep -m1 '"simulations":' "$WORK/inside.json" | tr -dc '0-9.')
+awk -v n="$SIMS" 'BEGIN { exit !(n >= 2 && n <= 6) }' || fail "inside the grid: $SIMS simulations, wanted at most 6"
+run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --target 0.23,-0.02,free --set plan.warm_newton=false \
+  --out "$WORK/inside-full.json"
+FULL=$(grep -m1 '"simulations":' "$WORK/inside-full.json" | tr -dc '0-9.')
+awk -v n="$SIMS" -v f="$FULL" 'BEGIN { exit !(f > n) }' || fail "the full solve took $FULL simulations, Newton $SIMS"
+# --warm-start RESULT.json on a nearby target lands the same way
+run 0 -- plan "$SRC/problems/forward.yaml" --warm-start "$WORK/inside.json" --target 0.235,-0.015,free \
+  --out "$WORK/near.json"
+grep -q '"status":	"Warm_Newton_Converged"' "$WORK/near.json" || fail "--warm-start: not landed by Newton"
+NEAR=$(grep -m1 '"simulations":' "$WORK/near.json" | tr -dc '0-9.')
+awk -v n="$NEAR" 'BEGIN { exit !(n <= 6) }' || fail "--warm-start nearby: $NEAR simulations"
 # the library frame: the same target seen from another start is the same entry
 run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --set initial.head=[1,2,1.5707963267948966] \
   --set target.pose=[1,2.25,free] --out "$WORK/warm2.json"
-stderr_has "warm start from .*entry [0-9]+: target \(0.25, 0, free\)"
+stderr_has "warm start from .*nearest entry [0-9]+, target \(0.25, 0, free\)"
 run 2 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --set robot.links=8; stderr_has "another robot"
 run 2 -- plan "$SRC/problems/forward.yaml" --library "$WORK/clean.db"; stderr_has "motion library"
 run 2 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --warm-start "$WORK/warm.json"; stderr_has "give one"
