@@ -161,6 +161,7 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
     if (out->iterations > 0 && !(v < before)) {
       /* the last step did not lower the violation: back along it */
       if (halvings == MAX_HALVINGS) {
+        memcpy(z, w.ztry, (size_t)w.n * sizeof(double)); /* back to the best iterate */
         snprintf(out->why, sizeof out->why, "no step lowered the violation %.3g (wanted %.3g)%s%.160s",
                  before, tol, st != RR_OK ? "; the last trial failed: " : "",
                  st != RR_OK ? rr_shooting_error(sh) : "");
@@ -196,15 +197,18 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
 }
 
 int rr__plan_warm_newton(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
-                         const double *z0, double tol, const volatile sig_atomic_t *interrupt,
-                         rr_PlanResult *r, rr_Status *st, char *why, size_t whylen) {
+                         double *z0, int keep, int maxit, double tol,
+                         const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st,
+                         char *why, size_t whylen) {
   const int n = rr_shooting_nvar(sh);
   double *z = malloc((size_t)n * sizeof(double));
   *st = z ? RR_OK : RR_ERR_MEMORY;
   if (!z) return 0;
   memcpy(z, z0, (size_t)n * sizeof(double));
   rr__NewtonOutcome nw;
-  *st = rr__plan_newton(sh, tol, RR_PLAN_NEWTON_STEPS, z, &nw);
+  *st = rr__plan_newton(sh, tol, maxit, z, &nw);
+  if (*st == RR_OK && !nw.converged && keep && nw.iterations > 0)
+    memcpy(z0, z, (size_t)n * sizeof(double)); /* the full solve from the best iterate */
   if (*st != RR_OK || !nw.converged) {
     snprintf(why, whylen, "%s", *st != RR_OK ? rr_status_str(*st) : nw.why);
     free(z);
