@@ -218,7 +218,7 @@ static int starts(const char *path, const char *section) {
 }
 
 /* Does the line at path take part? Entries depend on neither the labels nor
- * the thread count (nor plan.warm_newton: an entry is planned cold); a motion entry not on the plan, the target or the bench
+ * the thread count (nor plan.newton: an entry is planned cold); a motion entry not on the plan, the target or the bench
  * expectation (nor the target axes, which follow target.pose); a targets
  * entry not on the simulation settings (the plan has its own tolerances;
  * simulation.duration is resolved into plan.horizon) nor on the motion keys
@@ -226,7 +226,7 @@ static int starts(const char *path, const char *section) {
 static int in_part(const char *path, rr__SpecPart part, const char *kind) {
   if (part == RR_SPEC_ROBOT) return starts(path, "robot") || starts(path, "friction") || starts(path, "drive");
   if (!strcmp(path, "name") || !strcmp(path, "description") || !strcmp(path, "plan.threads") ||
-      !strcmp(path, "plan.warm_newton") || !strcmp(path, "expect"))
+      !strcmp(path, "plan.newton") || !strcmp(path, "expect"))
     return 0;
   if (!strcmp(kind, "motion"))
     return !starts(path, "plan") && !starts(path, "target") && !starts(path, "library.grid.x") &&

@@ -31,7 +31,7 @@ rr_PlanOptions rr_default_plan_options(void) {
   o.verify_rtol = 1e-10;
   o.verify_atol = 1e-12;
   o.sens_errcon = 0;
-  o.warm_newton = 1;
+  o.newton = 1;
   o.energy_smoothing = 1e-2;
   o.threads = 0;
   snprintf(o.solver, sizeof o.solver, "ipopt");

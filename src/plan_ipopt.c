@@ -134,11 +134,13 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   /* the constraints to a tenth of the target's tolerance, or 1e-4 */
   double viol = 0.1 * prob->target.tol_position;
   if (!isnan(prob->target.pose[2])) viol = fmin(viol, 0.1 * prob->target.tol_heading);
-  /* a warm start: Gauss-Newton onto the constraints first (plan_newton.c) */
+  /* a warm start, or any first start without an objective: Gauss-Newton
+   * onto the constraints first (plan_newton.c) */
   char newton[300] = "";
-  if (k == 0 && prob->warm_params && opt->warm_newton) {
-    int landed = rr__plan_warm_newton(prob, opt, sh, z, 0, RR_PLAN_NEWTON_STEPS, fmin(viol, 1e-4),
-                                      interrupt, r, &st, newton, sizeof newton);
+  if (k == 0 && opt->newton && (prob->warm_params || opt->objective == RR_OBJECTIVE_NONE)) {
+    int steps = prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
+    int landed = rr__plan_newton_start(prob, opt, sh, z, 0, steps, fmin(viol, 1e-4), interrupt, r,
+                                       &st, newton, sizeof newton);
     if (landed || st != RR_OK) {
       free(z);
       return st;
@@ -205,8 +207,9 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   }
   size_t at = strlen(r->message);
   if (newton[0] && at < sizeof r->message)
-    snprintf(r->message + at, sizeof r->message - at, "; the warm start's Gauss-Newton correction "
-             "did not land (%.200s), so Ipopt solved from it", newton);
+    snprintf(r->message + at, sizeof r->message - at, "; the %s's Gauss-Newton correction "
+             "did not land (%.200s), so Ipopt solved from it",
+             prob->warm_params ? "warm start" : "initial guess", newton);
   return RR_OK;
 }
 

@@ -1,5 +1,5 @@
-/* plan_newton.c: a warm start corrected onto the constraints by Gauss-Newton
- * steps (issue 14.3).
+/* plan_newton.c: a start corrected onto the constraints by Gauss-Newton
+ * steps (issue 14.3; and 14.2 for plans without an objective).
  *
  * A warm start from a nearby solved target (a targets library's neighbours,
  * interpolated, or --warm-start RESULT.json) is close to a gait that
@@ -23,7 +23,14 @@
  * minimized: the correction keeps the gait as close to the warm start as
  * the constraints allow, so a warm start interpolated between optimal
  * neighbours stays near optimal (to second order in the distance to them).
- * Each iterate costs one sensitivity run (the values come with it). */
+ * Each iterate costs one sensitivity run (the values come with it). A step
+ * that leaves more than SLOW of the violation after the second (the
+ * iteration stalls: the start is too far) ends the attempt early.
+ *
+ * The same correction is the first try of a plan with objective none (the
+ * reach race): from the problem's own guess, at most RR_PLAN_REACH_STEPS
+ * steps; a feasibility problem needs nothing else, and where the guess is
+ * too far Ipopt starts from the guess as before. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,7 +40,8 @@
 #include "plan_impl.h"
 #include "plan_newton.h"
 
-#define MAX_HALVINGS 3
+#define MAX_HALVINGS 2
+#define SLOW 0.9 /* a step that leaves more than this of the violation: stalling, give up */
 
 /* the worst violation of the rows at g, and which rows enter the step
  * (rows[0..*nr-1], resid their signed distance to the bound) */
@@ -176,6 +184,12 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       snprintf(out->why, sizeof out->why, "a sensitivity run failed: %.200s", rr_shooting_error(sh));
       break;
     }
+    if (out->iterations >= 2 && v > SLOW * before) {
+      out->violation = v;
+      snprintf(out->why, sizeof out->why, "converging slowly: step %d left %.3g of the violation %.3g",
+               out->iterations, v / before, before);
+      break;
+    }
     out->violation = before = v;
     if (out->iterations == maxit) {
       snprintf(out->why, sizeof out->why, "%d steps left a violation of %.3g (wanted %.3g)", maxit, v, tol);
@@ -196,7 +210,7 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
 }
 
-int rr__plan_warm_newton(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
+int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
                          double *z0, int keep, int maxit, double tol,
                          const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st,
                          char *why, size_t whylen) {
@@ -233,14 +247,15 @@ int rr__plan_warm_newton(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   }
   snprintf(r->solver, sizeof r->solver, "ipopt");
   r->solver_code = 0;
-  snprintf(r->solver_status, sizeof r->solver_status, "Warm_Newton_Converged");
+  snprintf(r->solver_status, sizeof r->solver_status, "Newton_Converged");
   r->iterations = nw.iterations;
   r->solver_objective = r->objective;
   r->status = RR_PLAN_REACHED;
   snprintf(r->message, sizeof r->message,
-           "verified within the tolerance: the warm start corrected onto the constraints by %d "
-           "Gauss-Newton step%s (the objective not minimized further; plan.warm_newton: false "
-           "for the full solve)",
-           nw.iterations, nw.iterations == 1 ? "" : "s");
+           "verified within the tolerance: the %s corrected onto the constraints by %d "
+           "Gauss-Newton step%s (%s; plan.newton: false for Ipopt alone)",
+           prob->warm_params ? "warm start" : "initial guess", nw.iterations,
+           nw.iterations == 1 ? "" : "s",
+           opt->objective == RR_OBJECTIVE_NONE ? "no objective" : "the objective not minimized further");
   return 1;
 }

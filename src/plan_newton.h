@@ -20,6 +20,8 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
 
 /* Steps a warm start may take before the full solve takes over. */
 #define RR_PLAN_NEWTON_STEPS 6
+/* Steps from the problem's guess in a plan with objective none. */
+#define RR_PLAN_REACH_STEPS 10
 
 /* The start z0 (n), corrected by rr__plan_newton (at most maxit steps) to
  * tol and verified: 1 when r then holds a reached plan (status, gait,
@@ -27,7 +29,7 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
  * verification into r); 0 with why, for the full solve to take over from
  * z0, which with keep is replaced by the best iterate. *st: RR_OK, or
  * RR_ERR_INTERRUPTED / RR_ERR_MEMORY to stop. */
-int rr__plan_warm_newton(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
+int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
                          double *z0, int keep, int maxit, double tol,
                          const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st,
                          char *why, size_t whylen);

@@ -338,7 +338,7 @@ static const Key SCHEMA[] = {
     {KEY("plan.verify_rtol", K_REAL, plan.verify_rtol), GE(RR_RTOL_MIN), LE(RR_RTOL_MAX)},
     {KEY("plan.verify_atol", K_REAL, plan.verify_atol), GE(RR_ATOL_MIN), LE(RR_ATOL_MAX)},
     {KEY("plan.sens_errcon", K_BOOL, plan.sens_errcon)},
-    {KEY("plan.warm_newton", K_BOOL, plan.warm_newton)},
+    {KEY("plan.newton", K_BOOL, plan.newton)},
     {KEY("plan.derivatives", K_ENUM, plan.derivatives), .names = DERIV_NAMES},
     {KEY("plan.energy_smoothing", K_REAL, plan.energy_smoothing), GT(0)},
     {KEY("plan.threads", K_INT, plan.threads), GE(0), LE(256)},

@@ -174,7 +174,7 @@ static void test_warm_start_order(void **state) {
   o.ipopt.items = &none;
   o.threads = 1; /* one process: every start's progress reaches the callback */
   o.starts = 2;
-  o.warm_newton = 0; /* start 0 goes to Ipopt too, not to the Gauss-Newton correction */
+  o.newton = 0; /* start 0 goes to Ipopt too, not to the Gauss-Newton correction */
   FirstObjectives cold = {{0}}, warm = {{0}};
   rr_PlanResult r;
   char err[512];
@@ -266,18 +266,46 @@ static void test_warm_newton(void **state) {
   p.warm_nnodes = cold.nnodes;
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
   if (r.status != RR_PLAN_REACHED) fail_msg("warm: %s", r.message);
-  assert_string_equal(r.solver_status, "Warm_Newton_Converged");
+  assert_string_equal(r.solver_status, "Newton_Converged");
   if (!(r.simulations <= 6)) fail_msg("warm start: %g simulations", r.simulations);
   assert_true(r.iterations >= 1 && r.err_position <= p.target.tol_position);
   double newton_sims = r.simulations;
   rr_plan_result_free(&r);
-  o.warm_newton = 0;
+  o.newton = 0;
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
   assert_int_equal(r.status, RR_PLAN_REACHED);
-  assert_string_not_equal(r.solver_status, "Warm_Newton_Converged");
+  assert_string_not_equal(r.solver_status, "Newton_Converged");
   assert_true(r.simulations > newton_sims);
   rr_plan_result_free(&r);
   rr_plan_result_free(&cold);
+  rr_model_destroy(m);
+}
+
+/* A plan without an objective tries the correction from its own guess
+ * first: a reach needs nothing else (issue 14.2); plan.newton false is
+ * Ipopt alone, as before. */
+static void test_reach_newton(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  o.objective = RR_OBJECTIVE_NONE;
+  end_pose(&p, o.horizon, p.target.pose);
+  p.gait.amplitude = 0.45;
+  p.gait.phase_lag = -0.9;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  if (r.status != RR_PLAN_REACHED) fail_msg("reach: %s", r.message);
+  assert_string_equal(r.solver_status, "Newton_Converged");
+  assert_non_null(strstr(r.message, "initial guess corrected"));
+  assert_true(r.err_position <= p.target.tol_position && r.objective == 0);
+  rr_plan_result_free(&r);
+  o.newton = 0;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_equal(r.status, RR_PLAN_REACHED);
+  assert_string_not_equal(r.solver_status, "Newton_Converged");
+  rr_plan_result_free(&r);
   rr_model_destroy(m);
 }
 
@@ -300,7 +328,7 @@ static void test_warm_newton_fallback(void **state) {
   char err[512];
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
   assert_int_not_equal(r.status, RR_PLAN_REACHED);
-  assert_string_not_equal(r.solver_status, "Warm_Newton_Converged");
+  assert_string_not_equal(r.solver_status, "Newton_Converged");
   assert_true(r.iterations > 0);
   /* the Newton trials are counted too: more than Ipopt's own iterations */
   assert_true(r.simulations > r.iterations);
@@ -413,6 +441,7 @@ int main(void) {
       cmocka_unit_test(test_unreachable),      cmocka_unit_test(test_bad_options),
       cmocka_unit_test(test_result_round_trip), cmocka_unit_test(test_warm_start_order),
       cmocka_unit_test(test_warm_newton), cmocka_unit_test(test_warm_newton_fallback),
+      cmocka_unit_test(test_reach_newton),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

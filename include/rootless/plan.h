@@ -98,7 +98,7 @@ typedef struct rr_PlanOptions {
   double rtol, atol;       /* integrator tolerances while iterating */
   double verify_rtol, verify_atol; /* for the verification run */
   int sens_errcon;         /* sensitivities in CVODES' error test while iterating */
-  int warm_newton;         /* a warm start is first corrected by Gauss-Newton steps on the
+  int newton;         /* a warm start is first corrected by Gauss-Newton steps on the
                               constraints and returned when that verifies (no objective
                               minimized); else (or 0) Ipopt solves from it in full */
   rr_Derivatives derivatives;

@@ -226,17 +226,17 @@ stderr_has "-> reached"
 run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --target 0.23,-0.02,free --out "$WORK/inside.json"
 stderr_has "interpolated over [0-9]+ reached entr"
 stderr_has "-> reached"
-grep -q '"status":	"Warm_Newton_Converged"' "$WORK/inside.json" || fail "inside the grid: not landed by Newton"
+grep -q '"status":	"Newton_Converged"' "$WORK/inside.json" || fail "inside the grid: not landed by Newton"
 SIMS=$(grep -m1 '"simulations":' "$WORK/inside.json" | tr -dc '0-9.')
 awk -v n="$SIMS" 'BEGIN { exit !(n >= 2 && n <= 6) }' || fail "inside the grid: $SIMS simulations, wanted at most 6"
-run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --target 0.23,-0.02,free --set plan.warm_newton=false \
+run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --target 0.23,-0.02,free --set plan.newton=false \
   --out "$WORK/inside-full.json"
 FULL=$(grep -m1 '"simulations":' "$WORK/inside-full.json" | tr -dc '0-9.')
 awk -v n="$SIMS" -v f="$FULL" 'BEGIN { exit !(f > n) }' || fail "the full solve took $FULL simulations, Newton $SIMS"
 # --warm-start RESULT.json on a nearby target lands the same way
 run 0 -- plan "$SRC/problems/forward.yaml" --warm-start "$WORK/inside.json" --target 0.235,-0.015,free \
   --out "$WORK/near.json"
-grep -q '"status":	"Warm_Newton_Converged"' "$WORK/near.json" || fail "--warm-start: not landed by Newton"
+grep -q '"status":	"Newton_Converged"' "$WORK/near.json" || fail "--warm-start: not landed by Newton"
 NEAR=$(grep -m1 '"simulations":' "$WORK/near.json" | tr -dc '0-9.')
 awk -v n="$NEAR" 'BEGIN { exit !(n <= 6) }' || fail "--warm-start nearby: $NEAR simulations"
 # the library frame: the same target seen from another start is the same entry
