@@ -8,6 +8,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "json_number.h"
 #include "rootless/result.h"
 
 static const char *objective_name(rr_Objective o) {
@@ -25,7 +26,7 @@ static const char *objective_name(rr_Objective o) {
  * back from its file could differ in the last bit from the one verified;
  * the shortest of 15, 16 or 17 digits that round-trips is written instead.
  * Non-finite numbers become null (free target components read back as NaN). */
-static cJSON *number_item(double v) {
+cJSON *rr__json_number(double v) {
   if (!isfinite(v)) return cJSON_CreateNull();
   char buf[32];
   for (int digits = 15; digits <= 17; digits++) {
@@ -41,12 +42,12 @@ static cJSON *number_item(double v) {
 }
 
 static void add_number(cJSON *o, const char *key, double v) {
-  cJSON_AddItemToObject(o, key, number_item(v));
+  cJSON_AddItemToObject(o, key, rr__json_number(v));
 }
 
 static cJSON *vec(const double *v, int n) {
   cJSON *a = cJSON_CreateArray();
-  for (int i = 0; a && i < n; i++) cJSON_AddItemToArray(a, number_item(v[i]));
+  for (int i = 0; a && i < n; i++) cJSON_AddItemToArray(a, rr__json_number(v[i]));
   return a;
 }
 
@@ -78,9 +79,9 @@ static cJSON *gait_json(const rr_PlanResult *r) {
   return g;
 }
 
-rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int partial, FILE *f) {
+char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial) {
   cJSON *o = cJSON_CreateObject();
-  if (!o) return RR_ERR_MEMORY;
+  if (!o) return NULL;
   cJSON_AddStringToObject(o, "status", partial ? "interrupted" : rr_plan_status_str(r->status));
   cJSON_AddBoolToObject(o, "partial", partial);
   cJSON_AddStringToObject(o, "message", r->message);
@@ -135,6 +136,11 @@ rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int 
   }
   char *text = cJSON_Print(o);
   cJSON_Delete(o);
+  return text;
+}
+
+rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int partial, FILE *f) {
+  char *text = rr_result_to_json(r, p, partial);
   if (!text) return RR_ERR_MEMORY;
   int ok = fputs(text, f) >= 0 && fputc('\n', f) != EOF;
   free(text);
