@@ -100,11 +100,13 @@ add_library(rootless
   src/plan.c
   src/plan_common.c
   src/plan_ipopt.c
+  src/plan_newton.c
   src/plan_starts.c
   src/replay.c
   src/pool.c
   src/result_json.c
   src/library_grid.c
+  src/library_interp.c
   src/library_eval.c
   src/library_db.c
   src/library_rows.c

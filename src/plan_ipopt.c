@@ -9,6 +9,7 @@
 
 #include "plan_impl.h"
 #include "schedule_impl.h"
+#include "plan_newton.h"
 #include "shooting.h"
 #include "solve_ipopt.h"
 
@@ -134,6 +135,18 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   /* the constraints to a tenth of the target's tolerance, or 1e-4 */
   double viol = 0.1 * prob->target.tol_position;
   if (!isnan(prob->target.pose[2])) viol = fmin(viol, 0.1 * prob->target.tol_heading);
+  /* a warm start, or any first start without an objective: Gauss-Newton
+   * onto the constraints first (plan_newton.c) */
+  char newton[300] = "";
+  if (k == 0 && opt->newton && (prob->warm_params || opt->objective == RR_OBJECTIVE_NONE)) {
+    int steps = prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
+    int landed = rr__plan_newton_start(prob, opt, sh, z, 0, steps, fmin(viol, 1e-4), interrupt, r,
+                                       &st, newton, sizeof newton);
+    if (landed || st != RR_OK) {
+      free(z);
+      return st;
+    }
+  }
   rr_IpoptOutcome out;
   st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, cb, user, k, opt->starts, interrupt, &out,
                       err, errlen);
@@ -181,6 +194,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
              out.status);
   } else {
     r->status = out.infeasible ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
+    newton[0] = '\0'; /* the miss is the story */
     snprintf(r->message, sizeof r->message,
              "the verified pose misses the target by %.3g m and %.3g rad (Ipopt: %s%s%.300s)",
              r->err_position, r->err_heading, out.status, out.eval_error[0] ? "; last failed evaluation: " : "",
@@ -192,6 +206,11 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
                "peaks at %.4g N m at t = %.4g s",
                opt->torque_limit, r->peak_torque_joint, r->peak_torque, r->peak_torque_time);
   }
+  size_t at = strlen(r->message);
+  if (newton[0] && at < sizeof r->message)
+    snprintf(r->message + at, sizeof r->message - at, "; the %s's Gauss-Newton correction "
+             "did not land (%.200s), so Ipopt solved from it",
+             prob->warm_params ? "warm start" : "initial guess", newton);
   return RR_OK;
 }
 

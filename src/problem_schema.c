@@ -292,6 +292,9 @@ const Key rr__schema[] = {
     {KEY("plan.verify_rtol", K_REAL, plan.verify_rtol), .flags = TGT, GE(RR_RTOL_MIN), LE(RR_RTOL_MAX)},
     {KEY("plan.verify_atol", K_REAL, plan.verify_atol), .flags = TGT, GE(RR_ATOL_MIN), LE(RR_ATOL_MAX)},
     {KEY("plan.sens_errcon", K_BOOL, plan.sens_errcon), .flags = TGT},
+    /* not TGT, as plan.threads: an entry is a verified plan either way; with
+     * objective none it picks which reaching gait is found, not whether one is */
+    {KEY("plan.newton", K_BOOL, plan.newton)},
     {KEY("plan.derivatives", K_ENUM, plan.derivatives), .flags = TGT, .names = DERIV_NAMES},
     {KEY("plan.energy_smoothing", K_REAL, plan.energy_smoothing), .flags = TGT, GT(0)},
     {KEY("plan.threads", K_INT, plan.threads), GE(0), LE(256)},
