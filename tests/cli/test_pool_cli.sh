@@ -49,25 +49,25 @@ orphans_die "plan, starts 2" -- plan "$F" --set plan.starts=2 --set plan.threads
 no_file "$WORK/p.json"
 
 # --- kill -9 of bench: its workers stop, and write nothing more ---------------------
-orphans_die "bench" -- bench "$DATA/unreachable.yaml" --solvers nlopt:isres,nlopt:crs2 --jobs 2 \
+orphans_die "bench" -- bench "$DATA/unreachable.yaml" --solvers nlopt:isres,nlopt:crs2 --modes reach --jobs 2 \
   --set plan.nlopt.maxeval=100000000 --quiet --out "$WORK/killed"
 sleep 1
 [ -e "$WORK/killed/bench.csv" ] && fail "a killed bench wrote bench.csv"
 [ -n "$(ls -A "$WORK/killed/runs" 2>/dev/null)" ] && fail "a killed bench wrote into runs/"
 # what it left (its temporary run directory) goes with the next bench there
-run 0 -- bench "$DATA/reach.yaml" --solvers ipopt --quiet --out "$WORK/killed"
+run 0 -- bench "$DATA/reach.yaml" --solvers ipopt --modes reach --quiet --out "$WORK/killed"
 [ -n "$(ls -A "$WORK/killed" | grep '^\.bench\.')" ] && fail "the killed bench's temporary directory was not swept"
-[ -f "$WORK/killed/runs/reach.ipopt.json" ] || fail "no run written after the sweep"
+[ -f "$WORK/killed/runs/reach.ipopt.reach.json" ] || fail "no run written after the sweep"
 
 # --- an interrupted bench over an earlier run: the earlier run is kept whole --------
-run 0 -- bench "$DATA/reach.yaml" --solvers ipopt,nlopt:cobyla --quiet --out "$WORK/res"
+run 0 -- bench "$DATA/reach.yaml" --solvers ipopt,nlopt:cobyla --modes reach --quiet --out "$WORK/res"
 echo "my notes" >"$WORK/res/README.md"
 snapshot() { (cd "$WORK/res" && find . -type f | sort | xargs md5sum); }
 snapshot >"$WORK/before"
 CHECKS=$((CHECKS + 1))
 # the last run, isres on the unreachable target, runs for ever
 sed 's/maxeval: 150/maxeval: 100000000/' "$DATA/unreachable.yaml" >"$WORK/unreachable.yaml"
-"$ROOTLESS" bench "$DATA/reach.yaml" "$WORK/unreachable.yaml" --solvers ipopt,nlopt:isres \
+"$ROOTLESS" bench "$DATA/reach.yaml" "$WORK/unreachable.yaml" --solvers ipopt,nlopt:isres --modes reach \
   --out "$WORK/res" >"$WORK/out" 2>"$WORK/err" &
 pid=$!
 for i in $(seq 600); do grep -q '\[ *3/4\]' "$WORK/err" && break; sleep 0.1; done
@@ -87,9 +87,9 @@ grep -E 'unreachable +nlopt:isres' "$WORK/err" | grep -q ' stopped ' ||
 grep -E 'unreachable +nlopt:isres' "$WORK/err" | grep -q 'failed' && fail "the stopped run is reported failed"
 
 # --- a finished bench replaces the earlier run whole, other files kept --------------
-run 0 -- bench "$DATA/reach.yaml" --solvers ipopt --quiet --out "$WORK/res"
-[ -f "$WORK/res/runs/reach.nlopt-cobyla.json" ] && fail "the earlier run's files outlived the new run"
-[ -f "$WORK/res/runs/reach.ipopt.json" ] || fail "the new run is not in place"
+run 0 -- bench "$DATA/reach.yaml" --solvers ipopt --modes reach --quiet --out "$WORK/res"
+[ -f "$WORK/res/runs/reach.nlopt-cobyla.reach.json" ] && fail "the earlier run's files outlived the new run"
+[ -f "$WORK/res/runs/reach.ipopt.reach.json" ] || fail "the new run is not in place"
 [ "$(cat "$WORK/res/README.md")" = "my notes" ] || fail "a file that bench did not write was touched"
 [ "$(wc -l <"$WORK/res/bench.csv")" = 2 ] || fail "bench.csv is not the new run's"
 
