@@ -74,9 +74,11 @@ static int target_override(const char *spec, char *out, size_t len) {
   size_t at = (size_t)snprintf(out, len, "target.pose=[");
   for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save), n++) {
     while (*tok == ' ') tok++;
-    if (strcmp(tok, "free") != 0 && rr_cli_parse_double(tok, &v) != 0) return -1;
-    if (n == 2 && strcmp(tok, "free") != 0 && rr_angle_suspicious("--target PHI", v, warn, sizeof warn))
-      fprintf(stderr, "rootless plan: warning: %s\n", warn);
+    if (strcmp(tok, "free") != 0) { /* a number: parsed (and so v set) before it is looked at */
+      if (rr_cli_parse_double(tok, &v) != 0) return -1;
+      if (n == 2 && rr_angle_suspicious("--target PHI", v, warn, sizeof warn))
+        fprintf(stderr, "rootless plan: warning: %s\n", warn);
+    }
     at += (size_t)snprintf(out + at, at < len ? len - at : 0, "%s%s", n ? "," : "", tok);
   }
   snprintf(out + at, at < len ? len - at : 0, "]");
