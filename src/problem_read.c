@@ -521,8 +521,11 @@ static void loader_free(Loader *L) {
 static rr_Status load(Loader *L, const char *const *overrides, int noverrides, rr_Problem **out) {
   rr_Status st = L->text ? RR_OK : read_file(L);
   if (!st) {
-    L->value = calloc(NKEYS, sizeof *L->value);
-    L->keyn = calloc(NKEYS, sizeof *L->keyn);
+    /* Arrays of node pointers: sized by the pointer type (clang-tidy's
+     * bugprone-sizeof-expression reads `sizeof *L->value` as a struct
+     * pointer's size taken by mistake). */
+    L->value = calloc(NKEYS, sizeof(struct fy_node *));
+    L->keyn = calloc(NKEYS, sizeof(struct fy_node *));
     if (!L->value || !L->keyn) st = rr__no_memory(L);
   }
   if (!st) st = rr__parse_document(L);
