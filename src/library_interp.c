@@ -34,9 +34,10 @@ typedef struct Scratch {
 } Scratch;
 
 /* the neighbour's parameter vector (4 nnodes), its phase lags unwrapped to
- * the nearest entry's */
-static void params_of(const rr_LibraryEntry *e, const rr_LibraryEntry *ref, double *p) {
-  for (int i = 0; i < e->plan.nnodes; i++) {
+ * the nearest entry's; returns how many it wrote (4 nnodes) */
+static int params_of(const rr_LibraryEntry *e, const rr_LibraryEntry *ref, double *p) {
+  int i = 0;
+  for (; i < e->plan.nnodes; i++) {
     const rr_GaitParams *g = &e->plan.params[i];
     p[4 * i] = g->amplitude;
     p[4 * i + 1] = g->frequency;
@@ -44,6 +45,7 @@ static void params_of(const rr_LibraryEntry *e, const rr_LibraryEntry *ref, doub
                    remainder(g->phase_lag - ref->plan.params[i].phase_lag, 2.0 * RR_PI);
     p[4 * i + 3] = g->offset;
   }
+  return 4 * i;
 }
 
 /* same shape and branch as the nearest entry? */
@@ -51,9 +53,10 @@ static int compatible(const rr_LibraryEntry *e, const rr_LibraryEntry *ref, cons
   if (e->plan.nnodes != ref->plan.nnodes || fabs(e->plan.horizon - ref->plan.horizon) > 1e-12)
     return 0;
   double p[4 * RR_LIBRARY_MAX_NODES], q[4 * RR_LIBRARY_MAX_NODES];
-  params_of(e, ref, p);
+  /* compared over what was written (the same count: nnodes agree) */
+  const int np = params_of(e, ref, p);
   params_of(ref, ref, q);
-  for (int i = 0; i < 4 * e->plan.nnodes; i++) {
+  for (int i = 0; i < np; i++) {
     double width = o->bounds[i % 4][1] - o->bounds[i % 4][0];
     if (fabs(p[i] - q[i]) > BRANCH_FRACTION * width) return 0;
   }
