@@ -66,19 +66,19 @@ typedef struct Name {
   int value;
 } Name;
 
-typedef struct Key {
+typedef struct Key { /* 8-byte fields first, then the 4-byte ones: no padding */
   const char *path;       /* dotted key */
-  Kind kind;
   size_t off;             /* offsetof(rr_Problem, field) */
-  unsigned flags;         /* REQ, BCAST, LIB, IN_* */
-  int count;              /* K_REALS: entries (> 0) or PER_LINK, PER_JOINT */
-  Bound lo_kind, hi_kind; /* range of every number; B_NONE: unbounded */
-  double lo, hi;
+  double lo, hi;          /* range of every number (lo_kind, hi_kind) */
   const Name *names;      /* K_ENUM: the spellings, {NULL, 0} terminated */
   const char *word;       /* a word accepted in place of a number ... */
   double word_value;      /* ... and the value it stands for */
   double (*fill)(void);   /* owned lists: the entry value when the key is absent */
   int (*check)(const rr_Problem *p, char *msg, size_t len); /* nonzero: wrong */
+  Kind kind;
+  unsigned flags;         /* REQ, BCAST, LIB, IN_* */
+  int count;              /* K_REALS: entries (> 0) or PER_LINK, PER_JOINT */
+  Bound lo_kind, hi_kind; /* the bounds' kinds; B_NONE: unbounded */
   int angle;              /* ANGLE_ALL, ANGLE_THIRD: an angle (rad), warned about beyond
                              2 pi (rr_problem_warnings); 0: not an angle */
 } Key;
