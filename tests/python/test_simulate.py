@@ -13,8 +13,8 @@ from conftest import cli, problem
 
 
 def csv_rows(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
+    with open(path, newline="") as f:  # the robot's `#` comment lines first
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
     return rows[0], rows[1:]
 
 
