@@ -26,12 +26,15 @@
  *      `auto`, a target's `free`); .fill: the entry of an owned per-link
  *      list when the key is absent; .check: a test involving other keys;
  *      .angle: an angle in radians (warned about beyond 2 pi).
- *   3. Nothing else: unknown-key detection, suggestions, types, ranges,
+ *   3. Document it in its reference page's table (docs/problem-files.md, or
+ *      docs/libraries.md for library.*): test_problem's test_schema_documented
+ *      fails for a row that is not there.
+ *   4. Nothing else: unknown-key detection, suggestions, types, ranges,
  *      --set overrides, rr_problem_write_yaml, the library hashes and
  *      rr_problem_free follow from the row. A key that enters a library
  *      part changes the hash of every spec (old databases would no longer
  *      open): give it no part, or bump RR_LIBRARY_SCHEMA_VERSION.
- *   4. A new kind of value (a free-form mapping of solver options such as
+ *   5. A new kind of value (a free-form mapping of solver options such as
  *      plan.ipopt) is one Kind constant plus a case in read_key()
  *      (problem_read.c), rr__value_text() (problem_write.c) and, if it owns
  *      memory, rr_problem_free(); rr__walk() only descends into K_SECTION, so

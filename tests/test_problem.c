@@ -15,6 +15,7 @@
 
 #include <cmocka.h>
 
+#include "problem_impl.h" /* the schema's rows */
 #include "rootless/problem.h"
 
 /* ---- helpers ----------------------------------------------------------------- */
@@ -983,6 +984,59 @@ static void test_degree_warnings(void **state) {
   rr_problem_free(p);
 }
 
+/* Every key of the schema is documented in the reference pages: adding a
+ * row without its documentation fails here. A row is found as `path`, or as
+ * `.name` after its section's first key in one table cell (`plan.rtol`,
+ * `plan.atol`), or for a grid axis as library.grid.AXIS.name. */
+static char *read_doc(const char *dir, const char *name) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/docs/%s", dir, name);
+  FILE *f = fopen(path, "rb");
+  assert_non_null(f);
+  static char buf[1 << 18];
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  buf[n] = '\0';
+  fclose(f);
+  return strdup(buf);
+}
+
+static void test_schema_documented(void **state) {
+  (void)state;
+  const char *dir = source_dir();
+  if (!dir) skip();
+  char *files = read_doc(dir, "problem-files.md"), *libs = read_doc(dir, "libraries.md");
+  int missing = 0;
+  for (size_t i = 0; i < NKEYS; i++) {
+    const Key *k = &SCHEMA[i];
+    if (k->kind == K_SECTION) continue;
+    char path[PATH_LEN], full[PATH_LEN + 2], dotted[PATH_LEN + 2], section[PATH_LEN + 2];
+    /* a grid axis's keys are documented once, as library.grid.AXIS.* */
+    if (strncmp(k->path, "library.grid.", 13) == 0 && rr__depth(k->path) == 3)
+      snprintf(path, sizeof path, "library.grid.AXIS.%s", rr__last_name(k->path));
+    else
+      snprintf(path, sizeof path, "%s", k->path);
+    snprintf(full, sizeof full, "`%s", path);
+    snprintf(dotted, sizeof dotted, "`.%s`", rr__last_name(path));
+    const char *doc = strncmp(path, "library.", 8) == 0 ? libs : files;
+    int found = strstr(doc, full) != NULL;
+    if (!found) {
+      /* a table row naming the section's keys: "`plan.rtol`, `.atol`" */
+      snprintf(section, sizeof section, "`%.*s.", (int)rr__parent_len(path), path);
+      for (const char *at = strstr(doc, section); at && !found; at = strstr(at + 1, section)) {
+        const char *end = strchr(at, '\n'), *d = strstr(at, dotted);
+        const char *cell = strstr(at, " | ");
+        found = d && end && d < end && (!cell || d < cell);
+      }
+    }
+    if (!found) print_error("schema key %s is not in docs/%s\n", k->path,
+                            doc == libs ? "libraries.md" : "problem-files.md");
+    missing += !found;
+  }
+  free(files);
+  free(libs);
+  assert_int_equal(missing, 0);
+}
+
 int main(void) {
   static struct CMUnitTest tests[NBAD + 32];
   const struct CMUnitTest fixed[] = {
@@ -1011,6 +1065,7 @@ int main(void) {
       cmocka_unit_test(test_tags_accepted),
       cmocka_unit_test(test_ipopt_check_is_quiet),
       cmocka_unit_test(test_degree_warnings),
+      cmocka_unit_test(test_schema_documented),
   };
   size_t n = 0;
   for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) tests[n++] = fixed[i];
