@@ -24,6 +24,9 @@ option(ROOTLESS_MUJOCO "Time MuJoCo beside rootless in the benchmarks (libmujoco
 set(ROOTLESS_MPI AUTO CACHE STRING
   "MPI for `mpirun ... rootless library build`: AUTO (when found), ON (required) or OFF")
 set_property(CACHE ROOTLESS_MPI PROPERTY STRINGS AUTO ON OFF)
+set(ROOTLESS_PYTHON AUTO CACHE STRING
+  "The Python package (python/): AUTO (when python3 has cffi and numpy), ON (required) or OFF")
+set_property(CACHE ROOTLESS_PYTHON PROPERTY STRINGS AUTO ON OFF)
 option(ROOTLESS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROOTLESS_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
@@ -51,6 +54,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED) # the worker pool (pool.c)
 
 set(ROOTLESS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wmissing-prototypes
     -Wstrict-prototypes -Wpointer-arith -Wcast-qual -Wundef)
@@ -97,6 +101,8 @@ add_library(rootless
   src/plan_common.c
   src/plan_ipopt.c
   src/plan_starts.c
+  src/replay.c
+  src/pool.c
   src/result_json.c
   src/library_grid.c
   src/library_eval.c
@@ -117,7 +123,7 @@ target_link_libraries(rootless
           SUNDIALS::sunlinsoldense_shared PkgConfig::FYAML PkgConfig::IPOPT PkgConfig::CJSON
           PkgConfig::SQLITE3
           PkgConfig::NLOPT
-          OpenMP::OpenMP_C m)
+          OpenMP::OpenMP_C Threads::Threads m)
 set_target_properties(rootless PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line program -------------------------------------------------
@@ -134,6 +140,7 @@ add_executable(rootless_cli
   src/cli/cmd_plan.c
   src/cli/cmd_bench.c
   src/cli/bench_spawn.c
+  src/cli/bench_rundir.c
   src/cli/bench_worker.c
   src/cli/bench_report.c
   src/cli/trajectory_read.c
@@ -142,6 +149,12 @@ add_executable(rootless_cli
   src/cli/gnuplot.c
   src/cli/gnuplot_text.c
   src/cli/cmd_plot.c
+  src/cli/plot_script.c
+  src/cli/plot_time.c
+  src/cli/plot_path.c
+  src/cli/plot_result.c
+  src/cli/plot_profile.c
+  src/cli/plot_library.c
   src/cli/animate_html.c
   src/cli/cmd_animate.c
   src/cli/cmd_library.c
@@ -157,7 +170,6 @@ target_compile_definitions(rootless_cli PRIVATE ROOTLESS_VERSION="${PROJECT_VERS
   _POSIX_C_SOURCE=200809L)
 target_link_libraries(rootless_cli PRIVATE rootless PkgConfig::FYAML m)
 # library build: worker threads, and MPI ranks when MPI is there (library_mpi.c)
-find_package(Threads REQUIRED)
 target_link_libraries(rootless_cli PRIVATE Threads::Threads)
 if(ROOTLESS_MPI STREQUAL "ON")
   find_package(MPI REQUIRED COMPONENTS C)
@@ -227,6 +239,12 @@ if(ROOTLESS_TESTS)
             $<TARGET_FILE:example_simulate> $<TARGET_FILE:rootless_cli>
             ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+# ---- the Python package (python/CMakeLists.txt) ---------------------------------
+# not with sanitizers: python3 would need their runtime preloaded
+if(NOT ROOTLESS_PYTHON STREQUAL "OFF" AND NOT ROOTLESS_SANITIZE AND NOT ROOTLESS_FUZZ)
+  add_subdirectory(python)
+endif()
+
 if(ROOTLESS_BENCHMARKS)
   add_subdirectory(tests/bench)
 endif()

@@ -118,23 +118,52 @@ rr_Status rr_run(const rr_Model *m, const rr_Gait *g, const rr_SimOptions *opt,
   return res->status = st;
 }
 
-/* The simulation settings of a problem's run: its own, or for a plan's gait
- * the horizon at the verification tolerances (as the planner verified it). */
-static rr_SimOptions run_options(const rr_Problem *p, const rr_PlanResult *plan) {
-  rr_SimOptions o = p->sim;
-  if (plan) {
-    o.duration = plan->horizon;
-    if (o.output_step > plan->horizon) o.output_step = plan->horizon;
-    o.rtol = p->plan.verify_rtol;
-    o.atol = p->plan.verify_atol;
-    o.max_steps = 2000000;
-  }
-  return o;
+/* The sampling of a problem's run: its own, or for a plan's gait over the
+ * plan's horizon (the output step at most the horizon, as rr_replay does). */
+static void run_times(const rr_Problem *p, const rr_PlanResult *plan, double *T, double *dt) {
+  *T = plan ? plan->horizon : p->sim.duration;
+  *dt = plan && p->sim.output_step > plan->horizon ? plan->horizon : p->sim.output_step;
 }
 
 long rr_problem_nsamples(const rr_Problem *p, const rr_PlanResult *plan) {
-  rr_SimOptions o = run_options(p, plan);
-  return rr_run_nsamples(o.duration, o.output_step);
+  double T, dt;
+  run_times(p, plan, &T, &dt);
+  return rr_run_nsamples(T, dt);
+}
+
+/* a plan's samples through rr_replay, counted as rr_run_sim counts them */
+typedef struct Counted {
+  rr_SampleFn fn;
+  void *user;
+  rr_RunResult *res;
+} Counted;
+
+static int counted(const rr_Observation *o, const double *y, void *user) {
+  Counted *c = user;
+  c->res->t_end = o->t;
+  c->res->samples++;
+  return c->fn ? c->fn(o, y, c->user) : 0;
+}
+
+/* A plan's gait: the planner's verification run itself (rr_replay with
+ * rr_plan_replay_options), sampled at the output step. */
+static rr_Status plan_run(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *plan,
+                          rr_SampleFn fn, void *user, const volatile sig_atomic_t *interrupt,
+                          rr_RunResult *res) {
+  const double t0 = now();
+  rr_PlanProblem prob;
+  rr_problem_plan_input(p, m, &prob);
+  rr_ReplayOptions ro = rr_plan_replay_options(&prob, &p->plan);
+  ro.sample_step = p->sim.output_step;
+  rr_Gait g = rr_plan_result_gait(plan);
+  Counted c = {fn, user, res};
+  rr_ReplayResult v;
+  rr_Status st = rr_replay(m, &g, plan->horizon, p->head, p->nominal_rates, &ro, counted, &c,
+                           interrupt, &v, res->message, sizeof res->message);
+  memcpy(res->quad, v.quad, sizeof res->quad);
+  res->stats = v.stats;
+  res->wall_time = now() - t0;
+  return res->status = st;
 }
 
 rr_Status rr_problem_run(const rr_Problem *p, const rr_PlanResult *plan, rr_SampleFn fn,
@@ -146,9 +175,13 @@ rr_Status rr_problem_run(const rr_Problem *p, const rr_PlanResult *plan, rr_Samp
   }
   rr_Model *m = rr_model_create(&p->model, res->message, sizeof res->message);
   if (!m) return res->status = RR_ERR_INPUT;
-  rr_Gait g = plan ? rr_plan_result_gait(plan) : rr_gait_constant(&p->gait, p->phase0);
-  rr_SimOptions o = run_options(p, plan);
-  rr_Status st = rr_run(m, &g, &o, p->head, p->nominal_rates, fn, user, interrupt, res);
+  rr_Status st;
+  if (plan) {
+    st = plan_run(p, m, plan, fn, user, interrupt, res);
+  } else {
+    rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
+    st = rr_run(m, &g, &p->sim, p->head, p->nominal_rates, fn, user, interrupt, res);
+  }
   rr_model_destroy(m);
   return st;
 }

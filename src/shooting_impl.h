@@ -8,6 +8,7 @@
 
 #include "data_impl.h"
 #include "rootless/dynamics.h"
+#include "schedule_impl.h"
 #include "shooting.h"
 
 #define BIG 1e19      /* Ipopt's infinity */
@@ -45,6 +46,7 @@ struct rr_Shooting {
   int maxl;                /* the most local gait parameters of any segment */
   int differences;         /* derivatives by central differences, not sensitivities */
   double *zd, *gd;         /* (nvar), (2 ncon) difference scratch */
+  int *drow;               /* (2 nnz) the structure, rows then columns (differences only) */
   int ngp;                 /* gait variables */
   int iT;                  /* index of T in z, or -1 */
   int is0;                 /* index of s_1 in z */
@@ -76,8 +78,10 @@ struct rr_Shooting {
   int *pos0;               /* (nnz0 + nlim) each absolute entry's place in it */
   int nprod;               /* chain-rule products: */
   int *prod_src, *prod_pos, *prod_d; /* absolute entry, lifted place, index in D */
-  double *lw;              /* (2 nj + 2 nj maxl) reference scratch */
-  double *wk, *wk_walk;    /* evaluation scratch (rr_shooting_create says what for) */
+  /* evaluation scratch, one block (rr_shooting_create sizes it and says what for) */
+  double *wk, *wk_walk, *wk_pose;
+  double *lw;              /* (2 nj + 2 nj maxl) the lift's reference scratch, in that block */
+  rr_GaitParams *gpw;      /* (max(K, 2)) perturbed gait nodes of the initial state */
 };
 
 /* the layout of z (shooting.h) */

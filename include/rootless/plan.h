@@ -16,6 +16,7 @@
 
 #include "rootless/gait.h"
 #include "rootless/model.h"
+#include "rootless/replay.h"
 #include "rootless/sim.h"
 #include "rootless/status.h"
 
@@ -115,7 +116,7 @@ rr_PlanOptions rr_default_plan_options(void);
 rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 rad */
 /* Check options, and the target unless t is NULL. */
 rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
-                                int errlen);
+                                size_t errlen);
 
 /* The torque limit is a constraint at the shooting nodes only. The
  * verification samples |tau_j| over the whole verified trajectory (at
@@ -192,15 +193,53 @@ typedef struct rr_PlanProblem {
   const rr_GaitParams *warm_params; /* (warm_nnodes) a previous result, or NULL */
   int warm_nnodes;
   double warm_horizon;      /* 0: the options' horizon */
+  const rr_SimOptions *sim; /* the integrator's method, linear_solver, max_step and
+                               max_steps (a problem's simulation.*); NULL:
+                               rr_default_sim_options(). Its tolerances, duration and
+                               output step are not used: plan.rtol / plan.atol while
+                               iterating, plan.verify_* for the verification.
+                               Not copied: it must outlive the call */
 } rr_PlanProblem;
+
+/* The settings of the verification run of a plan (rr_replay): the
+ * problem's integrator at plan.verify_rtol / plan.verify_atol, the plan's
+ * energy smoothing, and the torque times of RR_PLAN_TORQUE_SAMPLES /
+ * RR_PLAN_TORQUE_STEP. Replaying a result's gait (rr_plan_result_gait) over
+ * its horizon with these repeats the run that decided its status. */
+rr_ReplayOptions rr_plan_replay_options(const rr_PlanProblem *prob, const rr_PlanOptions *opt);
 
 /* Plan. Fills *out (to free with rr_plan_result_free) unless it returns an
  * input error; a numerical failure or a missed target is reported in
  * out->status with RR_OK returned. interrupt (may be NULL) stops the work
- * when nonzero. */
+ * when nonzero.
+ *
+ * What it does to the calling program. With plan.starts > 1 and more than
+ * one core (plan.threads, or the cores OpenMP sees) the starts run in
+ * forked worker processes, at most one per core, one process per start
+ * (Ipopt's MUMPS is not thread-safe); otherwise everything runs in the
+ * calling thread (and OpenMP threads for the segments). The workers:
+ * - are waited for by their own pids only: the caller's other children are
+ *   never reaped, and SIGCHLD's disposition is not touched (a caller that
+ *   ignores SIGCHLD loses the workers' exit status: their starts are then
+ *   reported as ended abnormally);
+ * - report progress to cb, which is called here, in the calling process and
+ *   thread, never in a worker; its nonzero return stops that start;
+ * - die with the caller (PR_SET_PDEATHSIG, SIGKILL, on Linux), inherit its
+ *   signal handlers, mask and open file descriptors (fork), and end with
+ *   _exit: no atexit handler runs, and no stdio stream of the caller is
+ *   flushed, here or there (buffered stdout and stderr are purged in the
+ *   worker, so nothing the caller buffered is written twice);
+ * - are sent SIGTERM when *interrupt becomes nonzero (the caller's handler
+ *   for it should set the flag: the worker's copy then stops its start),
+ *   and SIGKILL 5 s later.
+ * No signal handler is installed, no signal mask changed, and no file
+ * descriptor of the caller is closed or written; the one socket per worker
+ * is close-on-exec and written with MSG_NOSIGNAL (no SIGPIPE). Forking from
+ * a multithreaded caller is as safe as its other threads' locks allow: the
+ * worker runs only the planner. */
 rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                   void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                  char *err, int errlen);
+                  char *err, size_t errlen);
 
 /* The gait a result describes (pointing into r). */
 rr_Gait rr_plan_result_gait(const rr_PlanResult *r);

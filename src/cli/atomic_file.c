@@ -111,7 +111,8 @@ static int open_in_place(rr_AtomicFile *af, const char *path, char *err, int err
 static int open_temporary(rr_AtomicFile *af, char *err, int errlen) {
   int fd = -1;
 #ifdef O_TMPFILE
-  fd = open(af->dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  /* read-write, as mkstemp's: plot reads back what gnuplot wrote */
+  fd = open(af->dir, O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
   if (fd >= 0) af->unnamed = 1;
   else if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) {
     snprintf(err, (size_t)errlen, "cannot write '%s': %s", af->path, strerror(errno));
@@ -259,7 +260,7 @@ int rr_atomic_commit(rr_AtomicFile *af, char *err, int errlen) {
 void rr_atomic_abort(rr_AtomicFile *af) {
   if (af->f) fclose(af->f); /* an unnamed temporary vanishes here */
   af->f = NULL;
-  if (af->named) unlink(af->tmp);
+  if (af->named && af->tmp) unlink(af->tmp);
   rr_cli_temp_forget(af->slot);
   af->slot = -1;
   free(af->tmp);

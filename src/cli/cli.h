@@ -142,12 +142,18 @@ typedef struct rr_Progress {
   double start, last;     /* wall clock (s) */
   int tty, shown;
   int quiet;
+  int bar;                /* draw a bar of the fraction (set after start) */
+  double log_every;       /* not on a terminal: a plain line this often (s); 0: silent */
 } rr_Progress;
 
 void rr_progress_start(rr_Progress *p, const char *label, int quiet);
 /* Report the fraction done with a short detail; throttled to 5 Hz, drawn
- * only when stderr is a terminal and the work has run for a second. */
+ * only when stderr is a terminal and the work has run for a second (or as a
+ * line every log_every s when it is not). The ETA is extrapolated from the
+ * fraction. */
 void rr_progress_update(rr_Progress *p, double fraction, const char *detail);
+/* The same with the ETA given (s; negative: not known yet). */
+void rr_progress_report(rr_Progress *p, double fraction, double eta, const char *detail);
 void rr_progress_end(rr_Progress *p);
 
 /* --- trajectories (rootless/trajectory.h, rootless/run.h) ----------------- */
@@ -156,6 +162,12 @@ void rr_progress_end(rr_Progress *p);
 #include "rootless/run.h"
 #include "rootless/sim.h"
 #include "rootless/trajectory.h"
+
+/* Write the robot as `#` comment lines (which CSV readers skip) before the
+ * header row of a trajectory CSV, so plot and animate need nothing but the
+ * file (read back by rr_trajectory_read, in the same file, trajectory_read.c):
+ *   # robot.links: N / # robot.length: L1,...,LN / # nominal.type: RPR|PPR */
+void rr_csv_robot(FILE *f, const rr_Problem *p);
 
 /* rr_run of a problem's run (its simulation settings, initial pose) under
  * gait g on model m, stopped by SIGINT/SIGTERM (rr_cli_interrupted), with a
@@ -176,6 +188,10 @@ typedef struct rr_Trajectory {
   long nrows, cap;
   double *v;              /* (nrows x ncols) row-major values (owned) */
   int nj;                 /* number of joint columns q1..q{nj} (links - 1) */
+  /* the robot, from the file's comment header (rr_csv_robot) when it has one */
+  int nlinks;             /* 0: not in the file */
+  double *length;         /* (nlinks) link lengths (m) (owned) */
+  char nominal[8];        /* "RPR", "PPR", or "" when not in the file */
 } rr_Trajectory;
 
 /* Read a trajectory CSV. Returns 0, or RR_EXIT_INPUT with err saying what is
@@ -223,15 +239,21 @@ typedef struct rr_FigureOpts {
   const char *plan;       /* --plan RESULT.json: target from a plan result */
 } rr_FigureOpts;
 
-/* Resolve the link lengths for a robot of nlinks links from --problem (with
- * --set) or --length into *length (malloc'd, caller frees). Without either,
- * *length is NULL and 0 is returned when !required; otherwise an exit code
- * after printing the reason as "rootless CMD: ...". */
-int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, int nlinks, int required,
-                      double **length);
+/* Resolve the link lengths of tr's robot (tr->nj + 1 links) from --problem
+ * (with --set) or --length, else from the file's robot header, into *length
+ * (malloc'd, caller frees). Without any, *length is NULL and 0 is returned
+ * when !required; otherwise an exit code after printing the reason as
+ * "rootless CMD: ...". */
+int rr_figure_lengths(const char *cmd, const rr_FigureOpts *o, const rr_Trajectory *tr,
+                      int required, double **length);
 /* Resolve the target from --plan, --target and --tolerance (later ones win).
  * Returns 0, or an exit code after printing the reason. */
 int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t);
+/* A JSON file (a plan result) read with the input cap (read_bounded.h) and
+ * parsed by libfyaml into *doc (fy_document_destroy it). 0, or the exit code
+ * with err saying why ("PATH: larger than 64 MiB ..."). */
+struct fy_document;
+int rr_figure_read_json(const char *path, struct fy_document **doc, char *err, int errlen);
 /* Append the getopt_long entries of the shared options (--problem --set
  * --length --target --tolerance --plan, values 300..305) to opts at index n;
  * returns the new count. rr_figure_opt stores one; 1 when it was one of them. */

@@ -3,6 +3,7 @@
  * takes the head to a target pose, verify it, and report. */
 #include <errno.h>
 #include <getopt.h>
+#include <libfyaml.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -137,13 +138,14 @@ static int row(const rr_Observation *o, const double *y, void *user) {
   return w->failed;
 }
 
-/* The verified gait's motion, simulated once more at the verification
- * tolerance: as a trajectory CSV in simulate's columns and/or an animation.
+/* The verified gait's motion: the plan's verification run (rr_replay)
+ * repeated with samples, as a trajectory CSV in simulate's columns and/or
+ * an animation.
  * Returns 0 or the exit code: RR_EXIT_INPUT when a file cannot be written
  * (a missing directory, a full device), RR_EXIT_NUMERIC when the replay
  * itself fails, RR_EXIT_INTERNAL when out of memory. */
-static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r,
-                  const char *csv, const char *html) {
+static int replay(const rr_Problem *p, const rr_PlanProblem *prob, const rr_Model *m,
+                  const rr_PlanResult *r, const char *csv, const char *html) {
   char err[512];
   rr_AtomicFile af = {0}, ah = {0};
   rr_Trajectory tr;
@@ -160,24 +162,26 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
     return ah.f ? RR_EXIT_INTERNAL : RR_EXIT_INPUT;
   }
   have_tr = html != NULL;
-  rr_Problem q = *p;
-  q.sim.duration = r->horizon;
-  if (q.sim.output_step > r->horizon) q.sim.output_step = r->horizon;
-  q.sim.rtol = p->plan.verify_rtol;
-  q.sim.atol = p->plan.verify_atol;
-  q.sim.max_steps = 2000000;
+  /* the verification run itself (rr_plan_replay_options), sampled at the
+   * problem's output step */
+  rr_ReplayOptions ro = rr_plan_replay_options(prob, &p->plan);
+  ro.sample_step = p->sim.output_step;
   rr_Gait g = rr_plan_result_gait(r);
   Rows w = {csv ? af.f : NULL, have_tr ? &tr : NULL, rr_model_njoints(m), 0, ""};
-  if (csv) rr_csv_header(af.f, w.nj);
-  rr_RunResult res;
-  rr_cli_run(&q, m, &g, row, &w, NULL, &res);
-  if (res.status != RR_OK || w.failed) {
+  if (csv) {
+    rr_csv_robot(af.f, p); /* the file alone then draws the robot (plot, animate) */
+    rr_csv_header(af.f, w.nj);
+  }
+  rr_ReplayResult v;
+  rr_Status st = rr_replay(m, &g, r->horizon, p->head, p->nominal_rates, &ro, row, &w,
+                           &rr_cli_interrupted, &v, err, sizeof err);
+  if (st != RR_OK || w.failed) {
     if (w.failed == RR_EXIT_NUMERIC)
       rr_cli_error("plan", "replaying the gait: the trajectory is not finite: %s; no %s written",
                    w.err, csv && html ? "trajectory or animation" : csv ? "trajectory" : "animation");
     else
-      rr_cli_error("plan", "replaying the gait: %s", w.failed ? w.err : res.message);
-    code = w.failed ? w.failed : rr_cli_exit_code(res.status);
+      rr_cli_error("plan", "replaying the gait: %s", w.failed ? w.err : err);
+    code = w.failed ? w.failed : rr_cli_exit_code(st);
   }
   if (!code && csv && rr_atomic_commit(&af, err, sizeof err) != 0) {
     rr_cli_error("plan", "--trajectory: %s", err);
@@ -204,6 +208,48 @@ static int replay(const rr_Problem *p, const rr_Model *m, const rr_PlanResult *r
   return code;
 }
 
+/* Is the warm start's robot this problem's? The result file records the
+ * problem it was planned for ("problem"); its robot (robot, friction and
+ * drive, as rr_library_robot_hash and --library compare them) must be
+ * this one's: a gait of another robot is no guess for this one. A result
+ * without that record (written by another tool) is taken as it is.
+ * Returns 0 or RR_EXIT_INPUT with the mismatch named. */
+static int warm_same_robot(const char *path, const rr_Problem *p) {
+  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET};
+  struct fy_document *doc = fy_document_build_from_file(&cfg, path);
+  struct fy_node *n = doc ? fy_node_by_path(fy_document_root(doc), "/problem", (size_t)-1,
+                                            FYNWF_DONT_FOLLOW)
+                          : NULL;
+  char *text = n && fy_node_is_mapping(n) ? fy_emit_node_to_string(n, FYECF_MODE_FLOW_ONELINE)
+                                          : NULL;
+  rr_Problem *w = NULL;
+  rr_ProblemError pe;
+  int code = 0;
+  if (text && rr_problem_parse(text, strlen(text), path, NULL, 0, &w, &pe) != RR_OK) {
+    rr_cli_error("plan", "--warm-start: %s: its \"problem\" is not a problem this version "
+                 "reads (%s), so its robot cannot be checked", path, pe.message);
+    code = RR_EXIT_INPUT;
+  }
+  char hw[17], hp[17];
+  if (w && rr_library_robot_hash(w, hw) == RR_OK && rr_library_robot_hash(p, hp) == RR_OK &&
+      strcmp(hw, hp) != 0) {
+    if (w->model.nlinks != p->model.nlinks)
+      rr_cli_error("plan", "--warm-start: %s is a plan for a robot of %d links, this problem's "
+                   "has %d (robot.links)", path, w->model.nlinks, p->model.nlinks);
+    else if (w->model.drive != p->model.drive)
+      rr_cli_error("plan", "--warm-start: %s is a plan for a robot with another drive.type",
+                   path);
+    else
+      rr_cli_error("plan", "--warm-start: %s is a plan for another robot (its robot, friction "
+                   "or drive differ from this problem's)", path);
+    code = RR_EXIT_INPUT;
+  }
+  rr_problem_free(w);
+  free(text);
+  if (doc) fy_document_destroy(doc);
+  return code;
+}
+
 static void component(char *buf, size_t len, double v) {
   if (isnan(v)) snprintf(buf, len, "free");
   else snprintf(buf, len, "%.6g", v);
@@ -225,8 +271,14 @@ static void summary(const rr_PlanResult *r, const rr_Problem *p) {
     fprintf(stderr, "  gait          A = %.6f rad, omega = %.6f rad/s, beta = %.6f rad, gamma = %.6f rad\n",
             r->params[0].amplitude, r->params[0].frequency, r->params[0].phase_lag,
             r->params[0].offset);
-  else
-    fprintf(stderr, "  gait          a schedule of %d nodes over %.4g s\n", r->nnodes, r->horizon);
+  else {
+    fprintf(stderr, "  gait          a schedule of %d nodes over %.4g s:\n", r->nnodes, r->horizon);
+    for (int i = 0; i < r->nnodes; i++)
+      fprintf(stderr, "    t = %7.4f s  A = %.6f rad, omega = %.6f rad/s, beta = %.6f rad, "
+              "gamma = %.6f rad, psi = %.6f rad\n", r->times[i], r->params[i].amplitude,
+              r->params[i].frequency, r->params[i].phase_lag, r->params[i].offset,
+              r->phases[i]);
+  }
   fprintf(stderr,
           "  objective     %.6g (%s), horizon %.4g s\n"
           "  solver        %s: %s after %d iterations (start %d of %d)\n"
@@ -311,6 +363,7 @@ int rr_cmd_plan(int argc, char **argv) {
       code = rr_cli_exit_code(st);
       goto done;
     }
+    if ((code = warm_same_robot(pa.warm, p)) != 0) goto done;
     prob.warm_params = warm.params;
     prob.warm_nnodes = warm.nnodes;
     prob.warm_horizon = warm.horizon;
@@ -338,9 +391,10 @@ int rr_cmd_plan(int argc, char **argv) {
     if (path) rr_atomic_abort(&probe);
   }
   if (!quiet)
-    fprintf(stderr, "rootless plan: %s, %s mode, %d segments, %s, %d start%s\n", p->source,
+    fprintf(stderr, "rootless plan: %s, %s mode, %d segment%s, %s, %d start%s\n", p->source,
             p->plan.mode == RR_PLAN_SCHEDULE ? "schedule" : "constant", p->plan.segments,
-            p->plan.solver, p->plan.starts, p->plan.starts > 1 ? "s" : "");
+            p->plan.segments == 1 ? "" : "s", p->plan.solver, p->plan.starts,
+            p->plan.starts > 1 ? "s" : "");
   rr_Status st = rr_plan(&prob, &p->plan, progress, &quiet, &rr_cli_interrupted, &r, err, sizeof err);
   if (st == RR_ERR_INTERRUPTED) {
     /* a start that finished before the signal has a verified gait: it is
@@ -368,7 +422,7 @@ int rr_cmd_plan(int argc, char **argv) {
   if ((pa.trajectory || pa.animate) && r.status != RR_PLAN_FAILED) {
     /* an unwritable file is bad input (2) whatever the plan's outcome, as for
      * --out; a replay that fails numerically is a numerical failure (3) */
-    int rc = replay(p, m, &r, pa.trajectory, pa.animate);
+    int rc = replay(p, &prob, m, &r, pa.trajectory, pa.animate);
     if (rc == RR_EXIT_INPUT || rc == RR_EXIT_INTERRUPTED) code = rc;
     else if (rc) code = code ? code : rc;
   }
