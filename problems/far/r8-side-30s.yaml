@@ -1,0 +1,24 @@
+# r8-side-30s: a far target, 5.06 m (5.6 body lengths of 0.9 m) away in 30 s,
+# heading free.
+#
+# Robot: the paper's 8R with damped joints (9 links of 0.1 m, 0.1 kg, J = 0.1 kg m^2; compliant K = 1e4, D = 20; viscous c_n/c_t = 10).
+# Reachable: it is the end head pose of the constant gait
+# (A, omega, beta, gamma) = (0.6, 8, 1.5, 0), inside the default bounds,
+# simulated for 30 s from this initial state (rootless simulate at rtol 1e-10;
+# see problems/far/README.md for the command). The initial gait is the paper's,
+# the same generic gait in every file of this set, not derived from the target.
+# Settings are the defaults but for the horizon.
+name: r8-side-30s
+description: "r8, 5.06 m (5.6 body lengths) in 30 s, heading free"
+robot: {links: 9, length: 0.1, mass: 0.1, inertia: 0.1}
+nominal: {type: PPR}
+friction: {model: viscous, ct: 0.1, cn: 1.0}
+drive: {type: compliant, stiffness: 1.0e4, damping: 20.0}
+gait: {amplitude: 0.5235987755982988, frequency: 3.141592653589793, phase_lag: 2.0943951023931953, offset: 0.0, phase0: 1.0471975511965976}
+initial: {head: [0.0, 0.0, 0.0], nominal_rates: zero}
+simulation: {duration: 30, output_step: 0.01, rtol: 1.0e-8, atol: 1.0e-10, method: bdf}
+target:
+  pose: [-1.250897, 4.901705, free]
+plan:
+  horizon: 30
+expect: reachable

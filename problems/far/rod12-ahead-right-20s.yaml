@@ -1,0 +1,24 @@
+# rod12-ahead-right-20s: a far target, 2.33 m (3.9 body lengths of 0.6 m) away in 20 s,
+# heading imposed.
+#
+# Robot: a light 12-link rod (links of 0.05 m, 0.02 kg, uniform rods; prescribed joints) on viscous ground c_n/c_t = 50.
+# Reachable: it is the end head pose of the constant gait
+# (A, omega, beta, gamma) = (0.5, 3, -0.9, 0.02), inside the default bounds,
+# simulated for 20 s from this initial state (rootless simulate at rtol 1e-10;
+# see problems/far/README.md for the command). The initial gait is the paper's,
+# the same generic gait in every file of this set, not derived from the target.
+# Settings are the defaults but for the horizon.
+name: rod12-ahead-right-20s
+description: "rod12, 2.33 m (3.9 body lengths) in 20 s, heading imposed"
+robot: {links: 12, length: 0.05, mass: 0.02, inertia: 4.1666666666666666e-6}
+nominal: {type: PPR}
+friction: {model: viscous, ct: 0.02, cn: 1.0}
+drive: {type: prescribed}
+gait: {amplitude: 0.5235987755982988, frequency: 3.141592653589793, phase_lag: 2.0943951023931953, offset: 0.0, phase0: 1.0471975511965976}
+initial: {head: [0.0, 0.0, 0.0], nominal_rates: zero}
+simulation: {duration: 20, output_step: 0.01, rtol: 1.0e-8, atol: 1.0e-10, method: bdf}
+target:
+  pose: [1.995941, -1.201418, -0.895427]
+plan:
+  horizon: 20
+expect: reachable
