@@ -73,7 +73,9 @@ add_library(rootless
   src/shooting_lift.c
   src/solve_ipopt.c
   src/solve_nlopt.c
+  src/gait_map.c
   src/plan.c
+  src/plan_guess.c
   src/plan_starts.c
   src/result_json.c
   src/library_grid.c

@@ -9,6 +9,7 @@
 #include <omp.h>
 #endif
 
+#include "plan_guess.h"
 #include "plan_impl.h"
 #include "rootless/dynamics.h"
 #include "rr_math.h"
@@ -22,7 +23,7 @@ rr_PlanOptions rr_default_plan_options(void) {
   o.horizon = 10.0;
   o.horizon_bounds[0] = 1.0;
   o.horizon_bounds[1] = 30.0;
-  o.segments = 10;
+  o.segments = RR_PLAN_SEGMENTS_AUTO;
   o.mode = RR_PLAN_CONSTANT;
   o.objective = RR_OBJECTIVE_EFFORT;
   o.terminal = RR_TERMINAL_EQUALITY;
@@ -50,6 +51,16 @@ rr_PlanOptions rr_default_plan_options(void) {
   return o;
 }
 
+int rr_plan_auto_segments(const rr_PlanOptions *o) {
+  /* a schedule's nodes and the torque limit's checks sit on the segment
+   * boundaries: as many as before auto was the default */
+  if (o->mode == RR_PLAN_SCHEDULE || o->torque_limit > 0) return RR_PLAN_AUTO_SCHEDULE_SEGMENTS;
+  double T = o->objective == RR_OBJECTIVE_TIME ? o->horizon_bounds[1] : o->horizon;
+  if (!(T > RR_PLAN_AUTO_SINGLE_HORIZON)) return 1;
+  double S = ceil(T / RR_PLAN_AUTO_SINGLE_HORIZON);
+  return S < 1000 ? (int)S : 1000;
+}
+
 rr_Target rr_default_target(void) {
   rr_Target t;
   t.pose[0] = t.pose[1] = t.pose[2] = NAN;
@@ -70,8 +81,9 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
   static const char *names[4] = {"amplitude", "frequency", "phase_lag", "offset"};
   static const char *comp[3] = {"x", "y", "phi"};
   if (!(o->horizon > 0) || !isfinite(o->horizon)) FAIL("plan.horizon: must be a finite time > 0 s");
-  if (o->segments < 1 || o->segments > 1000) FAIL("plan.segments: must be in [1, 1000]");
-  if (o->nodes != 0 && (o->mode != RR_PLAN_SCHEDULE || o->segments != 1) && o->nodes != o->segments + 1)
+  if (o->segments < 0 || o->segments > 1000) FAIL("plan.segments: must be auto or in [1, 1000]");
+  const int S = o->segments == RR_PLAN_SEGMENTS_AUTO ? rr_plan_auto_segments(o) : o->segments;
+  if (o->nodes != 0 && (o->mode != RR_PLAN_SCHEDULE || S != 1) && o->nodes != S + 1)
     FAIL("plan.nodes: a schedule has plan.segments + 1 nodes unless plan.segments is 1");
   if (o->nodes < 0 || o->nodes == 1 || o->nodes > 1000) FAIL("plan.nodes: must be 0 (automatic) or in [2, 1000]");
   for (int k = 0; k < 4; k++)
@@ -92,6 +104,7 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
            o->horizon_bounds[1]);
   }
   if (o->starts < 1 || o->starts > 256) FAIL("plan.starts: must be in [1, 256]");
+  if (o->guess < RR_GUESS_AUTO || o->guess > RR_GUESS_PROBLEM) FAIL("plan.guess: must be auto, map or problem");
   if (!(o->rtol >= RR_RTOL_MIN && o->rtol <= RR_RTOL_MAX))
     FAIL("plan.rtol: must be in [%g, %g], got %.15g", RR_RTOL_MIN, RR_RTOL_MAX, o->rtol);
   if (!(o->atol >= RR_ATOL_MIN && o->atol <= RR_ATOL_MAX))
@@ -411,7 +424,8 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
 /* --- one start with Ipopt ---------------------------------------------------------------------- */
 
 static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
+                             const rr__PlanGuesses *guesses, rr_Shooting *sh, int k,
+                             rr_PlanCallback cb, void *user,
                              const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
                              char *err, int errlen) {
   const int n = rr_shooting_nvar(sh), S = opt->segments;
@@ -425,13 +439,16 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     free(z);
     return RR_ERR_MEMORY;
   }
+  const char *source = "warm";
   if (k == 0 && prob->warm_params) {
     params = prob->warm_params;
     nnodes = prob->warm_nnodes;
     if (prob->warm_horizon > 0 && opt->objective == RR_OBJECTIVE_TIME) T = prob->warm_horizon;
   } else {
-    rr__plan_guess(prob, opt, k, &guess);
+    rr__plan_guess_start(guesses, prob, opt, k, &guess, &source);
   }
+  snprintf(r->guess, sizeof r->guess, "%s", source);
+  r->guess_gait = params[0];
   rr_Status st = rr_shooting_guess(sh, params, nnodes, T, z);
   r->start = k;
   if (st != RR_OK) {
@@ -531,20 +548,23 @@ typedef struct StartCtx {
   void *user;
   const volatile sig_atomic_t *interrupt;
   int threads;
+  const rr__PlanGuesses *guesses; /* the global first guess (plan_guess.c) */
 } StartCtx;
 
-/* one start, with its own transcription: the unit a worker process runs */
-static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
+/* one start from guess k of prob, with its own transcription */
+static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             int k, rr_PlanResult *r) {
   const StartCtx *c = vctx;
   char err[512] = "";
   r->jacobian_check = -1;
-  rr_Shooting *sh = rr_shooting_create(c->prob, c->opt, c->threads, err, sizeof err);
+  rr_Shooting *sh = rr_shooting_create(prob, opt, c->threads, err, sizeof err);
   if (!sh) {
     snprintf(r->message, sizeof r->message, "%s", err[0] ? err : "out of memory");
     return RR_ERR_MEMORY;
   }
   rr_shooting_set_interrupt(sh, c->interrupt);
-  rr_Status st = ipopt_start(c->prob, c->opt, sh, k, c->cb, c->user, c->interrupt, r, err, sizeof err);
+  rr_Status st = ipopt_start(prob, opt, c->guesses, sh, k, c->cb, c->user, c->interrupt, r, err,
+                             sizeof err);
   if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
   rr_ShootingWork w;
   rr_shooting_work(sh, &w);
@@ -552,6 +572,15 @@ static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
   r->rhs_evaluations += w.rhs_evaluations;
   rr_shooting_destroy(sh);
   return st;
+}
+
+/* one start, with its own transcription: the unit a worker process runs;
+ * from a map guess, reach first, then minimize (plan_guess.c) */
+static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
+  const StartCtx *c = vctx;
+  if (rr__plan_reach_first_applies(c->guesses, c->prob, c->opt, k))
+    return rr__plan_reach_first(solve_start, vctx, c->prob, c->opt, k, c->interrupt, r);
+  return solve_start(vctx, c->prob, c->opt, k, r);
 }
 
 rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
@@ -563,8 +592,15 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
   if (err && errlen > 0) err[0] = '\0';
   rr_Status st = rr_plan_options_check(opt, &prob->target, err, errlen);
   if (st != RR_OK) return st;
-  if (strcmp(opt->solver, "ipopt") != 0)
-    return rr__plan_nlopt(prob, opt, cb, user, interrupt, out, err, errlen);
+  /* plan.segments auto, resolved once: every layer below sees a count */
+  rr_PlanOptions resolved = *opt;
+  if (resolved.segments == RR_PLAN_SEGMENTS_AUTO) resolved.segments = rr_plan_auto_segments(opt);
+  opt = &resolved;
+  if (strcmp(opt->solver, "ipopt") != 0) {
+    st = rr__plan_nlopt(prob, opt, cb, user, interrupt, out, err, errlen);
+    out->segments = opt->segments;
+    return st;
+  }
   if (opt->torque_limit > 0 && rr_model_drive(prob->model) != RR_DRIVE_COMPLIANT) {
     snprintf(err, (size_t)errlen, "plan.torque_limit: supported with drive.type compliant only");
     return RR_ERR_INPUT;
@@ -573,7 +609,19 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
    * allow (MUMPS is not thread-safe), else one after another here */
   int cores = rr__plan_threads(opt);
   int workers = opt->starts > 1 && cores > 1 ? (opt->starts < cores ? opt->starts : cores) : 1;
-  StartCtx ctx = {prob, opt, cb, user, interrupt, workers > 1 ? 1 : cores};
+  /* --- the global first guess (plan_guess.c): where the starts begin, or
+   * the verdict that the target is beyond reach ----------------------------- */
+  rr__PlanGuesses guesses;
+  st = rr__plan_guesses(prob, opt, interrupt, &guesses, err, errlen);
+  if (st != RR_OK) return st;
+  if (guesses.beyond_reach) {
+    st = rr__plan_beyond_reach(prob, opt, &guesses, interrupt, out, err, errlen);
+    out->segments = opt->segments;
+    out->wall_time = wall() - t0;
+    return st;
+  }
+  /* --------------------------------------------------------------------------- */
+  StartCtx ctx = {prob, opt, cb, user, interrupt, workers > 1 ? 1 : cores, &guesses};
   rr_PlanResult *res = calloc((size_t)opt->starts, sizeof *res);
   rr_Status *sts = calloc((size_t)opt->starts, sizeof *sts);
   if (!res || !sts) {
@@ -619,8 +667,9 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
   if (st == RR_ERR_INPUT) return st;
   out->jacobian_check = jc;
   out->starts = ran;
-  out->simulations = sims;
-  out->rhs_evaluations = rhs;
+  out->simulations = sims + guesses.simulations;
+  out->rhs_evaluations = rhs + guesses.rhs_evaluations;
+  out->segments = opt->segments;
   out->wall_time = wall() - t0;
   return st;
 }

@@ -115,6 +115,7 @@ _Static_assert(sizeof(rr_TargetPoint) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_PlanMode) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Objective) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Terminal) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_PlanGuess) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Expect) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_LibraryKind) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Derivatives) == sizeof(int), "enum size");
@@ -144,6 +145,10 @@ static const Name OBJECTIVE_NAMES[] = {{"effort", RR_OBJECTIVE_EFFORT},
                                        {"time", RR_OBJECTIVE_TIME},
                                        {"none", RR_OBJECTIVE_NONE},
                                        {NULL, 0}};
+static const Name GUESS_NAMES[] = {{"auto", RR_GUESS_AUTO},
+                                   {"map", RR_GUESS_MAP},
+                                   {"problem", RR_GUESS_PROBLEM},
+                                   {NULL, 0}};
 static const Name TERMINAL_NAMES[] = {{"equality", RR_TERMINAL_EQUALITY},
                                       {"box", RR_TERMINAL_BOX},
                                       {NULL, 0}};
@@ -317,12 +322,14 @@ static const Key SCHEMA[] = {
     {KEY("plan.horizon", K_REAL, plan.horizon), GT(0)},
     {KEY("plan.horizon_bounds", K_REALS, plan.horizon_bounds), .count = 2, GT(0),
      .check = check_horizon_bounds},
-    {KEY("plan.segments", K_INT, plan.segments), GE(1), LE(1000)},
+    {KEY("plan.segments", K_INT, plan.segments), GE(1), LE(1000), .word = "auto",
+     .word_value = RR_PLAN_SEGMENTS_AUTO},
     {KEY("plan.nodes", K_INT, plan.nodes), GE(0), LE(1000)},
     {KEY("plan.mode", K_ENUM, plan.mode), .names = MODE_NAMES},
     {KEY("plan.objective", K_ENUM, plan.objective), .names = OBJECTIVE_NAMES,
      .check = check_objective},
     {KEY("plan.terminal", K_ENUM, plan.terminal), .names = TERMINAL_NAMES},
+    {KEY("plan.guess", K_ENUM, plan.guess), .names = GUESS_NAMES},
     SECTION("plan.bounds"),
     {KEY("plan.bounds.amplitude", K_REALS, plan.bounds[0]), .count = 2, GE(0),
      .check = check_amplitude},
@@ -1021,6 +1028,7 @@ static rr_Status read_key(Loader *L, const Key *k, struct fy_node *n, struct fy_
   void *dst = field(L->p, k);
   long v = 0;
   int e = 0;
+  char text[TEXT_LEN];
   rr_Status st = RR_OK;
   if (!kn && (k->flags & REQ))
     return report(L, RR_ERR_INPUT, locate_key(L, (size_t)(k - SCHEMA)), k->path,
@@ -1035,6 +1043,10 @@ static rr_Status read_key(Loader *L, const Key *k, struct fy_node *n, struct fy_
   switch (k->kind) {
     case K_SECTION: return RR_OK;
     case K_INT:
+      if (k->word && scalar_text(n, text, sizeof text) && is_plain(n) && !strcmp(text, k->word)) {
+        *(int *)dst = (int)k->word_value; /* plan.segments: auto */
+        return RR_OK;
+      }
       st = read_integer(L, k, n, kn, INT_MIN, INT_MAX, &v);
       if (!st) *(int *)dst = (int)v;
       return st;
@@ -1715,7 +1727,10 @@ static void write_key(FILE *f, const rr_Problem *p, const Key *k) {
   if (k->kind != K_SECTION) fputc(' ', f);
   switch (k->kind) {
     case K_SECTION: break;
-    case K_INT: fprintf(f, "%d", *(const int *)src); break;
+    case K_INT:
+      if (k->word && *(const int *)src == (int)k->word_value) fputs(k->word, f);
+      else fprintf(f, "%d", *(const int *)src);
+      break;
     case K_LONG: fprintf(f, "%ld", *(const long *)src); break;
     case K_REAL: write_real(f, k, *(const double *)src); break;
     case K_REALS:

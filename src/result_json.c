@@ -118,6 +118,13 @@ rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int 
   cJSON *st = cJSON_AddObjectToObject(o, "starts");
   add_number(st, "run", r->starts);
   add_number(st, "best", r->start);
+  /* where the winning start began (plan.guess) */
+  if (r->guess[0]) {
+    cJSON *gs = cJSON_AddObjectToObject(st, "guess");
+    cJSON_AddStringToObject(gs, "source", r->guess);
+    add_gait_params(gs, &r->guess_gait);
+  }
+  if (r->segments > 0) add_number(o, "segments", r->segments);
   if (r->jacobian_check >= 0) add_number(o, "derivative_check", r->jacobian_check);
   if (r->peak_torque_joint > 0) {
     /* over the verified trajectory, not only at the nodes (rootless/plan.h) */

@@ -21,6 +21,7 @@ rr_add_test(test_sim test_sim.c)
 rr_add_test(test_decompose test_decompose.c)
 rr_add_test(test_nlopt test_nlopt.c)
 rr_add_test(test_plan test_plan.c)
+rr_add_test(test_plan_guess test_plan_guess.c)
 rr_add_test(test_library test_library.c)
 target_link_libraries(test_library PRIVATE PkgConfig::SQLITE3) # to damage databases on purpose
 

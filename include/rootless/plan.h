@@ -81,14 +81,25 @@ typedef enum rr_Derivatives {
   RR_DERIVATIVES_DIFFERENCES = 1    /* central differences of plain runs: a baseline */
 } rr_Derivatives;
 
+/* Where Ipopt starts from (plan.guess; src/plan_guess.h). */
+typedef enum rr_PlanGuess {
+  RR_GUESS_AUTO = 0,   /* the map when the target is a body length or more away, else problem */
+  RR_GUESS_MAP = 1,    /* the gait-cycle map's best gaits, simulated, and the problem's gait */
+  RR_GUESS_PROBLEM = 2 /* the problem's gait, then a spread over plan.bounds */
+} rr_PlanGuess;
+
+/* plan.segments: auto, chosen by rr_plan_auto_segments */
+#define RR_PLAN_SEGMENTS_AUTO 0
+
 typedef struct rr_PlanOptions {
   double horizon;          /* T (s) */
   double horizon_bounds[2];/* [T_min, T_max] (s) with RR_OBJECTIVE_TIME */
-  int segments;            /* S >= 1; 1 is single shooting */
+  int segments;            /* S >= 1 (1 is single shooting), or RR_PLAN_SEGMENTS_AUTO */
   int nodes;               /* schedule nodes with one segment (>= 2); else S + 1 (0) */
   rr_PlanMode mode;
   rr_Objective objective;
   rr_Terminal terminal;
+  rr_PlanGuess guess;
   double bounds[4][2];     /* [lo, hi] of (A, omega, beta, gamma) */
   double joint_limit;      /* q_max (rad) */
   double torque_limit;     /* |tau_j| at the nodes (N m), checked between them by the
@@ -106,12 +117,22 @@ typedef struct rr_PlanOptions {
   rr_NloptOptions nlopt;
 } rr_PlanOptions;
 
-/* Defaults (documented in README.md): T = 10 s, S = 10, constant gait,
+/* Defaults (documented in README.md): T = 10 s, S auto, guess auto, constant gait,
  * effort, equality terminal, A in [0, 1] rad, omega in [0.5, 12] rad/s,
  * beta in [-pi, pi], gamma in [-0.5, 0.5] rad, q_max 1.2 rad, no torque
  * limit, 1 start, rtol 1e-7 / atol 1e-9 while iterating, verification at
  * 1e-10 / 1e-12, energy smoothing 1e-2 W, Ipopt. */
 rr_PlanOptions rr_default_plan_options(void);
+/* What plan.segments auto resolves to: a constant gait is planned by single
+ * shooting (1 segment) up to a horizon of RR_PLAN_AUTO_SINGLE_HORIZON s (the
+ * upper horizon bound with the time objective), by multiple shooting with
+ * segments of at most that length beyond it; a schedule, or a plan with a
+ * torque limit (checked at the segment boundaries), gets
+ * RR_PLAN_AUTO_SCHEDULE_SEGMENTS. Measured on problems/far and problems/bench
+ * (results/BENCHMARKS.md, "Far targets"). */
+#define RR_PLAN_AUTO_SINGLE_HORIZON 30.0
+#define RR_PLAN_AUTO_SCHEDULE_SEGMENTS 10
+int rr_plan_auto_segments(const rr_PlanOptions *o);
 rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 rad */
 /* Check options, and the target unless t is NULL. */
 rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,
@@ -167,6 +188,9 @@ typedef struct rr_PlanResult {
   double peak_torque;       /* the largest |tau_j| over the verified trajectory (N m) */
   double peak_torque_time;  /* when (s) */
   int peak_torque_joint;    /* and at which joint (1-based; 0 when there is none) */
+  int segments;             /* the shooting segments used (plan.segments auto resolved) */
+  char guess[16];           /* where the winning start began: "map", "problem", "spread", "warm" */
+  rr_GaitParams guess_gait; /* and its gait (the first node's for a warm schedule) */
 } rr_PlanResult;
 
 void rr_plan_result_free(rr_PlanResult *r); /* frees the arrays, not r */

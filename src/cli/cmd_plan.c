@@ -221,15 +221,25 @@ static void summary(const rr_PlanResult *r, const rr_Problem *p) {
             r->params[0].offset);
   else
     fprintf(stderr, "  gait          a schedule of %d nodes over %.4g s\n", r->nnodes, r->horizon);
-  fprintf(stderr,
-          "  objective     %.6g (%s), horizon %.4g s\n"
-          "  solver        %s: %s after %d iterations (start %d of %d)\n"
-          "  work          %.1f simulations (horizon equivalents), %ld RHS evaluations, %.2f s\n",
-          r->objective, p->plan.objective == RR_OBJECTIVE_EFFORT   ? "effort, N^2 m^2 s"
-                        : p->plan.objective == RR_OBJECTIVE_ENERGY ? "positive work, J"
-                        : p->plan.objective == RR_OBJECTIVE_TIME   ? "time, s"
-                                                                   : "none",
-          r->horizon, r->solver, r->solver_status, r->iterations, r->start + 1, r->starts,
+  if (r->guess[0])
+    fprintf(stderr, "  guess         %s: A = %.6g, omega = %.6g, beta = %.6g, gamma = %.6g (plan.guess)\n",
+            r->guess, r->guess_gait.amplitude, r->guess_gait.frequency, r->guess_gait.phase_lag,
+            r->guess_gait.offset);
+  if (r->segments > 0)
+    fprintf(stderr, "  segments      %d%s\n", r->segments,
+            p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? " (plan.segments auto)" : "");
+  fprintf(stderr, "  objective     %.6g (%s), horizon %.4g s\n", r->objective,
+          p->plan.objective == RR_OBJECTIVE_EFFORT   ? "effort, N^2 m^2 s"
+          : p->plan.objective == RR_OBJECTIVE_ENERGY ? "positive work, J"
+          : p->plan.objective == RR_OBJECTIVE_TIME   ? "time, s"
+                                                     : "none",
+          r->horizon);
+  if (r->starts > 0)
+    fprintf(stderr, "  solver        %s: %s after %d iterations (start %d of %d)\n", r->solver,
+            r->solver_status, r->iterations, r->start + 1, r->starts);
+  else
+    fprintf(stderr, "  solver        %s: %s (no start was run)\n", r->solver, r->solver_status);
+  fprintf(stderr, "  work          %.1f simulations (horizon equivalents), %ld RHS evaluations, %.2f s\n",
           r->simulations, r->rhs_evaluations, r->wall_time);
   if (r->peak_torque_joint > 0) {
     fprintf(stderr, "  torque        peak |tau_%d| = %.4g N m at t = %.4g s", r->peak_torque_joint,
@@ -324,9 +334,11 @@ int rr_cmd_plan(int argc, char **argv) {
     if (path) rr_atomic_abort(&probe);
   }
   if (!quiet)
-    fprintf(stderr, "rootless plan: %s, %s mode, %d segments, %s, %d start%s\n", p->source,
-            p->plan.mode == RR_PLAN_SCHEDULE ? "schedule" : "constant", p->plan.segments,
-            p->plan.solver, p->plan.starts, p->plan.starts > 1 ? "s" : "");
+    fprintf(stderr, "rootless plan: %s, %s mode, %d segments%s, %s, %d start%s\n", p->source,
+            p->plan.mode == RR_PLAN_SCHEDULE ? "schedule" : "constant",
+            p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? rr_plan_auto_segments(&p->plan) : p->plan.segments,
+            p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? " (auto)" : "", p->plan.solver,
+            p->plan.starts, p->plan.starts > 1 ? "s" : "");
   rr_Status st = rr_plan(&prob, &p->plan, progress, &quiet, &rr_cli_interrupted, &r, err, sizeof err);
   if (st == RR_ERR_INTERRUPTED) {
     /* a start that finished before the signal has a verified gait: it is

@@ -1,0 +1,65 @@
+/* gait_map.h: the gait-cycle map (internal), the planner's global first guess.
+ *
+ * For a constant gait the motion per gait cycle, measured in the body frame
+ * (centre of mass, mean link angle; the motion library's frame,
+ * rootless/library.h), is the same every cycle once the start-up transient
+ * has passed. So the pose at the horizon is the pose a cycle or two into the
+ * run composed with that motion n times: an arc. The map simulates a coarse
+ * grid of constant gaits over plan.bounds for about two cycles each, predicts
+ * every gait's end pose that way, interpolates in the offset gamma between
+ * the grid's offsets, and ranks the gaits by how near their end passes to the
+ * target. It also knows how far the robot can go in the horizon. */
+#ifndef ROOTLESS_GAIT_MAP_H
+#define ROOTLESS_GAIT_MAP_H
+
+#include <signal.h>
+
+#include "rootless/plan.h"
+
+/* The grid: amplitudes, frequencies, phase lags and offsets sampled. */
+#define RR_MAP_NA 2
+#define RR_MAP_NW 3
+#define RR_MAP_NB 6
+#define RR_MAP_NG 3
+/* offsets tried between the grid's, per (A, omega, beta) family */
+#define RR_MAP_NG_FINE 25
+
+typedef struct rr__MapGait {
+  rr_GaitParams gait;
+  double end[3]; /* the end pose of the target point (x, y) and the heading phi_1 */
+  double gap;    /* its distance from the target (the pose metric of rootless/library.h) */
+  double reach;  /* its distance from the target point's start (m) */
+  int exact;     /* 1: simulated over the whole horizon, else predicted */
+} rr__MapGait;
+
+typedef struct rr__GaitMap {
+  int n;                /* candidates, one per (A, omega, beta) family, sorted by gap */
+  rr__MapGait *gaits;   /* (n) */
+  double rho;           /* heading scale L / sqrt(12) (m/rad) */
+  double length;        /* the robot's length L (m) */
+  double best_reach;    /* the farthest any gait of the map ends from the start (m) */
+  double best_speed;    /* the fastest steady centre-of-mass speed on the grid (m/s) */
+  double simulations;   /* horizon equivalents spent */
+  long rhs_evaluations;
+} rr__GaitMap;
+
+/* Build the map for prob over opt's horizon and bounds; with screen, only
+ * the fastest frequency of the grid at the middle offset (RR_MAP_NA x
+ * RR_MAP_NB short runs: the quick bound on the reach). NULL-safe free. */
+rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             int screen, const volatile sig_atomic_t *interrupt, rr__GaitMap *map,
+                             char *err, int errlen);
+void rr__gait_map_free(rr__GaitMap *map);
+
+/* Simulate constant gait *g over the whole horizon at plan.rtol from prob's
+ * initial state: fills c (its end, gap, reach; exact = 1) and adds the work
+ * to *sims and *rhs. */
+rr_Status rr__gait_map_exact(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             const rr_GaitParams *g, double rho,
+                             const volatile sig_atomic_t *interrupt, rr__MapGait *c,
+                             double *sims, long *rhs, char *err, int errlen);
+
+/* The distance of pose a from target t in the pose metric (free components left out). */
+double rr__gait_map_gap(const rr_Target *t, const double a[3], double rho);
+
+#endif

@@ -1,0 +1,219 @@
+/* plan_guess.c: the planner's global first guess (plan_guess.h): which
+ * gaits Ipopt starts from, and the verdict on targets beyond reach. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gait_map.h"
+#include "plan_guess.h"
+#include "plan_impl.h"
+#include "rootless/dynamics.h"
+
+static double robot_length(const rr_Model *m) {
+  const double *l = rr_model_length(m);
+  double L = 0;
+  for (int i = 0; i < rr_model_nlinks(m); i++) L += l[i];
+  return L;
+}
+
+/* the target's distance from where its point starts (m); 0 when x or y is free */
+static rr_Status target_distance(const rr_PlanProblem *prob, double *dist) {
+  *dist = 0;
+  const double *t = prob->target.pose;
+  if (isnan(t[0]) || isnan(t[1])) return RR_OK;
+  double start[2] = {prob->head[0], prob->head[1]};
+  if (prob->target.point == RR_TARGET_COM) {
+    const rr_Model *m = prob->model;
+    rr_Data *d = rr_data_create(m);
+    const int nx = rr_model_nstates(m), n = rr_model_ncoords(m), nj = rr_model_njoints(m);
+    double *y = malloc((size_t)(nx + n) * sizeof(double));
+    rr_Gait g = rr_gait_constant(&prob->gait, prob->phase0);
+    rr_Status st = d && y ? RR_OK : RR_ERR_MEMORY;
+    if (st == RR_OK) st = rr_initial_state(m, &g, 0.0, prob->head, prob->nominal_rates, y, NULL, 0);
+    if (st == RR_OK) {
+      memcpy(y + nx, y, 3 * sizeof(double));
+      rr_gait_reference(&g, 0.0, nj, y + nx + 3, NULL, NULL); /* on the reference at t = 0 */
+      st = rr_center_of_mass(m, d, y + nx, start);
+    }
+    free(y);
+    rr_data_destroy(d);
+    if (st != RR_OK) return st;
+  }
+  *dist = hypot(t[0] - start[0], t[1] - start[1]);
+  return RR_OK;
+}
+
+static int by_gap(const void *a, const void *b) {
+  const rr__MapGait *x = a, *y = b;
+  return (x->gap > y->gap) - (x->gap < y->gap);
+}
+
+rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                           const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
+                           int errlen) {
+  memset(g, 0, sizeof *g);
+  g->length = robot_length(prob->model);
+  if (opt->guess == RR_GUESS_PROBLEM || prob->warm_params) return RR_OK;
+  rr_Status st = target_distance(prob, &g->distance);
+  if (st != RR_OK) return st;
+  if (opt->guess == RR_GUESS_AUTO && g->distance < g->length) return RR_OK;
+
+  /* the screen first: a target far beyond its reach needs no more */
+  rr__GaitMap map;
+  st = rr__gait_map_build(prob, opt, 1, interrupt, &map, err, errlen);
+  g->simulations += map.simulations;
+  g->rhs_evaluations += map.rhs_evaluations;
+  if (st != RR_OK) return st;
+  g->used_map = 1;
+  g->best_reach = map.best_reach;
+  g->best_speed = map.best_speed;
+  if (g->distance > RR_GUESS_SCREEN_FACTOR * map.best_reach + g->length) {
+    g->beyond_reach = 1;
+    g->screened = 1;
+    g->n = 1;
+    g->gait[0] = map.gaits[0].gait;
+    g->gap[0] = map.gaits[0].gap;
+    snprintf(g->source[0], sizeof g->source[0], "map");
+    rr__gait_map_free(&map);
+    return RR_OK;
+  }
+  rr__gait_map_free(&map);
+  st = rr__gait_map_build(prob, opt, 0, interrupt, &map, err, errlen);
+  g->simulations += map.simulations;
+  g->rhs_evaluations += map.rhs_evaluations;
+  if (st != RR_OK) return st;
+  g->best_reach = fmax(g->best_reach, map.best_reach);
+  g->best_speed = fmax(g->best_speed, map.best_speed);
+  /* the map's best few and the problem's own gait, each simulated over the
+   * horizon: the predictions rank, the simulations decide */
+  rr__MapGait c[RR_GUESS_MAX];
+  int n = 0;
+  for (int i = 0; i <= RR_GUESS_EXACT && st == RR_OK; i++) {
+    const rr_GaitParams *p = i < RR_GUESS_EXACT ? (i < map.n ? &map.gaits[i].gait : NULL) : &prob->gait;
+    if (!p) continue;
+    char e[256] = "";
+    rr_Status s = rr__gait_map_exact(prob, opt, p, map.rho, interrupt, &c[n], &g->simulations,
+                                     &g->rhs_evaluations, e, (int)sizeof e);
+    if (s == RR_OK) c[n++].exact = i < RR_GUESS_EXACT ? 1 : 2; /* 2 marks the problem's gait */
+    else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
+  }
+  rr__gait_map_free(&map);
+  if (st != RR_OK) return st;
+  qsort(c, (size_t)n, sizeof c[0], by_gap);
+  for (int i = 0; i < n; i++) {
+    g->gait[i] = c[i].gait;
+    g->gap[i] = c[i].gap;
+    snprintf(g->source[i], sizeof g->source[i], "%s", c[i].exact == 2 ? "problem" : "map");
+  }
+  g->n = n;
+  if (getenv("RR_DEBUG_MAP")) /* DEBUG-REMOVE */
+    for (int i = 0; i < n; i++)
+      fprintf(stderr, "guess %d %s (%g %g %g %g) gap %g  sims %g\n", i, g->source[i], g->gait[i].amplitude,
+              g->gait[i].frequency, g->gait[i].phase_lag, g->gait[i].offset, g->gap[i], g->simulations);
+  g->beyond_reach = g->distance > RR_GUESS_REACH_FACTOR * g->best_reach + g->length;
+  return RR_OK;
+}
+
+void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
+                          const rr_PlanOptions *opt, int k, rr_GaitParams *out,
+                          const char **source) {
+  if (g && k < g->n) {
+    *out = g->gait[k];
+    *source = g->source[k];
+    return;
+  }
+  /* past the guesses: the spread, whose start 0 (the problem's gait) is among them */
+  int j = g && g->n > 0 ? k - g->n + 1 : k;
+  rr__plan_guess(prob, opt, j, out);
+  *source = j == 0 ? "problem" : "spread";
+}
+
+rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                const rr__PlanGuesses *g, const volatile sig_atomic_t *interrupt,
+                                rr_PlanResult *r, char *err, int errlen) {
+  r->params = calloc(1, sizeof *r->params);
+  r->times = calloc(1, sizeof *r->times);
+  r->phases = calloc(1, sizeof *r->phases);
+  if (!r->params || !r->times || !r->phases) return RR_ERR_MEMORY;
+  r->nnodes = 1;
+  r->params[0] = g->n > 0 ? g->gait[0] : prob->gait;
+  r->phases[0] = r->phase0 = prob->phase0;
+  r->horizon = opt->horizon;
+  r->mode = opt->mode;
+  snprintf(r->solver, sizeof r->solver, "ipopt");
+  snprintf(r->solver_status, sizeof r->solver_status, "Not_Started");
+  snprintf(r->guess, sizeof r->guess, "%s", g->n > 0 ? g->source[0] : "problem");
+  r->guess_gait = r->params[0];
+  r->simulations = g->simulations;
+  r->rhs_evaluations = g->rhs_evaluations;
+  char verr[512] = "";
+  rr_Status st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
+  if (st == RR_ERR_INTERRUPTED) return st;
+  if (st != RR_OK) {
+    r->status = RR_PLAN_FAILED;
+    snprintf(r->message, sizeof r->message, "the verification run of the nearest gait failed: %.400s", verr);
+    return RR_OK;
+  }
+  (void)err, (void)errlen;
+  r->status = RR_PLAN_NOT_REACHED;
+  double factor = g->screened ? RR_GUESS_SCREEN_FACTOR : RR_GUESS_REACH_FACTOR;
+  snprintf(r->message, sizeof r->message,
+           "beyond reach: the target is %.4g m from the start, and the %s gaits cover at most "
+           "%.4g m in %.4g s (steady speed up to %.3g m/s): no gait within plan.bounds is "
+           "expected to get there (the verdict needs more than %g times that plus one body "
+           "length, %.4g m); the nearest of them, verified, misses by %.4g m",
+           g->distance, g->screened ? "gait-cycle map's fastest" : "gait-cycle map's", g->best_reach,
+           opt->horizon, g->best_speed, factor, factor * g->best_reach + g->length, r->err_position);
+  return RR_OK;
+}
+
+int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
+                                 const rr_PlanOptions *opt, int k) {
+  return g && g->used_map && k < g->n && !(k == 0 && prob->warm_params) &&
+         opt->objective != RR_OBJECTIVE_NONE;
+}
+
+rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                               const rr_PlanOptions *opt, int k,
+                               const volatile sig_atomic_t *interrupt, rr_PlanResult *r) {
+  rr_PlanOptions reach = *opt;
+  reach.objective = RR_OBJECTIVE_NONE;
+  rr_Status st = solve(ctx, prob, &reach, k, r);
+  if (st != RR_OK || r->status == RR_PLAN_FAILED) return st;
+  rr_PlanResult second;
+  memset(&second, 0, sizeof second);
+  if (r->status == RR_PLAN_REACHED) {
+    /* minimize from the feasible gait: a warm start of the same problem */
+    rr_PlanProblem warm = *prob;
+    warm.warm_params = r->params;
+    warm.warm_nnodes = r->nnodes;
+    warm.warm_horizon = r->horizon;
+    st = solve(ctx, &warm, opt, 0, &second);
+    if (st == RR_OK && second.status == RR_PLAN_REACHED) {
+      second.simulations += r->simulations;
+      second.rhs_evaluations += r->rhs_evaluations;
+      second.iterations += r->iterations;
+      second.start = k;
+      memcpy(second.guess, r->guess, sizeof second.guess);
+      second.guess_gait = r->guess_gait;
+      rr_plan_result_free(r);
+      *r = second;
+      return RR_OK;
+    }
+    r->simulations += second.simulations;
+    r->rhs_evaluations += second.rhs_evaluations;
+    r->iterations += second.iterations;
+    rr_plan_result_free(&second);
+    if (st != RR_OK) return st;
+  }
+  /* the first solve's gait, its objective verified as the plan defines it */
+  char verr[512] = "";
+  st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
+  if (st == RR_ERR_INTERRUPTED) return st;
+  if (st != RR_OK) {
+    r->status = RR_PLAN_FAILED;
+    snprintf(r->message, sizeof r->message, "the verification run of the returned gait failed: %.400s", verr);
+  }
+  return RR_OK;
+}

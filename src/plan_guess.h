@@ -1,0 +1,71 @@
+/* plan_guess.h: the planner's global first guess (internal).
+ *
+ * Before Ipopt starts, plan.guess decides where from: `problem` (the
+ * problem's gait, then a spread over the bounds: rr__plan_guess), `map`
+ * (the gait-cycle map of gait_map.h: its best few gaits, each simulated
+ * over the horizon, ranked with the problem's own gait by how near they end
+ * to the target) or `auto` (the default: the map when the target is at least
+ * one body length from where its point starts, else the problem's gait).
+ * The map also bounds how far the robot can go: a target beyond it ends
+ * not_reached at once (rr__plan_beyond_reach). */
+#ifndef ROOTLESS_PLAN_GUESS_H
+#define ROOTLESS_PLAN_GUESS_H
+
+#include <signal.h>
+
+#include "rootless/plan.h"
+
+/* map gaits simulated over the whole horizon before the starts are chosen */
+#define RR_GUESS_EXACT 4
+#define RR_GUESS_MAX (RR_GUESS_EXACT + 1)
+/* beyond reach: farther than RR_GUESS_REACH_FACTOR times the map's best
+ * reach plus one body length (a coarse grid may miss the fastest gait) */
+#define RR_GUESS_REACH_FACTOR 2.0
+/* the same from the screen (the fastest frequency alone; rr__gait_map_build) */
+#define RR_GUESS_SCREEN_FACTOR 3.0
+
+typedef struct rr__PlanGuesses {
+  int n;                              /* guesses, nearest end first; 0: as before the map */
+  rr_GaitParams gait[RR_GUESS_MAX];   /* (n) */
+  char source[RR_GUESS_MAX][16];      /* (n) "map" or "problem" */
+  double gap[RR_GUESS_MAX];           /* (n) end distance from the target (pose metric) */
+  int used_map;
+  int beyond_reach;                   /* the map says no gait gets there in the horizon */
+  int screened;                       /* ... and its screen alone said so */
+  double distance;                    /* the target's distance from its point's start (m) */
+  double best_reach, best_speed, length; /* the map's (m, m/s) and the robot's length (m) */
+  double simulations;                 /* horizon equivalents spent on the guess */
+  long rhs_evaluations;
+} rr__PlanGuesses;
+
+/* Choose the first guesses of an Ipopt plan (plan.guess). */
+rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                           const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
+                           int errlen);
+
+/* Start k's gait: the k-th guess, then rr__plan_guess's spread; *source
+ * gets what it is ("map", "problem", "spread"). Not for a warm start's k = 0. */
+void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
+                          const rr_PlanOptions *opt, int k, rr_GaitParams *out,
+                          const char **source);
+
+/* Reach first: from a map guess (far from the target) a start solves for
+ * the target alone (plan.objective none), then minimizes the objective from
+ * the feasible gait it found; it keeps the second solve's result when that
+ * is verified reached, else the first one's (its objective verified under
+ * the real objective). One start of the plan with the given options: */
+typedef rr_Status (*rr__PlanSolveFn)(void *ctx, const rr_PlanProblem *prob,
+                                     const rr_PlanOptions *opt, int k, rr_PlanResult *r);
+int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
+                                 const rr_PlanOptions *opt, int k);
+rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                               const rr_PlanOptions *opt, int k,
+                               const volatile sig_atomic_t *interrupt, rr_PlanResult *r);
+
+/* The result of a target beyond reach: the nearest guess verified, status
+ * not_reached, and why (the distance the robot can cover). */
+rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                const rr__PlanGuesses *g, const volatile sig_atomic_t *interrupt,
+                                rr_PlanResult *out, char *err, int errlen);
+
+#endif

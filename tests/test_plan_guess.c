@@ -1,0 +1,199 @@
+/* test_plan_guess.c: the planner's global first guess (src/plan_guess.c,
+ * src/gait_map.c), its verdict on targets beyond reach, plan.segments auto,
+ * and single against multiple shooting on one target. */
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "rootless/dynamics.h"
+#include "rootless/plan.h"
+#include "test_util.h"
+
+/* the small rod of test_util.h, joints prescribed: 0.5 m long */
+static rr_Model *rod(void) {
+  char err[256];
+  rr_Model *m = tu_rod_robot(RR_DRIVE_PRESCRIBED, NULL, NULL, err, sizeof err);
+  if (!m) fail_msg("%s", err);
+  return m;
+}
+
+/* a problem whose own gait (phase lag +1.5) carries the rod backwards */
+static rr_PlanProblem problem(const rr_Model *m) {
+  rr_PlanProblem p;
+  memset(&p, 0, sizeof p);
+  p.model = m;
+  p.gait = (rr_GaitParams){0.5, 3.0, 1.5, 0.0};
+  p.phase0 = 0.3;
+  p.target = rr_default_target();
+  return p;
+}
+
+/* the end head pose of constant gait g over T, simulated tightly */
+static void end_pose(const rr_PlanProblem *p, const rr_GaitParams *gp, double T, double pose[3]) {
+  rr_SimOptions so = rr_default_sim_options();
+  so.rtol = 1e-10;
+  so.atol = 1e-12;
+  char err[256];
+  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
+  assert_non_null(sim);
+  rr_Gait g = rr_gait_constant(gp, p->phase0);
+  double y[14];
+  assert_int_equal(rr_initial_state(p->model, &g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
+  assert_int_equal(rr_sim_reset(sim, 0, y, &g), RR_OK);
+  assert_int_equal(rr_sim_advance(sim, T, y), RR_OK);
+  rr_head_pose(p->model, y, pose);
+  rr_sim_destroy(sim);
+}
+
+static rr_PlanOptions options(double T) {
+  rr_PlanOptions o = rr_default_plan_options();
+  o.horizon = T;
+  o.segments = 1;
+  o.objective = RR_OBJECTIVE_NONE;
+  o.threads = 1;
+  static rr_SolverOption it = {"max_iter", RR_OPT_INTEGER, 0, 40, ""};
+  o.ipopt.n = 1;
+  o.ipopt.items = &it;
+  return o;
+}
+
+/* A target three body lengths (1.5 m) ahead in 8 s, the end of a forward
+ * gait: from the problem's backward gait Ipopt does not get there in 40
+ * iterations; the map's guess does, and the result says it won. */
+static void test_map_reaches_where_problem_gait_does_not(void **state) {
+  (void)state;
+  rr_Model *m = rod();
+  rr_PlanProblem p = problem(m);
+  const double T = 8.0;
+  const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
+  double pose[3];
+  end_pose(&p, &forward, T, pose);
+  assert_true(hypot(pose[0], pose[1]) > 1.5); /* three body lengths */
+  p.target.pose[0] = pose[0];
+  p.target.pose[1] = pose[1];
+  double own[3];
+  end_pose(&p, &p.gait, T, own);
+  assert_true(hypot(own[0] - pose[0], own[1] - pose[1]) > 1.0);
+
+  char err[512];
+  rr_PlanResult r;
+  rr_PlanOptions o = options(T);
+  o.guess = RR_GUESS_PROBLEM;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_not_equal(r.status, RR_PLAN_REACHED);
+  assert_string_equal(r.guess, "problem");
+  rr_plan_result_free(&r);
+
+  o.guess = RR_GUESS_AUTO; /* the target is over a body length away: the map */
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_equal(r.status, RR_PLAN_REACHED);
+  assert_string_equal(r.guess, "map");
+  assert_true(r.guess_gait.phase_lag < 0); /* the forward family */
+  assert_true(r.err_position <= p.target.tol_position);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+/* 30 m in 4 s is far beyond the rod's reach: not_reached at once, with the
+ * reason and the distance it can cover, in a few simulations */
+static void test_beyond_reach(void **state) {
+  (void)state;
+  rr_Model *m = rod();
+  rr_PlanProblem p = problem(m);
+  p.target.pose[0] = 30.0;
+  p.target.pose[1] = 0.0;
+  rr_PlanOptions o = options(4.0);
+  o.objective = RR_OBJECTIVE_EFFORT;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_equal(r.status, RR_PLAN_NOT_REACHED);
+  assert_non_null(strstr(r.message, "beyond reach"));
+  assert_non_null(strstr(r.message, "cover at most"));
+  assert_int_equal(r.iterations, 0);
+  assert_true(r.simulations <= 10.0);
+  assert_true(r.err_position > 25.0); /* the verified pose, honestly far */
+  rr_plan_result_free(&r);
+  /* plan.guess problem keeps today's behaviour: Ipopt runs */
+  o.guess = RR_GUESS_PROBLEM;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_not_equal(r.status, RR_PLAN_REACHED);
+  assert_null(strstr(r.message, "beyond reach"));
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+/* plan.segments auto: as documented in rootless/plan.h */
+static void test_segments_auto(void **state) {
+  (void)state;
+  rr_PlanOptions o = rr_default_plan_options();
+  assert_int_equal(o.segments, RR_PLAN_SEGMENTS_AUTO);
+  for (double T = 1; T <= RR_PLAN_AUTO_SINGLE_HORIZON; T += 7) {
+    o.horizon = T;
+    assert_int_equal(rr_plan_auto_segments(&o), 1);
+  }
+  o.horizon = 2.5 * RR_PLAN_AUTO_SINGLE_HORIZON;
+  assert_int_equal(rr_plan_auto_segments(&o), 3);
+  o.mode = RR_PLAN_SCHEDULE;
+  o.horizon = 5;
+  assert_int_equal(rr_plan_auto_segments(&o), RR_PLAN_AUTO_SCHEDULE_SEGMENTS);
+  /* a plan says what it used */
+  rr_Model *m = rod();
+  rr_PlanProblem p = problem(m);
+  p.gait = (rr_GaitParams){0.5, 6.0, -1.0, 0.05};
+  double pose[3];
+  end_pose(&p, &p.gait, 1.0, pose);
+  p.target.pose[0] = pose[0];
+  p.target.pose[1] = pose[1];
+  rr_PlanOptions q = options(1.0);
+  q.segments = RR_PLAN_SEGMENTS_AUTO;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &q, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_equal(r.segments, 1);
+  assert_int_equal(r.status, RR_PLAN_REACHED);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+/* single and multiple shooting reach the same target, from the same guess */
+static void test_single_and_multiple_shooting_agree(void **state) {
+  (void)state;
+  rr_Model *m = rod();
+  rr_PlanProblem p = problem(m);
+  p.gait = (rr_GaitParams){0.5, 6.0, -1.0, 0.05};
+  const rr_GaitParams goal = {0.55, 7.0, -1.1, 0.1};
+  const double T = 2.0;
+  double pose[3];
+  end_pose(&p, &goal, T, pose);
+  memcpy(p.target.pose, pose, sizeof pose);
+  for (int S = 1; S <= 4; S += 3) {
+    rr_PlanOptions o = options(T);
+    o.segments = S;
+    o.guess = RR_GUESS_PROBLEM;
+    rr_PlanResult r;
+    char err[512];
+    assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+    assert_int_equal(r.status, RR_PLAN_REACHED);
+    assert_int_equal(r.segments, S);
+    assert_true(r.err_position <= p.target.tol_position);
+    assert_true(r.err_heading <= p.target.tol_heading);
+    rr_plan_result_free(&r);
+  }
+  rr_model_destroy(m);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_map_reaches_where_problem_gait_does_not),
+      cmocka_unit_test(test_beyond_reach),
+      cmocka_unit_test(test_segments_auto),
+      cmocka_unit_test(test_single_and_multiple_shooting_agree),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
