@@ -36,6 +36,7 @@ rr_add_cli_test(test_bench_cli)
 rr_add_cli_test(test_bad_input_cli)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
+rr_add_cli_test(test_far_problems)
 rr_add_cli_test(test_gallery_files)
 # an installed librootless used by another project (not with sanitizers: the
 # consumer would need their runtime too)

@@ -1,0 +1,20 @@
+#!/bin/bash
+# test_far_problems: every reachable file of problems/far is the end pose of
+# the constant gait its comment names (problems/far/check.sh), and the
+# unreachable one ends not_reached quickly, beyond reach, exit 3.
+source "$(dirname "$0")/lib.sh"
+
+CHECKS=$((CHECKS + 1))
+if ! sh "$SRC/problems/far/check.sh" "$ROOTLESS" >"$WORK/check.txt" 2>&1; then
+  fail "problems/far/check.sh: $(grep -v ' ok ' "$WORK/check.txt" | head -c 400)"
+fi
+[ "$(grep -c ' ok ' "$WORK/check.txt")" = 12 ] || fail "expected 12 reachable files checked"
+
+run 3 plan "$SRC/problems/far/rod12-too-far-10s.yaml" --out "$WORK/far.json" &&
+  stderr_has "not_reached \(beyond reach: the target is 30 m from the start"
+grep -q '"Not_Started"' "$WORK/far.json" || fail "rod12-too-far-10s: Ipopt ran"
+sims=$(sed -n 's/^[[:space:]]*"simulations":[[:space:]]*\([0-9.e+-]*\),*$/\1/p' "$WORK/far.json" | head -1)
+awk -v s="$sims" 'BEGIN { exit !(s != "" && s + 0 <= 20) }' ||
+  fail "rod12-too-far-10s: $sims simulations for a target beyond reach (at most 20 expected)"
+
+finish
