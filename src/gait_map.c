@@ -164,75 +164,111 @@ static double axis_value(const rr_PlanOptions *o, int a, int k) {
     case 0: return lo + (hi - lo) * 0.35 * (k + 1);             /* 0.35, 0.7 of the range */
     case 1: return lo * pow(hi / lo, (5.0 + 2.0 * k) / 9.0);   /* 5/9, 7/9, 1 in log */
     case 2: return lo + (hi - lo) * (2.0 * k + 1.0) / 12.0;    /* cell centres of 6 */
-    default: return lo + (hi - lo) * (0.2 + 0.3 * k);          /* 0.2, 0.5, 0.8 */
+    default: return lo + (hi - lo) * 0.5 * k;                  /* lo, middle, hi: no extrapolation */
   }
 }
 
-/* Lagrange weights of x over nodes xs (n <= 3) */
-static void lagrange(const double *xs, int n, double x, double *w) {
-  for (int i = 0; i < n; i++) {
+/* Interpolation weights at x over the n grid values xs of one axis: linear
+ * for two, quadratic through the three nearest for more; first gets the
+ * index of the first node used, and the return value how many. */
+static int weights(const double *xs, int n, double x, int *first, double *w) {
+  if (n == 1) {
+    *first = 0;
+    w[0] = 1;
+    return 1;
+  }
+  int m = n == 2 ? 2 : 3, j = 0;
+  while (j + 1 < n && fabs(xs[j + 1] - x) < fabs(xs[j] - x)) j++;
+  int f = j - (m - 1) / 2;
+  if (f < 0) f = 0;
+  if (f + m > n) f = n - m;
+  for (int i = 0; i < m; i++) {
     w[i] = 1.0;
-    for (int j = 0; j < n; j++)
-      if (j != i) w[i] *= (x - xs[j]) / (xs[i] - xs[j]);
+    for (int k = 0; k < m; k++)
+      if (k != i) w[i] *= (x - xs[f + k]) / (xs[f + i] - xs[f + k]);
   }
+  *first = f;
+  return m;
 }
 
-static void consider(rr__GaitMap *map, const rr_PlanProblem *prob, const double start[2],
-                     const rr_GaitParams *p, const double end[3], rr__MapGait *best) {
-  double gap = rr__gait_map_gap(&prob->target, end, map->rho);
-  double reach = hypot(end[0] - start[0], end[1] - start[1]);
-  if (reach > map->best_reach) map->best_reach = reach;
-  if (gap < best->gap) {
-    best->gait = *p;
-    memcpy(best->end, end, 3 * sizeof(double));
-    best->gap = gap;
-    best->reach = reach;
-    best->exact = 0;
-  }
-}
+/* the samples of one build: RR_MAP_NA x RR_MAP_NW x RR_MAP_NB x RR_MAP_NG */
+typedef struct Grid {
+  int n[4];
+  double x[4][RR_MAP_NB];
+  Sample s[RR_MAP_NA][RR_MAP_NW][RR_MAP_NB][RR_MAP_NG];
+  unsigned char ok[RR_MAP_NA][RR_MAP_NW][RR_MAP_NB][RR_MAP_NG];
+} Grid;
 
-/* one (A, omega, beta) family: its offsets sampled, then interpolated */
-static rr_Status family(Ctx *c, rr__GaitMap *map, const rr_GaitParams *base, int screen,
-                        rr__MapGait *best) {
-  const rr_PlanOptions *o = c->opt;
-  const int ng = screen ? 1 : axis_count(o, 3), n = cycles_after(base->frequency, o->horizon);
-  Sample s[RR_MAP_NG];
-  double gs[RR_MAP_NG], end[3];
-  best->gap = INFINITY;
-  for (int k = 0; k < ng; k++) {
-    rr_GaitParams p = *base;
-    p.offset = gs[k] = axis_value(o, 3, screen ? axis_count(o, 3) / 2 : k);
-    double cost = 0;
-    rr_Status st = run_sample(c, &p, &s[k], &cost);
-    rr_SimStats ss;
-    rr_sim_stats(c->sim, &ss);
-    map->simulations += cost;
-    map->rhs_evaluations += ss.rhs_evals + ss.tangent_evals;
-    if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) return st;
-    if (st != RR_OK) return RR_ERR_INTEGRATOR;
-    if (n > 0) {
-      double P = 2.0 * RR_PI / p.frequency;
-      map->best_speed = fmax(map->best_speed, hypot(s[k].v[3], s[k].v[4]) / P);
-    }
-    predict(&s[k], n, end);
-    consider(map, c->prob, c->start, &p, end, best);
-  }
-  /* offsets between and around the samples, within |A| + |gamma| <= q_max */
-  for (int f = 0; ng > 1 && f < RR_MAP_NG_FINE; f++) {
-    rr_GaitParams p = *base;
-    p.offset = o->bounds[3][0] + (o->bounds[3][1] - o->bounds[3][0]) * f / (RR_MAP_NG_FINE - 1.0);
-    if (p.amplitude + fabs(p.offset) > o->joint_limit) continue;
-    double w[RR_MAP_NG];
-    Sample q;
-    lagrange(gs, ng, p.offset, w);
-    for (int i = 0; i < 9; i++) {
-      q.v[i] = 0;
-      for (int k = 0; k < ng; k++) q.v[i] += w[k] * s[k].v[i];
-    }
-    predict(&q, n, end);
-    consider(map, c->prob, c->start, &p, end, best);
-  }
+static rr_Status sample_at(Ctx *c, rr__GaitMap *map, Grid *G, int ia, int iw, int ib, int ig) {
+  rr_GaitParams p = {G->x[0][ia], G->x[1][iw], G->x[2][ib], G->x[3][ig]};
+  double cost = 0;
+  rr_Status st = run_sample(c, &p, &G->s[ia][iw][ib][ig], &cost);
+  rr_SimStats ss;
+  rr_sim_stats(c->sim, &ss);
+  map->simulations += cost;
+  map->rhs_evaluations += ss.rhs_evals + ss.tangent_evals;
+  if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) return st;
+  /* a gait whose short run fails is left out of the map, not the plan */
+  G->ok[ia][iw][ib][ig] = st == RR_OK;
+  if (st == RR_OK && cycles_after(p.frequency, c->opt->horizon) > 0)
+    map->best_speed = fmax(map->best_speed, hypot(G->s[ia][iw][ib][ig].v[3], G->s[ia][iw][ib][ig].v[4]) *
+                                                p.frequency / (2.0 * RR_PI));
   return RR_OK;
+}
+
+/* The predicted end of gait p at frequency node iw, interpolated over the
+ * sampled amplitudes, phase lags and offsets (only those sampled, ng of the
+ * offsets from g0): 0 when a sample it needs is missing. */
+static int surrogate(const Grid *G, int iw, int g0, int ng, const rr_GaitParams *p, int n,
+                     double end[3]) {
+  int fa, fb, fg;
+  double wa[3], wb[3], wg[3];
+  int ma = weights(G->x[0], G->n[0], p->amplitude, &fa, wa);
+  int mb = weights(G->x[2], G->n[2], p->phase_lag, &fb, wb);
+  int mg = weights(G->x[3] + g0, ng, p->offset, &fg, wg);
+  Sample q;
+  memset(&q, 0, sizeof q);
+  for (int a = 0; a < ma; a++)
+    for (int b = 0; b < mb; b++)
+      for (int g = 0; g < mg; g++) {
+        if (!G->ok[fa + a][iw][fb + b][g0 + fg + g]) return 0;
+        const double w = wa[a] * wb[b] * wg[g], *v = G->s[fa + a][iw][fb + b][g0 + fg + g].v;
+        for (int i = 0; i < 9; i++) q.v[i] += w * v[i];
+      }
+  predict(&q, n, end);
+  return 1;
+}
+
+/* Scan every sampled (A, omega, beta) over the offsets: its end pose at
+ * the grid's offsets, and between them through the interpolation of the
+ * samples (interpolating in A or beta as well was tried: over a grid this
+ * coarse the predictions missed by metres). The nearest offset of each
+ * (A, omega, beta) becomes that cell's candidate. */
+static void scan(const Grid *G, const Ctx *c, int g0, int ng, rr__GaitMap *map) {
+  const rr_PlanOptions *o = c->opt;
+  for (int iw = 0; iw < G->n[1]; iw++) {
+    const int n = cycles_after(G->x[1][iw], o->horizon);
+    for (int ia = 0; ia < G->n[0]; ia++)
+      for (int ib = 0; ib < G->n[2]; ib++)
+        for (int ig = 0; ig < (ng > 1 ? RR_MAP_NG_FINE : 1); ig++) {
+          rr_GaitParams p = {G->x[0][ia], G->x[1][iw], G->x[2][ib], G->x[3][g0]};
+          if (ng > 1) p.offset = o->bounds[3][0] + (o->bounds[3][1] - o->bounds[3][0]) * ig / (RR_MAP_NG_FINE - 1.0);
+          if (p.amplitude + fabs(p.offset) > o->joint_limit) continue;
+          double end[3];
+          if (!surrogate(G, iw, g0, ng, &p, n, end)) continue;
+          double gap = rr__gait_map_gap(&c->prob->target, end, map->rho);
+          double reach = hypot(end[0] - c->start[0], end[1] - c->start[1]);
+          if (reach > map->best_reach) map->best_reach = reach;
+          rr__MapGait *best = &map->gaits[(ia * G->n[1] + iw) * G->n[2] + ib];
+          if (gap < best->gap) {
+            best->gait = p;
+            memcpy(best->end, end, sizeof end);
+            best->gap = gap;
+            best->reach = reach;
+            best->exact = 0;
+          }
+        }
+  }
 }
 
 static int by_gap(const void *a, const void *b) {
@@ -265,38 +301,66 @@ void rr__gait_map_free(rr__GaitMap *map) {
   map->n = 0;
 }
 
+/* the candidates found, nearest first, the empty cells dropped */
+static void collect(rr__GaitMap *map, int cells) {
+  int n = 0;
+  for (int i = 0; i < cells; i++)
+    if (isfinite(map->gaits[i].gap)) map->gaits[n++] = map->gaits[i];
+  map->n = n;
+  qsort(map->gaits, (size_t)n, sizeof *map->gaits, by_gap);
+}
+
 rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             int screen, const volatile sig_atomic_t *interrupt, rr__GaitMap *map,
-                             char *err, int errlen) {
+                             double stop_distance, const volatile sig_atomic_t *interrupt,
+                             rr__GaitMap *map, char *err, int errlen) {
   memset(map, 0, sizeof *map);
   map->length = robot_length(prob->model);
   map->rho = map->length / sqrt(12.0);
-  const int na = axis_count(opt, 0), nw = axis_count(opt, 1), nb = axis_count(opt, 2);
-  const int w0 = screen ? nw - 1 : 0; /* the screen: the fastest frequency only */
-  map->gaits = calloc((size_t)(na * nw * nb), sizeof *map->gaits);
-  if (!map->gaits) return RR_ERR_MEMORY;
+  Grid *G = calloc(1, sizeof *G);
+  for (int a = 0; G && a < 4; a++) {
+    G->n[a] = axis_count(opt, a);
+    for (int k = 0; k < G->n[a]; k++) G->x[a][k] = axis_value(opt, a, k);
+  }
+  const int cells = G ? G->n[0] * G->n[1] * G->n[2] : 0;
+  map->gaits = G ? calloc((size_t)cells, sizeof *map->gaits) : NULL;
+  if (!G || !map->gaits) {
+    free(G);
+    rr__gait_map_free(map);
+    return RR_ERR_MEMORY;
+  }
+  for (int i = 0; i < cells; i++) map->gaits[i].gap = INFINITY;
+  /* amplitudes within |A| + |gamma| <= q_max at every sampled offset */
+  double gmax = fmax(fabs(G->x[3][0]), fabs(G->x[3][G->n[3] - 1]));
+  for (int k = 0; k < G->n[0]; k++)
+    G->x[0][k] = fmax(opt->bounds[0][0], fmin(G->x[0][k], opt->joint_limit - gmax));
   Ctx c;
   rr_Status st = ctx_open(&c, prob, opt, fmax(MAP_RTOL, opt->rtol), fmax(MAP_ATOL, opt->atol),
                           interrupt, err, errlen);
   if (st == RR_OK) st = start_point(&c);
-  double gmax = fmax(fabs(axis_value(opt, 3, 0)), fabs(axis_value(opt, 3, axis_count(opt, 3) - 1)));
-  for (int ia = 0; ia < na && st == RR_OK; ia++)
-    for (int iw = w0; iw < nw && st == RR_OK; iw++)
-      for (int ib = 0; ib < nb && st == RR_OK; ib++) {
-        rr_GaitParams p = {axis_value(opt, 0, ia), axis_value(opt, 1, iw), axis_value(opt, 2, ib), 0};
-        p.amplitude = fmax(opt->bounds[0][0], fmin(p.amplitude, opt->joint_limit - gmax));
-        rr__MapGait best;
-        rr_Status fs = family(&c, map, &p, screen, &best);
-        if (fs == RR_OK && isfinite(best.gap)) map->gaits[map->n++] = best;
-        /* a gait whose short run fails is left out of the map, not the plan */
-        if (fs == RR_ERR_INTERRUPTED || fs == RR_ERR_MEMORY) st = fs;
-      }
+  /* the screen: every (A, omega, beta) at the middle offset */
+  const int gm = G->n[3] / 2;
+  for (int ia = 0; ia < G->n[0] && st == RR_OK; ia++)
+    for (int iw = 0; iw < G->n[1] && st == RR_OK; iw++)
+      for (int ib = 0; ib < G->n[2] && st == RR_OK; ib++) st = sample_at(&c, map, G, ia, iw, ib, gm);
+  if (st == RR_OK) scan(G, &c, gm, 1, map);
+  if (st == RR_OK && stop_distance > RR_MAP_REACH_FACTOR * map->best_reach + map->length) {
+    map->screened = 1;
+  } else {
+    /* the other offsets, then the whole surrogate */
+    for (int ia = 0; ia < G->n[0] && st == RR_OK; ia++)
+      for (int iw = 0; iw < G->n[1] && st == RR_OK; iw++)
+        for (int ib = 0; ib < G->n[2] && st == RR_OK; ib++)
+          for (int ig = 0; ig < G->n[3] && st == RR_OK; ig++)
+            if (ig != gm) st = sample_at(&c, map, G, ia, iw, ib, ig);
+    if (st == RR_OK) scan(G, &c, 0, G->n[3], map);
+  }
+  if (st == RR_OK) collect(map, cells);
   if (st == RR_OK && map->n == 0) {
     if (err && errlen > 0) snprintf(err, (size_t)errlen, "every gait of the gait-cycle map failed to simulate");
     st = RR_ERR_INTEGRATOR;
   }
-  if (st == RR_OK) qsort(map->gaits, (size_t)map->n, sizeof *map->gaits, by_gap);
   if (c.sim) ctx_close(&c);
+  free(G);
   if (st != RR_OK) rr__gait_map_free(map);
   return st;
 }

@@ -21,7 +21,7 @@
 #define RR_MAP_NW 3
 #define RR_MAP_NB 6
 #define RR_MAP_NG 3
-/* offsets tried between the grid's, per (A, omega, beta) family */
+/* offsets scanned through the interpolation of the samples */
 #define RR_MAP_NG_FINE 25
 
 typedef struct rr__MapGait {
@@ -39,16 +39,23 @@ typedef struct rr__GaitMap {
   double length;        /* the robot's length L (m) */
   double best_reach;    /* the farthest any gait of the map ends from the start (m) */
   double best_speed;    /* the fastest steady centre-of-mass speed on the grid (m/s) */
+  int screened;         /* the build stopped after the screen (beyond reach) */
   double simulations;   /* horizon equivalents spent */
   long rhs_evaluations;
 } rr__GaitMap;
 
-/* Build the map for prob over opt's horizon and bounds; with screen, only
- * the fastest frequency of the grid at the middle offset (RR_MAP_NA x
- * RR_MAP_NB short runs: the quick bound on the reach). NULL-safe free. */
+/* Build the map for prob over opt's horizon and bounds. The screen comes
+ * first: every (A, omega, beta) of the grid at the middle offset. When
+ * stop_distance (m; 0: never) exceeds RR_MAP_REACH_FACTOR times the
+ * screen's best reach plus one body length, the build stops there
+ * (map->screened): the target is beyond reach. Otherwise the other offsets
+ * are sampled, and every sampled frequency's gaits are scanned densely
+ * through an interpolation of the samples over (A, beta, gamma): the
+ * nearest of each (A, omega, beta) cell are the candidates. NULL-safe free. */
+#define RR_MAP_REACH_FACTOR 2.0
 rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             int screen, const volatile sig_atomic_t *interrupt, rr__GaitMap *map,
-                             char *err, int errlen);
+                             double stop_distance, const volatile sig_atomic_t *interrupt,
+                             rr__GaitMap *map, char *err, int errlen);
 void rr__gait_map_free(rr__GaitMap *map);
 
 /* Simulate constant gait *g over the whole horizon at plan.rtol from prob's

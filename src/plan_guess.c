@@ -59,18 +59,17 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
   if (st != RR_OK) return st;
   if (opt->guess == RR_GUESS_AUTO && g->distance < g->length) return RR_OK;
 
-  /* the screen first: a target far beyond its reach needs no more */
   rr__GaitMap map;
-  st = rr__gait_map_build(prob, opt, 1, interrupt, &map, err, errlen);
+  st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
   g->simulations += map.simulations;
   g->rhs_evaluations += map.rhs_evaluations;
   if (st != RR_OK) return st;
   g->used_map = 1;
   g->best_reach = map.best_reach;
   g->best_speed = map.best_speed;
-  if (g->distance > RR_GUESS_SCREEN_FACTOR * map.best_reach + g->length) {
-    g->beyond_reach = 1;
-    g->screened = 1;
+  if (map.screened) {
+    /* beyond reach: the nearest screened gait is what the result shows */
+    g->beyond_reach = g->screened = 1;
     g->n = 1;
     g->gait[0] = map.gaits[0].gait;
     g->gap[0] = map.gaits[0].gap;
@@ -78,13 +77,6 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     rr__gait_map_free(&map);
     return RR_OK;
   }
-  rr__gait_map_free(&map);
-  st = rr__gait_map_build(prob, opt, 0, interrupt, &map, err, errlen);
-  g->simulations += map.simulations;
-  g->rhs_evaluations += map.rhs_evaluations;
-  if (st != RR_OK) return st;
-  g->best_reach = fmax(g->best_reach, map.best_reach);
-  g->best_speed = fmax(g->best_speed, map.best_speed);
   /* the map's best few and the problem's own gait, each simulated over the
    * horizon: the predictions rank, the simulations decide */
   rr__MapGait c[RR_GUESS_MAX];
@@ -95,6 +87,9 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     char e[256] = "";
     rr_Status s = rr__gait_map_exact(prob, opt, p, map.rho, interrupt, &c[n], &g->simulations,
                                      &g->rhs_evaluations, e, (int)sizeof e);
+    if (getenv("RR_DEBUG_MAP") && i < RR_GUESS_EXACT && s == RR_OK) /* DEBUG-REMOVE */
+      fprintf(stderr, "  predicted %g (%g %g %g) exact %g (%g %g %g)\n", map.gaits[i].gap, map.gaits[i].end[0],
+              map.gaits[i].end[1], map.gaits[i].end[2], c[n].gap, c[n].end[0], c[n].end[1], c[n].end[2]);
     if (s == RR_OK) c[n++].exact = i < RR_GUESS_EXACT ? 1 : 2; /* 2 marks the problem's gait */
     else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
   }
@@ -111,7 +106,7 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     for (int i = 0; i < n; i++)
       fprintf(stderr, "guess %d %s (%g %g %g %g) gap %g  sims %g\n", i, g->source[i], g->gait[i].amplitude,
               g->gait[i].frequency, g->gait[i].phase_lag, g->gait[i].offset, g->gap[i], g->simulations);
-  g->beyond_reach = g->distance > RR_GUESS_REACH_FACTOR * g->best_reach + g->length;
+  g->beyond_reach = g->distance > RR_MAP_REACH_FACTOR * g->best_reach + g->length;
   return RR_OK;
 }
 
@@ -153,15 +148,38 @@ rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions
   }
   (void)err, (void)errlen;
   r->status = RR_PLAN_NOT_REACHED;
-  double factor = g->screened ? RR_GUESS_SCREEN_FACTOR : RR_GUESS_REACH_FACTOR;
+  const double factor = RR_MAP_REACH_FACTOR;
   snprintf(r->message, sizeof r->message,
            "beyond reach: the target is %.4g m from the start, and the %s gaits cover at most "
            "%.4g m in %.4g s (steady speed up to %.3g m/s): no gait within plan.bounds is "
            "expected to get there (the verdict needs more than %g times that plus one body "
            "length, %.4g m); the nearest of them, verified, misses by %.4g m",
-           g->distance, g->screened ? "gait-cycle map's fastest" : "gait-cycle map's", g->best_reach,
+           g->distance, g->screened ? "gait-cycle map's screened" : "gait-cycle map's", g->best_reach,
            opt->horizon, g->best_speed, factor, factor * g->best_reach + g->length, r->err_position);
   return RR_OK;
+}
+
+/* opt with Ipopt's max_iter at most cap: plan.ipopt's options, then
+ * max_iter (the last setting wins in solve_ipopt.c); the items returned
+ * (to free) back out->ipopt */
+static rr_SolverOption *capped(const rr_PlanOptions *opt, long cap, rr_PlanOptions *out) {
+  *out = *opt;
+  rr_SolverOption *items = malloc((size_t)(opt->ipopt.n + 1) * sizeof *items);
+  if (!items) return NULL;
+  for (int i = 0; i < opt->ipopt.n; i++) {
+    items[i] = opt->ipopt.items[i];
+    if (!strcmp(items[i].name, "max_iter") && items[i].type == RR_OPT_INTEGER && items[i].integer < cap)
+      cap = items[i].integer;
+  }
+  items[opt->ipopt.n] = (rr_SolverOption){"max_iter", RR_OPT_INTEGER, 0, cap, ""};
+  out->ipopt.items = items;
+  out->ipopt.n = opt->ipopt.n + 1;
+  return items;
+}
+
+int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt) {
+  if (!g->used_map || opt->starts >= RR_GUESS_TRIES) return opt->starts;
+  return g->n < RR_GUESS_TRIES ? (g->n > opt->starts ? g->n : opt->starts) : RR_GUESS_TRIES;
 }
 
 int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
@@ -173,9 +191,12 @@ int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem 
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r) {
-  rr_PlanOptions reach = *opt;
+  rr_PlanOptions reach;
+  rr_SolverOption *items = capped(opt, RR_GUESS_REACH_ITER, &reach);
+  if (!items) return RR_ERR_MEMORY;
   reach.objective = RR_OBJECTIVE_NONE;
   rr_Status st = solve(ctx, prob, &reach, k, r);
+  free(items);
   if (st != RR_OK || r->status == RR_PLAN_FAILED) return st;
   rr_PlanResult second;
   memset(&second, 0, sizeof second);
@@ -185,7 +206,14 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     warm.warm_params = r->params;
     warm.warm_nnodes = r->nnodes;
     warm.warm_horizon = r->horizon;
-    st = solve(ctx, &warm, opt, 0, &second);
+    rr_PlanOptions polish;
+    rr_SolverOption *polish_items = capped(opt, RR_GUESS_POLISH_ITER, &polish);
+    if (!polish_items) return RR_ERR_MEMORY;
+    st = solve(ctx, &warm, &polish, 0, &second);
+    free(polish_items);
+    if (getenv("RR_DEBUG_MAP")) /* DEBUG-REMOVE */
+      fprintf(stderr, "reach first: phase 1 %d it %g sims; phase 2 %s %d it %g sims\n", r->iterations,
+              r->simulations, rr_plan_status_str(second.status), second.iterations, second.simulations);
     if (st == RR_OK && second.status == RR_PLAN_REACHED) {
       second.simulations += r->simulations;
       second.rhs_evaluations += r->rhs_evaluations;

@@ -18,11 +18,15 @@
 /* map gaits simulated over the whole horizon before the starts are chosen */
 #define RR_GUESS_EXACT 4
 #define RR_GUESS_MAX (RR_GUESS_EXACT + 1)
-/* beyond reach: farther than RR_GUESS_REACH_FACTOR times the map's best
- * reach plus one body length (a coarse grid may miss the fastest gait) */
-#define RR_GUESS_REACH_FACTOR 2.0
-/* the same from the screen (the fastest frequency alone; rr__gait_map_build) */
-#define RR_GUESS_SCREEN_FACTOR 3.0
+/* the solve for the target alone from a map guess, and the minimizing one
+ * after it: at most this many Ipopt iterations each */
+#define RR_GUESS_REACH_ITER 40
+#define RR_GUESS_POLISH_ITER 15
+/* map guesses tried one after another while none has reached */
+#define RR_GUESS_TRIES 3
+/* beyond reach: farther than RR_MAP_REACH_FACTOR (gait_map.h) times the
+ * map's best reach plus one body length (a coarse grid may miss the
+ * fastest gait) */
 
 typedef struct rr__PlanGuesses {
   int n;                              /* guesses, nearest end first; 0: as before the map */
@@ -50,8 +54,9 @@ void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
                           const char **source);
 
 /* Reach first: from a map guess (far from the target) a start solves for
- * the target alone (plan.objective none), then minimizes the objective from
- * the feasible gait it found; it keeps the second solve's result when that
+ * the target alone (plan.objective none, at most RR_GUESS_REACH_ITER Ipopt
+ * iterations), then minimizes the objective from the feasible gait it
+ * found (at most RR_GUESS_POLISH_ITER; plan.ipopt.max_iter if fewer); it keeps the second solve's result when that
  * is verified reached, else the first one's (its objective verified under
  * the real objective). One start of the plan with the given options: */
 typedef rr_Status (*rr__PlanSolveFn)(void *ctx, const rr_PlanProblem *prob,
@@ -61,6 +66,10 @@ int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem 
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r);
+
+/* How many starts a plan may run: plan.starts, or with a map guess up to
+ * RR_GUESS_TRIES, those past plan.starts only while no start has reached. */
+int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt);
 
 /* The result of a target beyond reach: the nearest guess verified, status
  * not_reached, and why (the distance the robot can cover). */

@@ -265,8 +265,9 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   }
   /* ---------------------------------------------------------------------------- */
   StartCtx ctx = {prob, opt, cb, user, interrupt, workers > 1 ? 1 : cores, &guesses};
-  rr_PlanResult *res = calloc((size_t)opt->starts, sizeof *res);
-  rr_Status *sts = calloc((size_t)opt->starts, sizeof *sts);
+  const int most = rr__plan_guess_fallbacks(&guesses, opt); /* plan_guess.c */
+  rr_PlanResult *res = calloc((size_t)most, sizeof *res);
+  rr_Status *sts = calloc((size_t)most, sizeof *sts);
   if (!res || !sts) {
     free(res);
     free(sts);
@@ -284,6 +285,15 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
         break;
       }
     }
+  }
+  /* the map's further guesses, one at a time, while none has reached */
+  int reached = 0;
+  for (int k = 0; k < ran; k++) reached |= sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
+  for (int k = ran; k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
+    res[k].jacobian_check = -1;
+    sts[k] = run_start(&ctx, k, &res[k]);
+    ran = k + 1;
+    reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
   }
   /* the best verified result; the work of every start counts */
   int best = -1;
@@ -303,7 +313,7 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     if (best < 0 || rr__plan_better(&res[k], &res[best])) best = k;
   }
   if (best >= 0) rr__plan_take(out, &res[best]);
-  for (int k = 0; k < opt->starts; k++) rr_plan_result_free(&res[k]);
+  for (int k = 0; k < most; k++) rr_plan_result_free(&res[k]);
   free(res);
   free(sts);
   if (best < 0) return st != RR_OK ? st : RR_ERR_SOLVER;

@@ -99,15 +99,16 @@ static void test_map_reaches_where_problem_gait_does_not(void **state) {
   rr_model_destroy(m);
 }
 
-/* 30 m in 4 s is far beyond the rod's reach: not_reached at once, with the
- * reason and the distance it can cover, in a few simulations */
+/* 30 m in 10 s is far beyond the rod's reach (about 4 m): not_reached at
+ * once, with the reason and the distance it can cover, in a few simulations
+ * (horizon equivalents: the map's screen and one verification) */
 static void test_beyond_reach(void **state) {
   (void)state;
   rr_Model *m = rod();
   rr_PlanProblem p = problem(m);
   p.target.pose[0] = 30.0;
   p.target.pose[1] = 0.0;
-  rr_PlanOptions o = options(4.0);
+  rr_PlanOptions o = options(10.0);
   o.objective = RR_OBJECTIVE_EFFORT;
   rr_PlanResult r;
   char err[512];
@@ -116,7 +117,7 @@ static void test_beyond_reach(void **state) {
   assert_non_null(strstr(r.message, "beyond reach"));
   assert_non_null(strstr(r.message, "cover at most"));
   assert_int_equal(r.iterations, 0);
-  assert_true(r.simulations <= 10.0);
+  assert_true(r.simulations <= 15.0);
   assert_true(r.err_position > 25.0); /* the verified pose, honestly far */
   rr_plan_result_free(&r);
   /* plan.guess problem keeps today's behaviour: Ipopt runs */
