@@ -276,7 +276,7 @@ static int by_gap(const void *a, const void *b) {
   return (x->gap > y->gap) - (x->gap < y->gap);
 }
 
-static double robot_length(const rr_Model *m) {
+double rr__gait_map_robot_length(const rr_Model *m) {
   const double *l = rr_model_length(m);
   double L = 0;
   for (int i = 0; i < rr_model_nlinks(m); i++) L += l[i];
@@ -314,7 +314,7 @@ rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *o
                              double stop_distance, const volatile sig_atomic_t *interrupt,
                              rr__GaitMap *map, char *err, int errlen) {
   memset(map, 0, sizeof *map);
-  map->length = robot_length(prob->model);
+  map->length = rr__gait_map_robot_length(prob->model);
   map->rho = map->length / sqrt(12.0);
   Grid *G = calloc(1, sizeof *G);
   for (int a = 0; G && a < 4; a++) {

@@ -49,9 +49,9 @@ typedef struct rr__GaitMap {
  * stop_distance (m; 0: never) exceeds RR_MAP_REACH_FACTOR times the
  * screen's best reach plus one body length, the build stops there
  * (map->screened): the target is beyond reach. Otherwise the other offsets
- * are sampled, and every sampled frequency's gaits are scanned densely
- * through an interpolation of the samples over (A, beta, gamma): the
- * nearest of each (A, omega, beta) cell are the candidates. NULL-safe free. */
+ * are sampled, and every sampled (A, omega, beta) is scanned over
+ * RR_MAP_NG_FINE offsets through the interpolation of its samples: the
+ * nearest offset of each is a candidate. NULL-safe free. */
 #define RR_MAP_REACH_FACTOR 2.0
 rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              double stop_distance, const volatile sig_atomic_t *interrupt,
@@ -65,6 +65,9 @@ rr_Status rr__gait_map_exact(const rr_PlanProblem *prob, const rr_PlanOptions *o
                              const rr_GaitParams *g, double rho,
                              const volatile sig_atomic_t *interrupt, rr__MapGait *c,
                              double *sims, long *rhs, char *err, int errlen);
+
+/* The robot's length L, the sum of its links' (m). */
+double rr__gait_map_robot_length(const rr_Model *m);
 
 /* The distance of pose a from target t in the pose metric (free components left out). */
 double rr__gait_map_gap(const rr_Target *t, const double a[3], double rho);

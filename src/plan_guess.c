@@ -10,13 +10,6 @@
 #include "plan_impl.h"
 #include "rootless/dynamics.h"
 
-static double robot_length(const rr_Model *m) {
-  const double *l = rr_model_length(m);
-  double L = 0;
-  for (int i = 0; i < rr_model_nlinks(m); i++) L += l[i];
-  return L;
-}
-
 /* the target's distance from where its point starts (m); 0 when x or y is free */
 static rr_Status target_distance(const rr_PlanProblem *prob, double *dist) {
   *dist = 0;
@@ -53,7 +46,7 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
                            const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
                            int errlen) {
   memset(g, 0, sizeof *g);
-  g->length = robot_length(prob->model);
+  g->length = rr__gait_map_robot_length(prob->model);
   if (opt->guess == RR_GUESS_PROBLEM || prob->warm_params) return RR_OK;
   rr_Status st = target_distance(prob, &g->distance);
   if (st != RR_OK) return st;
@@ -87,9 +80,6 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     char e[256] = "";
     rr_Status s = rr__gait_map_exact(prob, opt, p, map.rho, interrupt, &c[n], &g->simulations,
                                      &g->rhs_evaluations, e, (int)sizeof e);
-    if (getenv("RR_DEBUG_MAP") && i < RR_GUESS_EXACT && s == RR_OK) /* DEBUG-REMOVE */
-      fprintf(stderr, "  predicted %g (%g %g %g) exact %g (%g %g %g)\n", map.gaits[i].gap, map.gaits[i].end[0],
-              map.gaits[i].end[1], map.gaits[i].end[2], c[n].gap, c[n].end[0], c[n].end[1], c[n].end[2]);
     if (s == RR_OK) c[n++].exact = i < RR_GUESS_EXACT ? 1 : 2; /* 2 marks the problem's gait */
     else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
   }
@@ -102,10 +92,6 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     snprintf(g->source[i], sizeof g->source[i], "%s", c[i].exact == 2 ? "problem" : "map");
   }
   g->n = n;
-  if (getenv("RR_DEBUG_MAP")) /* DEBUG-REMOVE */
-    for (int i = 0; i < n; i++)
-      fprintf(stderr, "guess %d %s (%g %g %g %g) gap %g  sims %g\n", i, g->source[i], g->gait[i].amplitude,
-              g->gait[i].frequency, g->gait[i].phase_lag, g->gait[i].offset, g->gap[i], g->simulations);
   g->beyond_reach = g->distance > RR_MAP_REACH_FACTOR * g->best_reach + g->length;
   return RR_OK;
 }
@@ -211,9 +197,6 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     if (!polish_items) return RR_ERR_MEMORY;
     st = solve(ctx, &warm, &polish, 0, &second);
     free(polish_items);
-    if (getenv("RR_DEBUG_MAP")) /* DEBUG-REMOVE */
-      fprintf(stderr, "reach first: phase 1 %d it %g sims; phase 2 %s %d it %g sims\n", r->iterations,
-              r->simulations, rr_plan_status_str(second.status), second.iterations, second.simulations);
     if (st == RR_OK && second.status == RR_PLAN_REACHED) {
       second.simulations += r->simulations;
       second.rhs_evaluations += r->rhs_evaluations;

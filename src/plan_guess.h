@@ -20,7 +20,7 @@
 #define RR_GUESS_MAX (RR_GUESS_EXACT + 1)
 /* the solve for the target alone from a map guess, and the minimizing one
  * after it: at most this many Ipopt iterations each */
-#define RR_GUESS_REACH_ITER 40
+#define RR_GUESS_REACH_ITER 20
 #define RR_GUESS_POLISH_ITER 15
 /* map guesses tried one after another while none has reached */
 #define RR_GUESS_TRIES 3
