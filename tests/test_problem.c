@@ -755,6 +755,38 @@ static void round_trip(const char *yaml, const char *const *set, int nset) {
   rr_problem_free(b);
 }
 
+/* plan.segments: auto (the default) or a count, written back as given;
+ * plan.guess by name; a wrong word is refused with its key */
+static void test_plan_segments_auto_and_guess(void **state) {
+  (void)state;
+  rr_Problem *p = load_ok(VALID, NULL, 0);
+  assert_int_equal(p->plan.segments, RR_PLAN_SEGMENTS_AUTO);
+  assert_int_equal(p->plan.guess, RR_GUESS_AUTO);
+  char *text = write_to_string(p);
+  assert_non_null(strstr(text, "\n  segments: auto\n"));
+  assert_non_null(strstr(text, "\n  guess: auto\n"));
+  free(text);
+  rr_problem_free(p);
+  const char *set[] = {"plan.segments=4", "plan.guess=problem"};
+  p = load_ok(VALID, set, 2);
+  assert_int_equal(p->plan.segments, 4);
+  assert_int_equal(p->plan.guess, RR_GUESS_PROBLEM);
+  text = write_to_string(p);
+  assert_non_null(strstr(text, "\n  segments: 4\n"));
+  free(text);
+  rr_problem_free(p);
+  const char *bad[][2] = {{"plan.segments=automatic", "plan.segments"},
+                          {"plan.segments=0", "plan.segments"},
+                          {"plan.guess=best", "plan.guess"}};
+  for (int i = 0; i < 3; i++) {
+    rr_ProblemError err;
+    p = NULL;
+    assert_int_equal(load_text(VALID, bad[i], 1, &p, &err, NULL, 0), RR_ERR_INPUT);
+    assert_null(p);
+    assert_non_null(strstr(err.message, bad[i][1]));
+  }
+}
+
 static void test_round_trip_full(void **state) {
   (void)state;
   round_trip(FULL, NULL, 0);
@@ -808,6 +840,7 @@ int main(void) {
       cmocka_unit_test(test_set_nested_and_order),
       cmocka_unit_test(test_set_whole_robot),
       cmocka_unit_test(test_set_quoted_string),
+      cmocka_unit_test(test_plan_segments_auto_and_guess),
       cmocka_unit_test(test_round_trip_full),
       cmocka_unit_test(test_round_trip_defaults),
       cmocka_unit_test(test_round_trip_awkward_values),

@@ -9,8 +9,11 @@
  * tolerance), joint limits at the nodes and |A| + |gamma| <= q_max, an
  * optional torque limit. Derivatives come from CVODES forward sensitivities;
  * the NLP is solved by Ipopt (a limited-memory Hessian) or, for comparison, by
- * an NLopt algorithm on the single-shooting terminal error. Every result is
- * verified by one tight single-shooting simulation of the returned gait. */
+ * an NLopt algorithm on the single-shooting terminal error. For targets a
+ * body length or more away Ipopt starts from the robot's gait-cycle map
+ * (plan.guess; a target beyond the map's reach ends not_reached without a
+ * solve). Every result is verified by one tight single-shooting simulation
+ * of the returned gait. */
 #ifndef ROOTLESS_PLAN_H
 #define ROOTLESS_PLAN_H
 
