@@ -294,6 +294,10 @@ static rr_Status start_point(Ctx *c) {
   return st;
 }
 
+double rr__gait_map_reach(const rr__GaitMap *map, double T) {
+  return fmax(map->best_reach, map->best_speed * T);
+}
+
 void rr__gait_map_free(rr__GaitMap *map) {
   if (!map) return;
   free(map->gaits);
@@ -343,7 +347,7 @@ rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *o
     for (int iw = 0; iw < G->n[1] && st == RR_OK; iw++)
       for (int ib = 0; ib < G->n[2] && st == RR_OK; ib++) st = sample_at(&c, map, G, ia, iw, ib, gm);
   if (st == RR_OK) scan(G, &c, gm, 1, map);
-  if (st == RR_OK && stop_distance > RR_MAP_REACH_FACTOR * map->best_reach + map->length) {
+  if (st == RR_OK && stop_distance > RR_MAP_REACH_FACTOR * rr__gait_map_reach(map, opt->horizon) + map->length) {
     map->screened = 1;
   } else {
     /* the other offsets, then the whole surrogate */

@@ -38,6 +38,7 @@ typedef struct rr__GaitMap {
   double rho;           /* heading scale L / sqrt(12) (m/rad) */
   double length;        /* the robot's length L (m) */
   double best_reach;    /* the farthest any gait of the map ends from the start (m) */
+                        /* (rr__gait_map_reach bounds the reach with it) */
   double best_speed;    /* the fastest steady centre-of-mass speed on the grid (m/s) */
   int screened;         /* the build stopped after the screen (beyond reach) */
   double simulations;   /* horizon equivalents spent */
@@ -53,6 +54,10 @@ typedef struct rr__GaitMap {
  * RR_MAP_NG_FINE offsets through the interpolation of its samples: the
  * nearest offset of each is a candidate. NULL-safe free. */
 #define RR_MAP_REACH_FACTOR 2.0
+/* How far the map says the robot gets in T: the farthest predicted end, or
+ * the best steady speed times T if that is more (a robot that spins up
+ * slowly, like the paper's heavy links, turns its early arcs into circles). */
+double rr__gait_map_reach(const rr__GaitMap *map, double T);
 rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              double stop_distance, const volatile sig_atomic_t *interrupt,
                              rr__GaitMap *map, char *err, int errlen);

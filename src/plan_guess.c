@@ -58,7 +58,7 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
   g->rhs_evaluations += map.rhs_evaluations;
   if (st != RR_OK) return st;
   g->used_map = 1;
-  g->best_reach = map.best_reach;
+  g->best_reach = rr__gait_map_reach(&map, opt->horizon);
   g->best_speed = map.best_speed;
   if (map.screened) {
     /* beyond reach: the nearest screened gait is what the result shows */

@@ -37,7 +37,8 @@ typedef struct rr__PlanGuesses {
   int beyond_reach;                   /* the map says no gait gets there in the horizon */
   int screened;                       /* ... and its screen alone said so */
   double distance;                    /* the target's distance from its point's start (m) */
-  double best_reach, best_speed, length; /* the map's (m, m/s) and the robot's length (m) */
+  double best_reach, best_speed, length; /* the map's reach (rr__gait_map_reach) and best
+                                            speed (m, m/s), the robot's length (m) */
   double simulations;                 /* horizon equivalents spent on the guess */
   long rhs_evaluations;
 } rr__PlanGuesses;

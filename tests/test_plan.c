@@ -259,7 +259,7 @@ static void test_unreachable(void **state) {
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
   assert_int_not_equal(r.status, RR_PLAN_REACHED);
   assert_true(r.err_position > 1.0);
-  assert_non_null(strstr(r.message, "misses the target"));
+  assert_non_null(strstr(r.message, "beyond reach")); /* plan.guess auto: the map's verdict */
   rr_plan_result_free(&r);
   rr_model_destroy(m);
 }

@@ -20,7 +20,7 @@ run 2 -- bench "$WORK" --jobs 2 --out "$WORK/res"
 ls "$WORK/res"/*.tmp.* >/dev/null 2>&1 && fail "temporary files left in the output directory"
 stderr_has "skipping broken: .*broken.yaml:[0-9]+:[0-9]+: simulation.durration: unknown key"
 stderr_has "1 problem file did not load and was skipped"
-stderr_has "\[16/16\] problem  2 of 2"
+stderr_has "\[16/16\] problem  [12] of 2" # the last to finish: either, with two jobs
 CSV="$WORK/res/bench.csv"
 [ -f "$CSV" ] || fail "no bench.csv"
 [ "$(head -1 "$CSV")" = "$HEADER" ] || fail "bench.csv header: $(head -1 "$CSV")"
