@@ -51,6 +51,18 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
   rr_Status st = target_distance(prob, &g->distance);
   if (st != RR_OK) return st;
   if (opt->guess == RR_GUESS_AUTO && g->distance < g->length) return RR_OK;
+  /* auto: the problem's own gait first; one that ends near the target needs no map */
+  rr__MapGait own;
+  int have_own = 0;
+  if (opt->guess == RR_GUESS_AUTO) {
+    char e[256] = "";
+    st = rr__gait_map_exact(prob, opt, &prob->gait, g->length / sqrt(12.0), interrupt, &own,
+                            &g->simulations, &g->rhs_evaluations, e, (int)sizeof e);
+    if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) return st;
+    have_own = st == RR_OK;
+    if (have_own && own.gap <= RR_GUESS_NEAR * g->length) return RR_OK;
+    st = RR_OK;
+  }
 
   rr__GaitMap map;
   st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
@@ -77,6 +89,11 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
   for (int i = 0; i <= RR_GUESS_EXACT && st == RR_OK; i++) {
     const rr_GaitParams *p = i < RR_GUESS_EXACT ? (i < map.n ? &map.gaits[i].gait : NULL) : &prob->gait;
     if (!p) continue;
+    if (i == RR_GUESS_EXACT && have_own) {
+      c[n] = own;
+      c[n++].exact = 2;
+      continue;
+    }
     char e[256] = "";
     rr_Status s = rr__gait_map_exact(prob, opt, p, map.rho, interrupt, &c[n], &g->simulations,
                                      &g->rhs_evaluations, e, (int)sizeof e);

@@ -5,7 +5,9 @@
  * (the gait-cycle map of gait_map.h: its best few gaits, each simulated
  * over the horizon, ranked with the problem's own gait by how near they end
  * to the target) or `auto` (the default: the map when the target is at least
- * one body length from where its point starts, else the problem's gait).
+ * one body length from where its point starts and the problem's own gait,
+ * simulated, ends more than RR_GUESS_NEAR body lengths from it; else the
+ * problem's gait).
  * The map also bounds how far the robot can go: a target beyond it ends
  * not_reached at once (rr__plan_beyond_reach). */
 #ifndef ROOTLESS_PLAN_GUESS_H
@@ -15,6 +17,9 @@
 
 #include "rootless/plan.h"
 
+/* auto keeps the problem's gait when it ends this many body lengths from
+ * the target or nearer (the pose metric) */
+#define RR_GUESS_NEAR 0.5
 /* map gaits simulated over the whole horizon before the starts are chosen */
 #define RR_GUESS_EXACT 4
 #define RR_GUESS_MAX (RR_GUESS_EXACT + 1)
