@@ -70,8 +70,8 @@ static int plan_and_report(const rr_Problem *p, const WorkerArgs *w) {
     rr_cli_error("bench", "%s: %s", p->source, err);
     return RR_EXIT_INPUT;
   }
-  rr_PlanProblem prob = {m, p->gait, p->phase0, {p->head[0], p->head[1], p->head[2]},
-                         p->nominal_rates, p->target, NULL, 0, 0.0};
+  rr_PlanProblem prob;
+  rr_problem_plan_input(p, m, &prob);
   rr_PlanResult r;
   memset(&r, 0, sizeof r);
   rr_Status st = rr_plan(&prob, &p->plan, NULL, NULL, &rr_cli_interrupted, &r, err, sizeof err);
@@ -102,7 +102,7 @@ int rr_bench_worker(int argc, char **argv) {
   char solver_set[96];
   snprintf(solver_set, sizeof solver_set, "plan.solver=\"%.60s\"", w.solver);
   w.sets[w.nsets++] = solver_set;
-  rr_CommonArgs a = {w.problem, w.sets, w.nsets, 1};
+  rr_CommonArgs a = {w.problem, w.sets, w.nsets, 1, NULL};
   rr_Problem *p = rr_cli_load_problem("bench", &a, &code);
   if (p) {
     code = plan_and_report(p, &w);

@@ -16,8 +16,36 @@ enum {
   RR_EXIT_INTERRUPTED = 130
 };
 
-/* Set by SIGINT / SIGTERM; long work polls it and stops cleanly. */
+/* --- signals (interrupt.c) ------------------------------------------------- */
+
+/* Set by SIGINT / SIGTERM / SIGHUP; long work polls it and stops cleanly. */
 extern volatile sig_atomic_t rr_cli_interrupted;
+/* Install the handlers (main, once). A second signal removes the registered
+ * temporaries and exits 130 at once. */
+void rr_cli_signals_install(void);
+/* Register a temporary file's name (the string must stay valid until
+ * forgotten) to be unlinked on that hard exit; returns a slot for
+ * rr_cli_temp_forget, or -1 when all slots are taken. */
+int rr_cli_temp_register(const char *path);
+void rr_cli_temp_forget(int slot);
+
+/* --- one file for two roles (outputs.c) ------------------------------------- */
+
+/* A file a command names: its option ("--out", or "" for a positional
+ * argument), its path (NULL: not given, skipped) and whether it is written. */
+typedef struct rr_CliFile {
+  const char *option;
+  const char *path;
+  int output;
+} rr_CliFile;
+
+/* Refuse any output that is the same file as an input or as another output:
+ * the same device and inode (so also through symbolic and hard links), or,
+ * for outputs that do not exist yet, the same name in the same directory.
+ * Character devices (/dev/null, a terminal) and "-" are exempt. Returns 0,
+ * or RR_EXIT_INPUT after printing "rootless CMD: --out X is the same file
+ * as PROBLEM.yaml ..."; nothing is touched either way. */
+int rr_cli_distinct_files(const char *cmd, const rr_CliFile *files, int n);
 
 /* Every subcommand: argv[0] is the command name. Returns the exit code. */
 typedef int (*rr_CommandFn)(int argc, char **argv);
@@ -41,6 +69,7 @@ typedef struct rr_CommonArgs {
   const char **sets;      /* --set KEY=VALUE, in order (argv storage) */
   int nsets;
   int quiet;              /* --quiet */
+  const char *warned;     /* a key whose warnings the command gives itself (--target's phi) */
 } rr_CommonArgs;
 
 /* Parse a subcommand's arguments: one positional PROBLEM.yaml and the
@@ -52,14 +81,27 @@ struct option;
 typedef int (*rr_OptionFn)(int val, const char *arg, void *user);
 int rr_cli_parse(const char *cmd, int argc, char **argv, const struct option *extra,
                  rr_OptionFn on_opt, void *user, void (*usage)(FILE *), rr_CommonArgs *a);
+/* The one getopt loop every command's parsing goes through: options and
+ * positional arguments in any order; on_opt gets each option (its val and
+ * value), on_arg each positional; both return -1 to go on or an exit code
+ * to return now. A missing value or an unknown option is reported here
+ * ("option '--x' needs a value", "unknown option"), exit 2. */
+typedef int (*rr_ArgFn)(const char *arg, void *user);
+int rr_cli_getopt(const char *cmd, int argc, char **argv, const struct option *opts,
+                  rr_OptionFn on_opt, rr_ArgFn on_arg, void *user);
 void rr_cli_args_free(rr_CommonArgs *a);
 
 /* Print "rootless CMD: message" to stderr (printf-style). */
 void rr_cli_error(const char *cmd, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 /* Load the problem named in args; prints the diagnostic and returns NULL on
- * failure with *exit_code set. */
+ * failure with *exit_code set. Prints the problem's warnings (angles that
+ * look like degrees: rr_problem_warnings) as "rootless CMD: warning: ...". */
 rr_Problem *rr_cli_load_problem(const char *cmd, const rr_CommonArgs *args, int *exit_code);
+/* rr_problem_load, reading the file bounded (64 MiB) and interruptibly
+ * (rr_cli_interrupted: RR_ERR_INTERRUPTED). */
+rr_Status rr_cli_problem_load(const char *path, const char *const *sets, int nsets,
+                              rr_Problem **out, rr_ProblemError *perr);
 /* Exit code for a library status. */
 int rr_cli_exit_code(rr_Status st);
 /* Parse a finite double from a whole string; 0 on success. */
@@ -72,11 +114,21 @@ double rr_cli_now(void);
 typedef struct rr_AtomicFile {
   FILE *f;
   char *path;             /* final name */
-  char *tmp;              /* temporary name in the same directory */
+  char *tmp;              /* temporary name in the same directory, while one exists */
+  char *dir;              /* the directory of path (an unnamed temporary: O_TMPFILE) */
+  int slot;               /* rr_cli_temp_register's slot for tmp, or -1 */
+  int unnamed;            /* the temporary has no name until commit */
+  int named;              /* tmp exists on disk (to unlink on abort) */
+  int keep_mode;          /* replacing a file: its permission bits */
+  unsigned mode;
 } rr_AtomicFile;
 
-/* Open a temporary file beside path. Fails (with a message naming the path
- * and the reason) when the directory is missing or not writable. */
+/* Open a temporary file for path in its directory (unnamed where the file
+ * system allows, else PATH.tmp.XXXXXX, locked while written), after
+ * removing stale temporaries of earlier runs for the same path. Fails (with
+ * a message naming the path and the reason) when the directory is missing
+ * or not writable. A replaced file's permission bits are kept; a new file
+ * gets the umask's. */
 int rr_atomic_open(rr_AtomicFile *af, const char *path, char *err, int errlen);
 /* Flush, sync and rename over path. Returns 0 on success. */
 int rr_atomic_commit(rr_AtomicFile *af, char *err, int errlen);
@@ -98,32 +150,16 @@ void rr_progress_start(rr_Progress *p, const char *label, int quiet);
 void rr_progress_update(rr_Progress *p, double fraction, const char *detail);
 void rr_progress_end(rr_Progress *p);
 
-/* --- trajectories (trajectory_csv.c) ------------------------------------------- */
+/* --- trajectories (rootless/trajectory.h, rootless/run.h) ----------------- */
 
 #include "rootless/observe.h"
+#include "rootless/run.h"
 #include "rootless/sim.h"
+#include "rootless/trajectory.h"
 
-/* Write the header row of a trajectory CSV for a robot with nj joints. */
-void rr_csv_header(FILE *f, int nj);
-/* 0 when every value of the row is finite; else nonzero with err naming the
- * first column that is not and the time ("column d2 is inf at t = 0 s"). */
-int rr_csv_check(const rr_Observation *o, int nj, char *err, size_t errlen);
-/* Write one row: 0, or RR_EXIT_NUMERIC (nothing written, err as from
- * rr_csv_check) when a value is not finite: no file holds inf or NaN. */
-int rr_csv_row(FILE *f, const rr_Observation *o, int nj, char *err, size_t errlen);
-
-/* Simulate a problem from its initial state and call back at every output
- * time (the initial time included) with the observation and the integrator
- * state y. The callback returns nonzero to stop. */
-typedef int (*rr_SampleFn)(const rr_Observation *o, const double *y, void *user);
-typedef struct rr_RunResult {
-  rr_Status status;
-  char message[1024];
-  rr_SimStats stats;
-  double wall_time;       /* s */
-  double t_end;           /* the time reached */
-  double quad[RR_NQUAD];
-} rr_RunResult;
+/* rr_run of a problem's run (its simulation settings, initial pose) under
+ * gait g on model m, stopped by SIGINT/SIGTERM (rr_cli_interrupted), with a
+ * progress line when progress is not NULL. */
 void rr_cli_run(const rr_Problem *p, const rr_Model *m, const rr_Gait *g, rr_SampleFn fn,
                 void *user, rr_Progress *progress, rr_RunResult *res);
 
@@ -202,12 +238,25 @@ int rr_figure_target(const char *cmd, const rr_FigureOpts *o, rr_FigureTarget *t
 int rr_figure_add_options(struct option *opts, int n);
 int rr_figure_opt(rr_FigureOpts *o, int val, const char *arg);
 
+/* The figure formats plot writes, by the output's extension. */
+typedef enum rr_FigureFormat { RR_FIGURE_SVG, RR_FIGURE_PNG, RR_FIGURE_PDF } rr_FigureFormat;
+
 /* Run gnuplot (ROOTLESS_GNUPLOT, else `gnuplot` on PATH) on the script in
- * `script` (rewound and read as its standard input) with its standard output
- * going to out_fd. Returns 0, or RR_EXIT_INTERNAL with err saying why: gnuplot
- * cannot be started (the message says how to install it) or it reported an
- * error (its message quoted); RR_EXIT_INTERRUPTED after SIGINT/SIGTERM. */
-int rr_gnuplot_run(FILE *script, int out_fd, char *err, int errlen);
+ * `script` (rewound and read as its standard input), copying its standard
+ * output into out (out_name names it in messages), which must then hold a
+ * whole figure of fmt (an SVG ending in </svg>, a PNG ending in its IEND
+ * chunk, a PDF ending in %%EOF). Returns 0; RR_EXIT_INTERNAL with err saying
+ * why when gnuplot cannot be started (the message says how to install it),
+ * reports an error (its message quoted) or exits 0 without a whole figure;
+ * RR_EXIT_INPUT when writing out fails (err with the reason: a full disk);
+ * RR_EXIT_INTERRUPTED after SIGINT/SIGTERM/SIGHUP, gnuplot ended. gnuplot
+ * never outlives the process (PR_SET_PDEATHSIG). */
+int rr_gnuplot_run(FILE *script, FILE *out, const char *out_name, rr_FigureFormat fmt, char *err,
+                   int errlen);
+/* Write text to a gnuplot script as an inert single-quoted string (no
+ * backquote, macro or new command can come of it: gnuplot_text.c). Every
+ * string of a user or a file reaches a script through this. */
+void rr_gp_string(FILE *f, const char *text);
 
 /* Write a self-contained HTML page (inline script and data, no network) that
  * plays the trajectory on a canvas: play/pause, time slider, speed, head path

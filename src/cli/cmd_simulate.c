@@ -42,7 +42,8 @@ typedef struct Sampler {
 static int sample(const rr_Observation *o, const double *y, void *user) {
   (void)y;
   Sampler *s = user;
-  if (rr_csv_row(s->f, o, s->nj, s->err, sizeof s->err) != 0) {
+  /* a write error shows again, and is reported, when the file is committed */
+  if (rr_csv_row(s->f, o, s->nj, s->err, sizeof s->err) == RR_ERR_NONFINITE) {
     s->failed = 1;
     return 1;
   }
@@ -81,6 +82,11 @@ int rr_cmd_simulate(int argc, char **argv) {
   const char *out = NULL;
   int code = rr_cli_parse("simulate", argc, argv, extra, on_opt, &out, usage, &a);
   if (code >= 0) {
+    rr_cli_args_free(&a);
+    return code;
+  }
+  const rr_CliFile files[] = {{"", a.problem, 0}, {"--out", out, 1}};
+  if ((code = rr_cli_distinct_files("simulate", files, 2)) != 0) {
     rr_cli_args_free(&a);
     return code;
   }
@@ -138,7 +144,8 @@ int rr_cmd_simulate(int argc, char **argv) {
     if (!out) fclose(f);
     if (bad) {
       if (out) rr_cli_error("simulate", "%s", err);
-      else rr_cli_error("simulate", "writing standard output failed: %s", strerror(errno));
+      else rr_cli_error("simulate", "writing standard output failed: %s",
+                        errno == EBADF ? "it is closed" : strerror(errno));
       code = RR_EXIT_INPUT;
     }
   }
