@@ -19,7 +19,7 @@
 struct rr_LibraryWorker {
   const rr_Problem *spec;
   rr_Model *model;
-  rr_Sim *sim;       /* motion: the problem's simulation settings; targets: verify tolerances */
+  rr_Sim *sim;       /* motion entries: the problem's simulation settings */
   rr_Data *data;
   double *y;         /* (nstates) */
   double *theta;     /* (n) */
@@ -43,9 +43,9 @@ void rr_library_worker_destroy(rr_LibraryWorker *w) {
   free(w);
 }
 
-rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, int errlen) {
+rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, size_t errlen) {
   if (!spec || spec->library.kind == RR_LIBRARY_NONE) {
-    if (err && errlen > 0) snprintf(err, (size_t)errlen, "not a library spec (library.kind is none)");
+    if (err && errlen) snprintf(err, errlen, "not a library spec (library.kind is none)");
     return NULL;
   }
   rr_LibraryWorker *w = calloc(1, sizeof *w);
@@ -53,15 +53,11 @@ rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, in
   w->spec = spec;
   w->model = rr_model_create(&spec->model, err, errlen);
   if (!w->model) goto fail;
-  rr_SimOptions so = spec->sim;
-  if (spec->library.kind == RR_LIBRARY_TARGETS) {
-    so.rtol = spec->plan.verify_rtol;
-    so.atol = spec->plan.verify_atol;
-    so.max_steps = 2000000;
+  if (spec->library.kind == RR_LIBRARY_MOTION) { /* targets entries replay the plan (price_plan) */
+    w->sim = rr_sim_create(w->model, &spec->sim, err, errlen);
+    if (!w->sim) goto fail;
+    if (rr_sim_set_energy_smoothing(w->sim, ENERGY_SMOOTHING) != RR_OK) goto fail;
   }
-  w->sim = rr_sim_create(w->model, &so, err, errlen);
-  if (!w->sim) goto fail;
-  if (rr_sim_set_energy_smoothing(w->sim, ENERGY_SMOOTHING) != RR_OK) goto fail;
   w->data = rr_data_create(w->model);
   w->y = malloc((size_t)rr_model_nstates(w->model) * sizeof(double));
   w->theta = malloc((size_t)rr_model_ncoords(w->model) * sizeof(double));
@@ -69,25 +65,15 @@ rr_LibraryWorker *rr_library_worker_create(const rr_Problem *spec, char *err, in
   if (!w->data || !w->y || !w->theta || !w->angle) goto nomem;
   return w;
 nomem:
-  if (err && errlen > 0) snprintf(err, (size_t)errlen, "out of memory");
+  if (err && errlen) snprintf(err, errlen, "out of memory");
 fail:
   rr_library_worker_destroy(w);
   return NULL;
 }
 
-/* theta (n) of state y at time t under gait g */
-static void coordinates(const rr_LibraryWorker *w, const rr_Gait *g, double t) {
-  const int nj = rr_model_njoints(w->model);
-  memcpy(w->theta, w->y, 3 * sizeof(double));
-  if (rr_model_drive(w->model) == RR_DRIVE_COMPLIANT)
-    memcpy(w->theta + 3, w->y + 3, (size_t)nj * sizeof(double));
-  else
-    rr_gait_reference(g, t, nj, w->theta + 3, NULL, NULL);
-}
-
 /* the body frame at the current state: centre of mass and mean link angle */
 static rr_Status body_frame(rr_LibraryWorker *w, const rr_Gait *g, double t, double frame[3]) {
-  coordinates(w, g, t);
+  rr_state_coordinates(w->model, g, t, w->y, w->theta);
   rr_Status st = rr_center_of_mass(w->model, w->data, w->theta, frame);
   if (st == RR_OK) st = rr_link_frames(w->model, w->data, w->theta, NULL, w->angle, NULL);
   if (st != RR_OK) return st;
@@ -136,7 +122,7 @@ static rr_Status reach(Cycles *c, int j) {
 }
 
 static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
-                                const volatile sig_atomic_t *interrupt, char *err, int errlen) {
+                                const volatile sig_atomic_t *interrupt, char *err, size_t errlen) {
   const rr_Problem *p = w->spec;
   const rr_LibrarySpec *L = &p->library;
   const int K = L->cycles;
@@ -149,13 +135,13 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
   Cycles c = {w, &g, L->transient * r->period, r->period, 0, extra + K + 2, NULL, NULL};
   c.frames = malloc((size_t)c.cap * (3 + RR_NQUAD) * sizeof(double));
   if (!c.frames) {
-    snprintf(err, (size_t)errlen, "out of memory");
+    snprintf(err, errlen, "out of memory");
     return RR_ERR_MEMORY;
   }
   c.quads = c.frames + 3 * c.cap;
   char msg[512] = "";
-  rr_Status st = rr_initial_state(w->model, &g, 0.0, p->head, p->nominal_rates, w->y, msg,
-                                  (int)sizeof msg);
+  rr_Status st = rr_initial_state_data(w->model, w->data, &g, 0.0, p->head, p->nominal_rates,
+                                       w->y, msg, sizeof msg);
   if (st == RR_OK) {
     rr_sim_set_interrupt(w->sim, interrupt);
     st = rr_sim_reset(w->sim, 0.0, w->y, &g);
@@ -185,7 +171,7 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
     snprintf(msg, sizeof msg, "%s", rr_sim_error(w->sim)[0] ? rr_sim_error(w->sim) : rr_data_error(w->data));
   if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) {
     free(c.frames);
-    snprintf(err, (size_t)errlen, "%s", msg);
+    snprintf(err, errlen, "%s", msg);
     return st;
   }
   if (st != RR_OK) {
@@ -230,37 +216,31 @@ static rr_Status compute_motion(rr_LibraryWorker *w, rr_LibraryEntry *e,
   return RR_OK;
 }
 
-/* the positive work of a planned gait and its centre-of-mass displacement */
-static rr_Status price_plan(rr_LibraryWorker *w, const rr_PlanResult *pr, rr_TargetResult *r,
-                            const volatile sig_atomic_t *interrupt) {
+/* the positive work of a planned gait and its centre-of-mass displacement:
+ * the plan's verified run (rr_plan_replay_options), with an energy
+ * smoothing far below the robot's power */
+static rr_Status price_plan(rr_LibraryWorker *w, const rr_PlanProblem *prob,
+                            const rr_PlanOptions *opt, const rr_PlanResult *pr,
+                            rr_TargetResult *r, const volatile sig_atomic_t *interrupt) {
   const rr_Problem *p = w->spec;
   rr_Gait g = rr_plan_result_gait(pr);
-  double c0[2], c1[2], q[RR_NQUAD];
-  rr_Status st = rr_initial_state(w->model, &g, 0.0, p->head, p->nominal_rates, w->y, NULL, 0);
-  if (st == RR_OK) {
-    coordinates(w, &g, 0.0);
-    st = rr_center_of_mass(w->model, w->data, w->theta, c0);
-  }
-  if (st == RR_OK) {
-    rr_sim_set_interrupt(w->sim, interrupt);
-    st = rr_sim_reset(w->sim, 0.0, w->y, &g);
-  }
-  if (st == RR_OK) st = rr_sim_advance(w->sim, pr->horizon, w->y);
-  if (st == RR_OK) {
-    coordinates(w, &g, pr->horizon);
-    st = rr_center_of_mass(w->model, w->data, w->theta, c1);
-  }
+  rr_ReplayOptions ro = rr_plan_replay_options(prob, opt);
+  ro.energy_smoothing = ENERGY_SMOOTHING;
+  ro.torque_samples = 0; /* no torques needed */
+  ro.torque_step = 0.0;
+  rr_ReplayResult v;
+  rr_Status st = rr_replay(w->model, &g, pr->horizon, p->head, p->nominal_rates, &ro, NULL, NULL,
+                           interrupt, &v, NULL, 0);
   if (st != RR_OK) return st;
-  rr_sim_quadratures(w->sim, q, NULL);
-  r->energy = q[RR_QUAD_ENERGY];
-  double dist = hypot(c1[0] - c0[0], c1[1] - c0[1]);
+  r->energy = v.quad[RR_QUAD_ENERGY];
+  double dist = hypot(v.com[0] - v.com_start[0], v.com[1] - v.com_start[1]);
   double weight = rr_model_total_mass(w->model) * p->model.friction.g;
   r->cot = dist > 0 && weight > 0 ? r->energy / (weight * dist) : NAN;
   return RR_OK;
 }
 
 static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
-                                const volatile sig_atomic_t *interrupt, char *err, int errlen) {
+                                const volatile sig_atomic_t *interrupt, char *err, size_t errlen) {
   const rr_Problem *p = w->spec;
   rr_PlanProblem prob;
   rr_problem_plan_input(p, w->model, &prob);
@@ -270,10 +250,10 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
   rr_PlanResult pr;
   char msg[512] = "";
   memset(&pr, 0, sizeof pr);
-  rr_Status st = rr_plan(&prob, &opt, NULL, NULL, interrupt, &pr, msg, (int)sizeof msg);
+  rr_Status st = rr_plan(&prob, &opt, NULL, NULL, interrupt, &pr, msg, sizeof msg);
   if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY || st == RR_ERR_INPUT) {
     rr_plan_result_free(&pr); /* rr_plan clears it first, so this is always safe */
-    snprintf(err, (size_t)errlen, "%s", msg[0] ? msg : rr_status_str(st));
+    snprintf(err, errlen, "%s", msg[0] ? msg : rr_status_str(st));
     return st;
   }
   rr_TargetResult *r = &e->plan;
@@ -306,9 +286,9 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
   if (r->nnodes > 0) e->gait = r->params[0];
   /* the plan was verified; an entry whose pricing run fails keeps energy NaN */
   if (pr.status != RR_PLAN_FAILED && r->nnodes > 0 &&
-      price_plan(w, &pr, r, interrupt) == RR_ERR_INTERRUPTED) {
+      price_plan(w, &prob, &opt, &pr, r, interrupt) == RR_ERR_INTERRUPTED) {
     rr_plan_result_free(&pr);
-    snprintf(err, (size_t)errlen, "interrupted");
+    snprintf(err, errlen, "interrupted");
     return RR_ERR_INTERRUPTED;
   }
   rr_plan_result_free(&pr);
@@ -316,11 +296,11 @@ static rr_Status compute_target(rr_LibraryWorker *w, rr_LibraryEntry *e,
 }
 
 rr_Status rr_library_compute(rr_LibraryWorker *w, long idx, const volatile sig_atomic_t *interrupt,
-                             rr_LibraryEntry *out, char *err, int errlen) {
+                             rr_LibraryEntry *out, char *err, size_t errlen) {
   char dummy[8];
   if (!err || errlen <= 0) {
     err = dummy;
-    errlen = (int)sizeof dummy;
+    errlen = sizeof dummy;
   }
   err[0] = '\0';
   if (!w || !out) return RR_ERR_INPUT;
@@ -329,7 +309,7 @@ rr_Status rr_library_compute(rr_LibraryWorker *w, long idx, const volatile sig_a
   out->idx = idx;
   out->kind = w->spec->library.kind;
   if (rr_library_point(w->spec, idx, &out->gait, out->target, out->index) != RR_OK) {
-    snprintf(err, (size_t)errlen, "grid entry %ld is outside the grid (0 .. %ld)", idx,
+    snprintf(err, errlen, "grid entry %ld is outside the grid (0 .. %ld)", idx,
              rr_library_size(w->spec) - 1);
     return RR_ERR_INPUT;
   }

@@ -9,6 +9,7 @@
 
 #include "plan_guess.h"
 #include "plan_impl.h"
+#include "schedule_impl.h"
 #include "shooting.h"
 #include "solve_ipopt.h"
 
@@ -46,7 +47,7 @@ static rr_Status fd_column(rr_Shooting *sh, const double *z0, int j, double *z, 
 /* The largest error of the analytic constraint Jacobian and objective
  * gradient against differences, relative to the largest entry of its row. */
 static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst, char *err,
-                                int errlen) {
+                                size_t errlen) {
   const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh), nnz = rr_shooting_nnz(sh);
   const int m1 = m + 1;
   int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
@@ -76,7 +77,7 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
       double e = fabs(fd[(size_t)i * n + j] - dense[(size_t)i * n + j]) / (rowmax[i] + 1e-12);
       if (e > *worst) *worst = e;
     }
-  if (st != RR_OK) snprintf(err, (size_t)errlen, "derivative check: %s", rr_shooting_error(sh));
+  if (st != RR_OK) snprintf(err, errlen, "derivative check: %s", rr_shooting_error(sh));
   free(row);
   free(J);
   free(z);
@@ -92,14 +93,14 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
 static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              const rr__PlanGuesses *guesses, rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
                              const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
-                             char *err, int errlen) {
-  const int n = rr_shooting_nvar(sh), S = opt->segments;
+                             char *err, size_t errlen) {
+  const int n = rr_shooting_nvar(sh);
   double *z = malloc((size_t)n * sizeof(double));
   rr_GaitParams guess;
   const rr_GaitParams *params = &guess;
   int nnodes = 1;
   double T = opt->horizon;
-  int K = opt->mode != RR_PLAN_SCHEDULE ? 1 : S == 1 ? (opt->nodes >= 2 ? opt->nodes : 2) : S + 1;
+  int K = rr__schedule_nodes(opt);
   if (!z || !rr__plan_result_alloc(r, K)) {
     free(z);
     return RR_ERR_MEMORY;
@@ -183,7 +184,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
                    : "more plan.segments put nodes there",
              out.status);
   } else {
-    r->status = out.code == 2 /* Infeasible_Problem_Detected */ ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
+    r->status = out.infeasible ? RR_PLAN_INFEASIBLE : RR_PLAN_NOT_REACHED;
     snprintf(r->message, sizeof r->message,
              "the verified pose misses the target by %.3g m and %.3g rad (Ipopt: %s%s%.300s)",
              r->err_position, r->err_heading, out.status, out.eval_error[0] ? "; last failed evaluation: " : "",
@@ -201,17 +202,24 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
 typedef struct StartCtx {
   const rr_PlanProblem *prob;
   const rr_PlanOptions *opt;
-  rr_PlanCallback cb;
-  void *user;
   const volatile sig_atomic_t *interrupt;
   int threads;
   const rr__PlanGuesses *guesses; /* the global first guess (plan_guess.c) */
 } StartCtx;
 
+/* one start's context with its progress callback (rr__PlanSolveFn's ctx) */
+typedef struct SolveCtx {
+  const StartCtx *c;
+  rr_PlanCallback cb;
+  void *user;
+} SolveCtx;
+
+/* one start, with its own transcription: the unit a worker process runs */
 /* one start from guess k of prob, with its own transcription */
 static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              int k, rr_PlanResult *r) {
-  const StartCtx *c = vctx;
+  const SolveCtx *sc = vctx;
+  const StartCtx *c = sc->c;
   char err[512] = "";
   r->jacobian_check = -1;
   rr_Shooting *sh = rr_shooting_create(prob, opt, c->threads, err, sizeof err);
@@ -220,7 +228,7 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
     return RR_ERR_MEMORY;
   }
   rr_shooting_set_interrupt(sh, c->interrupt);
-  rr_Status st = ipopt_start(prob, opt, c->guesses, sh, k, c->cb, c->user, c->interrupt, r, err,
+  rr_Status st = ipopt_start(prob, opt, c->guesses, sh, k, sc->cb, sc->user, c->interrupt, r, err,
                              sizeof err);
   if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
   rr_ShootingWork w;
@@ -233,20 +241,21 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
 
 /* one start: the unit a worker process runs; from a map guess, reach
  * first, then minimize (plan_guess.c) */
-static rr_Status run_start(void *vctx, int k, rr_PlanResult *r) {
+static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr_PlanResult *r) {
   const StartCtx *c = vctx;
+  SolveCtx sc = {c, cb, user};
   if (rr__plan_reach_first_applies(c->guesses, c->prob, c->opt, k))
-    return rr__plan_reach_first(solve_start, vctx, c->prob, c->opt, k, c->interrupt, r);
-  return solve_start(vctx, c->prob, c->opt, k, r);
+    return rr__plan_reach_first(solve_start, &sc, c->prob, c->opt, k, c->interrupt, r);
+  return solve_start(&sc, c->prob, c->opt, k, r);
 }
 
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
                          void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                         char *err, int errlen) {
+                         char *err, size_t errlen) {
   double t0 = rr__plan_wall();
   rr_Status st = RR_OK;
   if (opt->torque_limit > 0 && rr_model_drive(prob->model) != RR_DRIVE_COMPLIANT) {
-    snprintf(err, (size_t)errlen, "plan.torque_limit: supported with drive.type compliant only");
+    snprintf(err, errlen, "plan.torque_limit: supported with drive.type compliant only");
     return RR_ERR_INPUT;
   }
   /* the starts: in worker processes when there are several and the cores
@@ -256,15 +265,15 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   /* --- the global first guess (plan_guess.c): where the starts begin, or
    * the verdict that the target is beyond reach ----------------------------- */
   rr__PlanGuesses guesses;
-  st = rr__plan_guesses(prob, opt, interrupt, &guesses, err, errlen);
+  st = rr__plan_guesses(prob, opt, interrupt, &guesses, err, (int)errlen);
   if (st != RR_OK) return st;
   if (guesses.beyond_reach) {
-    st = rr__plan_beyond_reach(prob, opt, &guesses, interrupt, out, err, errlen);
+    st = rr__plan_beyond_reach(prob, opt, &guesses, interrupt, out, err, (int)errlen);
     out->wall_time = rr__plan_wall() - t0;
     return st;
   }
   /* ---------------------------------------------------------------------------- */
-  StartCtx ctx = {prob, opt, cb, user, interrupt, workers > 1 ? 1 : cores, &guesses};
+  StartCtx ctx = {prob, opt, interrupt, workers > 1 ? 1 : cores, &guesses};
   const int most = rr__plan_guess_fallbacks(&guesses, opt); /* plan_guess.c */
   rr_PlanResult *res = calloc((size_t)most, sizeof *res);
   rr_Status *sts = calloc((size_t)most, sizeof *sts);
@@ -275,11 +284,12 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   }
   int ran = opt->starts;
   if (workers > 1) {
-    st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, res, sts);
+    st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, cb, user, interrupt, res,
+                                  sts);
   } else {
     for (int k = 0; k < opt->starts; k++) {
       res[k].jacobian_check = -1;
-      sts[k] = run_start(&ctx, k, &res[k]);
+      sts[k] = run_start(&ctx, k, cb, user, &res[k]);
       if (sts[k] != RR_OK) {
         ran = k + 1;
         break;
@@ -291,7 +301,7 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   for (int k = 0; k < ran; k++) reached |= sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
   for (int k = ran; k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
     res[k].jacobian_check = -1;
-    sts[k] = run_start(&ctx, k, &res[k]);
+    sts[k] = run_start(&ctx, k, cb, user, &res[k]);
     ran = k + 1;
     reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
   }
@@ -306,7 +316,7 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     if (sts[k] != RR_OK) {
       if (st == RR_OK) {
         st = sts[k];
-        snprintf(err, (size_t)errlen, "%s", res[k].message);
+        snprintf(err, errlen, "%s", res[k].message);
       }
       continue;
     }

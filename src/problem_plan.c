@@ -12,6 +12,7 @@ void rr_problem_plan_input(const rr_Problem *p, const rr_Model *m, rr_PlanProble
   memcpy(out->head, p->head, sizeof out->head);
   out->nominal_rates = p->nominal_rates;
   out->target = p->target;
+  out->sim = &p->sim; /* the planner's integrator follows simulation.* */
 }
 
 rr_Status rr_problem_plan(const rr_Problem *p, const rr_PlanResult *warm, rr_PlanCallback cb,

@@ -29,7 +29,7 @@ static void seg_layout(rr_Shooting *sh, int i) {
 /* --- creation ------------------------------------------------------------------------ */
 
 rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                                int threads, char *err, int errlen) {
+                                int threads, char *err, size_t errlen) {
   rr_Shooting *sh = calloc(1, sizeof *sh);
   if (!sh) goto oom;
   sh->m = prob->model;
@@ -41,7 +41,7 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->nj = rr_model_njoints(sh->m);
   sh->schedule = opt->mode == RR_PLAN_SCHEDULE;
   sh->single = sh->schedule && sh->S == 1;
-  sh->K = !sh->schedule ? 1 : sh->single ? (opt->nodes >= 2 ? opt->nodes : 2) : sh->S + 1;
+  sh->K = rr__schedule_nodes(opt);
   sh->maxl = !sh->schedule || sh->single ? 4 * sh->K : 9;
   sh->time_free = opt->objective == RR_OBJECTIVE_TIME;
   sh->compliant = rr_model_drive(sh->m) == RR_DRIVE_COMPLIANT;
@@ -75,17 +75,30 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->zd = calloc((size_t)sh->nvar, sizeof(double));
   sh->x0dp = calloc((size_t)sh->maxl * (size_t)sh->nx, sizeof(double));
   {
-    /* evaluation scratch: wk for the initial state's and the terminal pose's
-     * derivatives and the node torques (used one at a time), wk_walk for the
-     * Jacobian walk (which calls the terminal pose) */
-    const size_t nxs = (size_t)sh->nx, nj = (size_t)sh->nj, ml = (size_t)sh->maxl;
+    /* the evaluation scratch, one block sized here only:
+     *   wk       used one at a time: the initial state's derivatives (2 nj ml,
+     *            or yp, ym: 2 nx), the prescribed terminal pose's reference
+     *            derivatives (nj ml), the node torques' reference (3 nj)
+     *   wk_walk  the Jacobian walk, which calls the terminal pose: c (nx),
+     *            cp (2 ml), J (3 nx), Jp (3 ml), dref (2 nj ml), ref (3 nj)
+     *   wk_pose  the terminal pose: theta (n), d com_y / d theta (n)
+     *   lw       the lift's reference at a node and its derivatives (2 nj + 2 nj ml) */
+    const size_t nxs = (size_t)sh->nx, n = (size_t)sh->n, nj = (size_t)sh->nj;
+    const size_t ml = (size_t)sh->maxl;
     size_t nwk = 2 * nj * ml;
     if (nwk < 2 * nxs) nwk = 2 * nxs;
     if (nwk < 3 * nj) nwk = 3 * nj;
-    sh->wk = calloc(nwk + 5 * nxs + 5 * ml + 2 * nj * ml + 3 * nj, sizeof(double));
+    const size_t nwalk = 4 * nxs + 5 * ml + 2 * nj * ml + 3 * nj, npose = 2 * n;
+    const size_t nlw = sh->lift ? 2 * nj + 2 * nj * ml : 0;
+    sh->wk = calloc(nwk + nwalk + npose + nlw, sizeof(double));
     sh->wk_walk = sh->wk ? sh->wk + nwk : NULL;
+    sh->wk_pose = sh->wk ? sh->wk_walk + nwalk : NULL;
+    sh->lw = sh->wk && sh->lift ? sh->wk_pose + npose : NULL;
+    /* a single-shooting schedule's K nodes, perturbed for the initial state */
+    sh->gpw = calloc((size_t)(sh->K > 2 ? sh->K : 2), sizeof(rr_GaitParams));
   }
-  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd || !sh->wk) goto oom;
+  if (!sh->seg || !sh->th || !sh->d || !sh->zc || !sh->x0dp || !sh->zd || !sh->wk || !sh->gpw)
+    goto oom;
   const size_t nx = (size_t)sh->nx, ml = (size_t)sh->maxl, nd = nx + ml;
   const size_t ng = (size_t)(sh->K > 2 ? sh->K : 2);
   for (int i = 0; i < sh->S; i++) {
@@ -102,11 +115,11 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
     g->S = g->fend + nx;
     g->dq = g->S + nd * nx;
   }
-  rr_SimOptions so = rr_default_sim_options();
+  /* the problem's integrator (simulation.*: method, linear solver, step
+   * limits; max_steps per segment) at the tolerances of iterating */
+  rr_SimOptions so = prob->sim ? *prob->sim : rr_default_sim_options();
   so.rtol = opt->rtol;
   so.atol = opt->atol;
-  so.max_steps = 500000;
-  so.method = RR_METHOD_BDF;
   for (int t = 0; t < sh->nthreads; t++) {
     Thread *th = &sh->th[t];
     th->sim = rr_sim_create(sh->m, &so, err, errlen);
@@ -121,9 +134,15 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   }
   sh->nnz0 = sh->nnz = rr__shooting_nnz_abs(sh);
   if (sh->lift && !rr__shooting_lift_create(sh)) goto oom;
+  if (sh->differences) { /* the baseline's scratch: the structure, two constraint vectors */
+    sh->drow = malloc(2 * (size_t)(sh->nnz > 0 ? sh->nnz : 1) * sizeof(int));
+    sh->gd = malloc(2 * (size_t)(sh->ncon > 0 ? sh->ncon : 1) * sizeof(double));
+    if (!sh->drow || !sh->gd) goto oom;
+    rr_shooting_jacobian_structure(sh, sh->drow, sh->drow + sh->nnz);
+  }
   return sh;
 oom:
-  if (err) snprintf(err, (size_t)errlen, "out of memory");
+  if (err) snprintf(err, errlen, "out of memory");
   rr_shooting_destroy(sh);
   return NULL;
 }
@@ -146,6 +165,7 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->zc);
   free(sh->zd);
   free(sh->gd);
+  free(sh->drow);
   free(sh->x0dp);
   free(sh->dep);
   free(sh->D);
@@ -154,8 +174,8 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->lrow);
   free(sh->pos0);
   free(sh->prod_src);
-  free(sh->lw);
   free(sh->wk);
+  free(sh->gpw);
   free(sh);
 }
 
@@ -209,13 +229,7 @@ static rr_Status gradient_differences(rr_Shooting *sh, const double *z, double *
 
 static rr_Status jacobian_differences(rr_Shooting *sh, const double *z, double *values) {
   const int n = sh->nvar, m = sh->ncon, nnz = sh->nnz;
-  int *row = malloc((size_t)(2 * nnz) * sizeof(int)), *col = row ? row + nnz : NULL;
-  if (!sh->gd) sh->gd = malloc((size_t)(2 * m) * sizeof(double));
-  if (!row || !sh->gd) {
-    free(row);
-    return RR_ERR_MEMORY;
-  }
-  rr_shooting_jacobian_structure(sh, row, col);
+  const int *row = sh->drow, *col = sh->drow + nnz; /* the structure, from creation */
   double *gp = sh->gd, *gm = gp + m;
   memcpy(sh->zd, z, (size_t)n * sizeof(double));
   memset(values, 0, (size_t)nnz * sizeof(double));
@@ -235,7 +249,6 @@ static rr_Status jacobian_differences(rr_Shooting *sh, const double *z, double *
         if (first) values[k] = (gp[row[k]] - gm[row[k]]) / (2 * h);
       }
   }
-  free(row);
   return st;
 }
 
@@ -257,7 +270,7 @@ void rr_shooting_decode(const rr_Shooting *sh, const double *z, rr_GaitParams *p
   *nnodes = K;
   for (int i = 0; i < K; i++) {
     memcpy(&params[i], z + node_var(sh, i, 0), sizeof(rr_GaitParams));
-    times[i] = i + 1 == K ? Tz : i * Tz / (K - 1);
+    times[i] = rr__schedule_time(i, K, Tz);
   }
   /* the phases as the schedule defines them: integrals of omega */
   rr_Gait g = {K, times, params, sh->prob.phase0, NULL, 0};

@@ -22,8 +22,10 @@ rr_add_test(test_decompose test_decompose.c)
 rr_add_test(test_nlopt test_nlopt.c)
 rr_add_test(test_plan test_plan.c)
 rr_add_test(test_plan_guess test_plan_guess.c)
+rr_add_test(test_replay test_replay.c)
 rr_add_test(test_run test_run.c)
 rr_add_test(test_library test_library.c)
+rr_add_test(test_embed test_embed.c)
 target_link_libraries(test_library PRIVATE PkgConfig::SQLITE3) # to damage databases on purpose
 
 # CLI tests: shell scripts that run the built binary
@@ -35,9 +37,11 @@ endfunction()
 rr_add_cli_test(test_simulate_cli)
 rr_add_cli_test(test_bench_cli)
 rr_add_cli_test(test_bad_input_cli)
+rr_add_cli_test(test_hostile_loader)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
 rr_add_cli_test(test_far_problems)
+rr_add_cli_test(test_pool_cli)
 rr_add_cli_test(test_gallery_files)
 # hostile files: outputs that are inputs, modes, signals, tampered libraries
 add_executable(sql_exec tools/sql_exec.c)
@@ -69,8 +73,9 @@ foreach(t test_plot_cli test_animate_cli test_hostile_plot)
     "ROOTLESS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/${t}")
   set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
-# the hostile-input property test runs gnuplot some 120 times: bounded
-set_tests_properties(test_hostile_plot PROPERTIES TIMEOUT 300)
+# the hostile-input property test runs gnuplot some 120 times (about 1 min,
+# 3 on a loaded machine): bounded
+set_tests_properties(test_hostile_plot PROPERTIES TIMEOUT 600)
 
 # Fuzz regressions: the fuzz targets' entry points (tests/fuzz/fuzz_*.c) run
 # by a plain driver on every input that ever crashed them
