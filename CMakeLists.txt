@@ -97,8 +97,10 @@ add_library(rootless
   src/shooting_abs.c
   src/solve_ipopt.c
   src/solve_nlopt.c
+  src/gait_map.c
   src/plan.c
   src/plan_common.c
+  src/plan_guess.c
   src/plan_ipopt.c
   src/plan_newton.c
   src/plan_starts.c

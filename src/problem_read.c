@@ -387,6 +387,7 @@ static rr_Status read_key(Loader *L, const Key *k, struct fy_node *n, struct fy_
   void *dst = rr__field(L->p, k);
   long v = 0;
   int e = 0;
+  char text[TEXT_LEN];
   rr_Status st = RR_OK;
   if (!kn && (k->flags & REQ))
     return rr__report(L, RR_ERR_INPUT, rr__locate_key(L, (size_t)(k - SCHEMA)), k->path,
@@ -401,6 +402,10 @@ static rr_Status read_key(Loader *L, const Key *k, struct fy_node *n, struct fy_
   switch (k->kind) {
     case K_SECTION: return RR_OK;
     case K_INT:
+      if (k->word && rr__scalar_text(n, text, sizeof text) && rr__is_plain(n) && !strcmp(text, k->word)) {
+        *(int *)dst = (int)k->word_value; /* plan.segments: auto */
+        return RR_OK;
+      }
       st = read_integer(L, k, n, kn, INT_MIN, INT_MAX, &v);
       if (!st) *(int *)dst = (int)v;
       return st;
