@@ -284,7 +284,10 @@ const Key rr__schema[] = {
     {KEY("plan.objective", K_ENUM, plan.objective), .flags = TGT, .names = OBJECTIVE_NAMES,
      .check = check_objective},
     {KEY("plan.terminal", K_ENUM, plan.terminal), .flags = TGT, .names = TERMINAL_NAMES},
-    {KEY("plan.guess", K_ENUM, plan.guess), .flags = TGT, .names = GUESS_NAMES},
+    /* not TGT, as plan.newton: where a start begins, not what is solved (an
+     * entry is a verified plan either way), and a targets library stored
+     * before the key existed must still open with its hash */
+    {KEY("plan.guess", K_ENUM, plan.guess), .names = GUESS_NAMES},
     SECTION("plan.bounds", TGT),
     {KEY("plan.bounds.amplitude", K_REALS, plan.bounds[0]), .flags = TGT, .count = 2, GE(0),
      .check = check_amplitude, .angle = ANGLE_ALL},

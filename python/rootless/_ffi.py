@@ -63,6 +63,9 @@ typedef struct rr_PlanResult {
   double peak_torque;
   double peak_torque_time;
   int peak_torque_joint;
+  int segments;
+  char guess[16];
+  rr_GaitParams guess_gait;
 } rr_PlanResult;
 void rr_plan_result_free(rr_PlanResult *r);
 typedef struct rr_PlanProgress {
