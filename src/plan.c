@@ -16,7 +16,7 @@ rr_PlanOptions rr_default_plan_options(void) {
   o.horizon = 10.0;
   o.horizon_bounds[0] = 1.0;
   o.horizon_bounds[1] = 30.0;
-  o.segments = 10;
+  o.segments = RR_PLAN_SEGMENTS_AUTO;
   o.mode = RR_PLAN_CONSTANT;
   o.objective = RR_OBJECTIVE_EFFORT;
   o.terminal = RR_TERMINAL_EQUALITY;
@@ -45,6 +45,16 @@ rr_PlanOptions rr_default_plan_options(void) {
   return o;
 }
 
+int rr_plan_auto_segments(const rr_PlanOptions *o) {
+  /* a schedule's nodes and the torque limit's checks sit on the segment
+   * boundaries: as many as before auto was the default */
+  if (o->mode == RR_PLAN_SCHEDULE || o->torque_limit > 0) return RR_PLAN_AUTO_SCHEDULE_SEGMENTS;
+  double T = o->objective == RR_OBJECTIVE_TIME ? o->horizon_bounds[1] : o->horizon;
+  if (!(T > RR_PLAN_AUTO_SINGLE_HORIZON)) return 1;
+  double S = ceil(T / RR_PLAN_AUTO_SINGLE_HORIZON);
+  return S < 1000 ? (int)S : 1000;
+}
+
 rr_Target rr_default_target(void) {
   rr_Target t;
   t.pose[0] = t.pose[1] = t.pose[2] = NAN;
@@ -65,8 +75,9 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
   static const char *names[4] = {"amplitude", "frequency", "phase_lag", "offset"};
   static const char *comp[3] = {"x", "y", "phi"};
   if (!(o->horizon > 0) || !isfinite(o->horizon)) FAIL("plan.horizon: must be a finite time > 0 s");
-  if (o->segments < 1 || o->segments > 1000) FAIL("plan.segments: must be in [1, 1000]");
-  if (o->nodes != 0 && (o->mode != RR_PLAN_SCHEDULE || o->segments != 1) && o->nodes != o->segments + 1)
+  if (o->segments < 0 || o->segments > 1000) FAIL("plan.segments: must be auto or in [1, 1000]");
+  const int S = o->segments == RR_PLAN_SEGMENTS_AUTO ? rr_plan_auto_segments(o) : o->segments;
+  if (o->nodes != 0 && (o->mode != RR_PLAN_SCHEDULE || S != 1) && o->nodes != S + 1)
     FAIL("plan.nodes: a schedule has plan.segments + 1 nodes unless plan.segments is 1");
   if (o->nodes < 0 || o->nodes == 1 || o->nodes > 1000) FAIL("plan.nodes: must be 0 (automatic) or in [2, 1000]");
   for (int k = 0; k < 4; k++)
@@ -87,6 +98,7 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
            o->horizon_bounds[1]);
   }
   if (o->starts < 1 || o->starts > 256) FAIL("plan.starts: must be in [1, 256]");
+  if (o->guess < RR_GUESS_AUTO || o->guess > RR_GUESS_PROBLEM) FAIL("plan.guess: must be auto, map or problem");
   if (!(o->rtol >= RR_RTOL_MIN && o->rtol <= RR_RTOL_MAX))
     FAIL("plan.rtol: must be in [%g, %g], got %.15g", RR_RTOL_MIN, RR_RTOL_MAX, o->rtol);
   if (!(o->atol >= RR_ATOL_MIN && o->atol <= RR_ATOL_MAX))
@@ -130,7 +142,13 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
   err[0] = '\0';
   rr_Status st = rr_plan_options_check(opt, &prob->target, err, errlen);
   if (st != RR_OK) return st;
+  /* plan.segments auto, resolved once: every layer below sees a count */
+  rr_PlanOptions resolved = *opt;
+  if (resolved.segments == RR_PLAN_SEGMENTS_AUTO) resolved.segments = rr_plan_auto_segments(opt);
   if (strcmp(opt->solver, "ipopt") != 0)
-    return rr__plan_nlopt(prob, opt, cb, user, interrupt, out, err, errlen);
-  return rr__plan_ipopt(prob, opt, cb, user, interrupt, out, err, errlen);
+    st = rr__plan_nlopt(prob, &resolved, cb, user, interrupt, out, err, errlen);
+  else
+    st = rr__plan_ipopt(prob, &resolved, cb, user, interrupt, out, err, errlen);
+  out->segments = resolved.segments;
+  return st;
 }

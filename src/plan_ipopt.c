@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "plan_guess.h"
 #include "plan_impl.h"
 #include "schedule_impl.h"
 #include "plan_newton.h"
@@ -91,7 +92,7 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
 /* --- one start with Ipopt ---------------------------------------------------------------------- */
 
 static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
+                             const rr__PlanGuesses *guesses, rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
                              const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
                              char *err, size_t errlen) {
   const int n = rr_shooting_nvar(sh);
@@ -105,13 +106,16 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     free(z);
     return RR_ERR_MEMORY;
   }
+  const char *source = "warm";
   if (k == 0 && prob->warm_params) {
     params = prob->warm_params;
     nnodes = prob->warm_nnodes;
     if (prob->warm_horizon > 0 && opt->objective == RR_OBJECTIVE_TIME) T = prob->warm_horizon;
   } else {
-    rr__plan_guess(prob, opt, k, &guess);
+    rr__plan_guess_start(guesses, prob, opt, k, &guess, &source);
   }
+  snprintf(r->guess, sizeof r->guess, "%s", source);
+  r->guess_gait = params[0];
   rr_Status st = rr_shooting_guess(sh, params, nnodes, T, z);
   r->start = k;
   if (st != RR_OK) {
@@ -219,20 +223,32 @@ typedef struct StartCtx {
   const rr_PlanOptions *opt;
   const volatile sig_atomic_t *interrupt;
   int threads;
+  const rr__PlanGuesses *guesses; /* the global first guess (plan_guess.c) */
 } StartCtx;
 
+/* one start's context with its progress callback (rr__PlanSolveFn's ctx) */
+typedef struct SolveCtx {
+  const StartCtx *c;
+  rr_PlanCallback cb;
+  void *user;
+} SolveCtx;
+
 /* one start, with its own transcription: the unit a worker process runs */
-static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr_PlanResult *r) {
-  const StartCtx *c = vctx;
+/* one start from guess k of prob, with its own transcription */
+static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             int k, rr_PlanResult *r) {
+  const SolveCtx *sc = vctx;
+  const StartCtx *c = sc->c;
   char err[512] = "";
   r->jacobian_check = -1;
-  rr_Shooting *sh = rr_shooting_create(c->prob, c->opt, c->threads, err, sizeof err);
+  rr_Shooting *sh = rr_shooting_create(prob, opt, c->threads, err, sizeof err);
   if (!sh) {
     snprintf(r->message, sizeof r->message, "%s", err[0] ? err : "out of memory");
     return RR_ERR_MEMORY;
   }
   rr_shooting_set_interrupt(sh, c->interrupt);
-  rr_Status st = ipopt_start(c->prob, c->opt, sh, k, cb, user, c->interrupt, r, err, sizeof err);
+  rr_Status st = ipopt_start(prob, opt, c->guesses, sh, k, sc->cb, sc->user, c->interrupt, r, err,
+                             sizeof err);
   if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
   rr_ShootingWork w;
   rr_shooting_work(sh, &w);
@@ -240,6 +256,16 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
   r->rhs_evaluations += w.rhs_evaluations;
   rr_shooting_destroy(sh);
   return st;
+}
+
+/* one start: the unit a worker process runs; from a map guess, reach
+ * first, then minimize (plan_guess.c) */
+static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr_PlanResult *r) {
+  const StartCtx *c = vctx;
+  SolveCtx sc = {c, cb, user};
+  if (rr__plan_reach_first_applies(c->guesses, c->prob, c->opt, k))
+    return rr__plan_reach_first(solve_start, &sc, c->prob, c->opt, k, c->interrupt, r);
+  return solve_start(&sc, c->prob, c->opt, k, r);
 }
 
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
@@ -255,9 +281,21 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
    * allow (MUMPS is not thread-safe), else one after another here */
   int cores = rr__plan_threads(opt);
   int workers = opt->starts > 1 && cores > 1 ? (opt->starts < cores ? opt->starts : cores) : 1;
-  StartCtx ctx = {prob, opt, interrupt, workers > 1 ? 1 : cores};
-  rr_PlanResult *res = calloc((size_t)opt->starts, sizeof *res);
-  rr_Status *sts = calloc((size_t)opt->starts, sizeof *sts);
+  /* --- the global first guess (plan_guess.c): where the starts begin, or
+   * the verdict that the target is beyond reach ----------------------------- */
+  rr__PlanGuesses guesses;
+  st = rr__plan_guesses(prob, opt, interrupt, &guesses, err, (int)errlen);
+  if (st != RR_OK) return st;
+  if (guesses.beyond_reach) {
+    st = rr__plan_beyond_reach(prob, opt, &guesses, interrupt, out, err, (int)errlen);
+    out->wall_time = rr__plan_wall() - t0;
+    return st;
+  }
+  /* ---------------------------------------------------------------------------- */
+  StartCtx ctx = {prob, opt, interrupt, workers > 1 ? 1 : cores, &guesses};
+  const int most = rr__plan_guess_fallbacks(&guesses, opt); /* plan_guess.c */
+  rr_PlanResult *res = calloc((size_t)most, sizeof *res);
+  rr_Status *sts = calloc((size_t)most, sizeof *sts);
   if (!res || !sts) {
     free(res);
     free(sts);
@@ -277,6 +315,15 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
       }
     }
   }
+  /* the map's further guesses, one at a time, while none has reached */
+  int reached = 0;
+  for (int k = 0; k < ran; k++) reached |= sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
+  for (int k = ran; k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
+    res[k].jacobian_check = -1;
+    sts[k] = run_start(&ctx, k, cb, user, &res[k]);
+    ran = k + 1;
+    reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
+  }
   /* the best verified result; the work of every start counts */
   int best = -1;
   double sims = 0, jc = -1;
@@ -295,15 +342,15 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     if (best < 0 || rr__plan_better(&res[k], &res[best])) best = k;
   }
   if (best >= 0) rr__plan_take(out, &res[best]);
-  for (int k = 0; k < opt->starts; k++) rr_plan_result_free(&res[k]);
+  for (int k = 0; k < most; k++) rr_plan_result_free(&res[k]);
   free(res);
   free(sts);
   if (best < 0) return st != RR_OK ? st : RR_ERR_SOLVER;
   if (st == RR_ERR_INPUT) return st;
   out->jacobian_check = jc;
   out->starts = ran;
-  out->simulations = sims;
-  out->rhs_evaluations = rhs;
+  out->simulations = sims + guesses.simulations;
+  out->rhs_evaluations = rhs + guesses.rhs_evaluations;
   out->wall_time = rr__plan_wall() - t0;
   return st;
 }

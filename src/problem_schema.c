@@ -69,6 +69,7 @@ _Static_assert(sizeof(rr_TargetPoint) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_PlanMode) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Objective) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Terminal) == sizeof(int), "enum size");
+_Static_assert(sizeof(rr_PlanGuess) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Expect) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_LibraryKind) == sizeof(int), "enum size");
 _Static_assert(sizeof(rr_Derivatives) == sizeof(int), "enum size");
@@ -98,6 +99,10 @@ static const Name OBJECTIVE_NAMES[] = {{"effort", RR_OBJECTIVE_EFFORT},
                                        {"time", RR_OBJECTIVE_TIME},
                                        {"none", RR_OBJECTIVE_NONE},
                                        {NULL, 0}};
+static const Name GUESS_NAMES[] = {{"auto", RR_GUESS_AUTO},
+                                   {"map", RR_GUESS_MAP},
+                                   {"problem", RR_GUESS_PROBLEM},
+                                   {NULL, 0}};
 static const Name TERMINAL_NAMES[] = {{"equality", RR_TERMINAL_EQUALITY},
                                       {"box", RR_TERMINAL_BOX},
                                       {NULL, 0}};
@@ -272,12 +277,17 @@ const Key rr__schema[] = {
     {KEY("plan.horizon", K_REAL, plan.horizon), .flags = TGT, GT(0)},
     {KEY("plan.horizon_bounds", K_REALS, plan.horizon_bounds), .flags = TGT, .count = 2, GT(0),
      .check = check_horizon_bounds},
-    {KEY("plan.segments", K_INT, plan.segments), .flags = TGT, GE(1), LE(1000)},
+    {KEY("plan.segments", K_INT, plan.segments), .flags = TGT, GE(1), LE(1000), .word = "auto",
+     .word_value = RR_PLAN_SEGMENTS_AUTO},
     {KEY("plan.nodes", K_INT, plan.nodes), .flags = TGT, GE(0), LE(1000)},
     {KEY("plan.mode", K_ENUM, plan.mode), .flags = TGT, .names = MODE_NAMES},
     {KEY("plan.objective", K_ENUM, plan.objective), .flags = TGT, .names = OBJECTIVE_NAMES,
      .check = check_objective},
     {KEY("plan.terminal", K_ENUM, plan.terminal), .flags = TGT, .names = TERMINAL_NAMES},
+    /* not TGT, as plan.newton: where a start begins, not what is solved (an
+     * entry is a verified plan either way), and a targets library stored
+     * before the key existed must still open with its hash */
+    {KEY("plan.guess", K_ENUM, plan.guess), .names = GUESS_NAMES},
     SECTION("plan.bounds", TGT),
     {KEY("plan.bounds.amplitude", K_REALS, plan.bounds[0]), .flags = TGT, .count = 2, GE(0),
      .check = check_amplitude, .angle = ANGLE_ALL},

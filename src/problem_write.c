@@ -124,7 +124,10 @@ static void put_value(Text *t, const rr_Problem *p, const Key *k) {
   int e = 0;
   switch (k->kind) {
     case K_SECTION: break;
-    case K_INT: snprintf(buf, sizeof buf, "%d", *(const int *)src), puts_text(t, buf); break;
+    case K_INT:
+      if (k->word && *(const int *)src == (int)k->word_value) puts_text(t, k->word); /* auto */
+      else snprintf(buf, sizeof buf, "%d", *(const int *)src), puts_text(t, buf);
+      break;
     case K_LONG: snprintf(buf, sizeof buf, "%ld", *(const long *)src), puts_text(t, buf); break;
     case K_REAL: put_real(t, k, *(const double *)src); break;
     case K_REALS:
