@@ -290,7 +290,7 @@ static rr_Status start_point(Ctx *c) {
   rr_Status st = rr_initial_state(c->prob->model, &g, 0.0, c->prob->head, c->prob->nominal_rates,
                                   c->y, NULL, 0);
   if (st == RR_OK) st = observe(c, &g, 0.0, frame, pt);
-  c->start[0] = pt[0], c->start[1] = pt[1];
+  if (st == RR_OK) c->start[0] = pt[0], c->start[1] = pt[1]; /* pt is unset on failure */
   return st;
 }
 
