@@ -61,7 +61,7 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) return st;
     have_own = st == RR_OK;
     if (have_own && own.gap <= RR_GUESS_NEAR * g->length) return RR_OK;
-    st = RR_OK;
+    /* any other failure of the own gait: the map below decides (st is reassigned) */
   }
 
   rr__GaitMap map;
