@@ -9,6 +9,7 @@
 #include "plan_guess.h"
 #include "plan_impl.h"
 #include "rootless/dynamics.h"
+#include "rr_math.h"
 
 /* the target's distance from where its point starts (m); 0 when x or y is free */
 static rr_Status target_distance(const rr_PlanProblem *prob, double *dist) {
@@ -46,6 +47,7 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
                            const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
                            int errlen) {
   memset(g, 0, sizeof *g);
+  g->own_heading = NAN;
   g->length = rr__gait_map_robot_length(prob->model);
   if (opt->guess == RR_GUESS_PROBLEM || prob->warm_params) return RR_OK;
   rr_Status st = target_distance(prob, &g->distance);
@@ -60,6 +62,7 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
                             &g->simulations, &g->rhs_evaluations, e, (int)sizeof e);
     if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) return st;
     have_own = st == RR_OK;
+    if (have_own) g->own_heading = own.end[2];
     if (have_own && own.gap <= RR_GUESS_NEAR * g->length) return RR_OK;
     /* any other failure of the own gait: the map below decides (st is reassigned) */
   }
@@ -106,11 +109,20 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
   for (int i = 0; i < n; i++) {
     g->gait[i] = c[i].gait;
     g->gap[i] = c[i].gap;
+    g->heading[i] = c[i].end[2];
     snprintf(g->source[i], sizeof g->source[i], "%s", c[i].exact == 2 ? "problem" : "map");
   }
   g->n = n;
   g->beyond_reach = g->distance > RR_MAP_REACH_FACTOR * g->best_reach + g->length;
   return RR_OK;
+}
+
+void rr__plan_guess_aim(const rr__PlanGuesses *g, int k, rr_PlanProblem *prob) {
+  double *t = &prob->target.pose[2];
+  if (!g || isnan(*t) || (k == 0 && prob->warm_params)) return;
+  /* start k's guess: the k-th; without guesses, start 0 is the problem's gait */
+  const double h = k < g->n ? g->heading[k] : g->n == 0 && k == 0 ? g->own_heading : NAN;
+  if (isfinite(h)) *t += 2.0 * RR_PI * round((h - *t) / (2.0 * RR_PI));
 }
 
 void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,

@@ -38,6 +38,8 @@ typedef struct rr__PlanGuesses {
   rr_GaitParams gait[RR_GUESS_MAX];   /* (n) */
   char source[RR_GUESS_MAX][16];      /* (n) "map" or "problem" */
   double gap[RR_GUESS_MAX];           /* (n) end distance from the target (pose metric) */
+  double heading[RR_GUESS_MAX];       /* (n) the simulated end heading phi_1, unwrapped (rad) */
+  double own_heading;                 /* the problem's own gait's, when simulated; else NaN */
   int used_map;
   int beyond_reach;                   /* the map says no gait gets there in the horizon */
   int screened;                       /* ... and its screen alone said so */
@@ -52,6 +54,15 @@ typedef struct rr__PlanGuesses {
 rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                            const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
                            int errlen);
+
+/* The target start k aims at: prob's, its heading (when imposed) moved by
+ * the whole turns that bring it nearest the end heading of start k's guess
+ * (when that guess was simulated). The heading is an angle: the
+ * verification accepts it modulo 2 pi (rr__plan_errors), and so do the
+ * NLopt baselines, but the transcription's terminal row is the unwrapped
+ * phi_1, so a gait that turns a full circle on its way would otherwise be
+ * pulled back by 2 pi. */
+void rr__plan_guess_aim(const rr__PlanGuesses *g, int k, rr_PlanProblem *prob);
 
 /* Start k's gait: the k-th guess, then rr__plan_guess's spread; *source
  * gets what it is ("map", "problem", "spread"). Not for a warm start's k = 0. */

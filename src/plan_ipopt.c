@@ -263,9 +263,11 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
 static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr_PlanResult *r) {
   const StartCtx *c = vctx;
   SolveCtx sc = {c, cb, user};
-  if (rr__plan_reach_first_applies(c->guesses, c->prob, c->opt, k))
-    return rr__plan_reach_first(solve_start, &sc, c->prob, c->opt, k, c->interrupt, r);
-  return solve_start(&sc, c->prob, c->opt, k, r);
+  rr_PlanProblem aimed = *c->prob;
+  rr__plan_guess_aim(c->guesses, k, &aimed);
+  if (rr__plan_reach_first_applies(c->guesses, &aimed, c->opt, k))
+    return rr__plan_reach_first(solve_start, &sc, &aimed, c->opt, k, c->interrupt, r);
+  return solve_start(&sc, &aimed, c->opt, k, r);
 }
 
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,

@@ -14,6 +14,8 @@
 #include "rootless/plan.h"
 #include "test_util.h"
 
+#define RR_PI_TEST 3.14159265358979323846
+
 /* the small rod of test_util.h, joints prescribed: 0.5 m long */
 static rr_Model *rod(void) {
   char err[256];
@@ -189,12 +191,43 @@ static void test_single_and_multiple_shooting_agree(void **state) {
   rr_model_destroy(m);
 }
 
+/* A gait that turns the rod by more than pi on its way, and the target its
+ * end pose with the heading given as the wrapped angle in (-pi, pi]: the
+ * same pose, and the verification accepts it. The planner aims at
+ * the copy of the heading nearest the end of its simulated guess (here the
+ * problem's own gait, exact), so the start is already on the target; aimed
+ * at the wrapped value, Ipopt would have to unwind a whole turn. */
+static void test_heading_modulo_two_pi(void **state) {
+  (void)state;
+  rr_Model *m = rod();
+  rr_PlanProblem p = problem(m);
+  const double T = 10.0;
+  p.gait = (rr_GaitParams){0.6, 10.0, -1.0, 0.2};
+  double pose[3];
+  end_pose(&p, &p.gait, T, pose);
+  assert_true(fabs(pose[2]) > RR_PI_TEST + 0.5); /* it turns more than half a turn */
+  assert_true(hypot(pose[0], pose[1]) > 0.5);    /* a body length or more away */
+  p.target.pose[0] = pose[0];
+  p.target.pose[1] = pose[1];
+  p.target.pose[2] = remainder(pose[2], 2.0 * RR_PI_TEST); /* in (-pi, pi] */
+  char err[512];
+  rr_PlanResult r;
+  rr_PlanOptions o = options(T);
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_int_equal(r.status, RR_PLAN_REACHED);
+  assert_true(r.iterations <= 2);
+  assert_true(fabs(r.reached[2] - pose[2]) < 0.1); /* the whole turn kept */
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_map_reaches_where_problem_gait_does_not),
       cmocka_unit_test(test_beyond_reach),
       cmocka_unit_test(test_segments_auto),
       cmocka_unit_test(test_single_and_multiple_shooting_agree),
+      cmocka_unit_test(test_heading_modulo_two_pi),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
