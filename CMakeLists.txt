@@ -103,6 +103,7 @@ add_library(rootless
   src/plan_guess.c
   src/plan_ipopt.c
   src/plan_newton.c
+  src/plan_homotopy.c
   src/plan_starts.c
   src/replay.c
   src/pool.c

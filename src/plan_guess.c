@@ -224,6 +224,9 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     rr_PlanOptions polish;
     rr_SolverOption *polish_items = capped(opt, RR_GUESS_POLISH_ITER, &polish);
     if (!polish_items) return RR_ERR_MEMORY;
+    /* no Gauss-Newton correction first: the start is feasible already, and a
+     * correction that lands at once would return it unminimized */
+    polish.newton = 0;
     st = solve(ctx, &warm, &polish, 0, &second);
     free(polish_items);
     if (st == RR_OK && second.status == RR_PLAN_REACHED) {

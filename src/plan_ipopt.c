@@ -142,10 +142,15 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   /* a warm start, or any first start without an objective: Gauss-Newton
    * onto the constraints first (plan_newton.c) */
   char newton[300] = "";
-  if (k == 0 && opt->newton && (prob->warm_params || opt->objective == RR_OBJECTIVE_NONE)) {
-    int steps = prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
-    int landed = rr__plan_newton_start(prob, opt, sh, z, 0, steps, fmin(viol, 1e-4), interrupt, r,
-                                       &st, newton, sizeof newton);
+  /* a simulated guess of the map in the reach phase: along a path of targets
+   * from where it ends (plan_homotopy.c), and Ipopt from as far as that got */
+  const int path = opt->newton && opt->objective == RR_OBJECTIVE_NONE && guesses &&
+                   guesses->used_map && k < guesses->n && !(k == 0 && prob->warm_params);
+  if (path || (k == 0 && opt->newton && (prob->warm_params || opt->objective == RR_OBJECTIVE_NONE))) {
+    int steps = path ? RR_PLAN_PATH_STEPS : prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
+    const double rho = guesses ? guesses->length / sqrt(12.0) : 0;
+    int landed = rr__plan_newton_start(prob, opt, sh, z, path, steps, fmin(viol, 1e-4), path, rho,
+                                       interrupt, r, &st, newton, sizeof newton);
     if (landed || st != RR_OK) {
       free(z);
       return st;

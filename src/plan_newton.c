@@ -211,7 +211,7 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
 }
 
 int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
-                         double *z0, int keep, int maxit, double tol,
+                         double *z0, int keep, int maxit, double tol, int path, double rho,
                          const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st,
                          char *why, size_t whylen) {
   const int n = rr_shooting_nvar(sh);
@@ -220,7 +220,8 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   if (!z) return 0;
   memcpy(z, z0, (size_t)n * sizeof(double));
   rr__NewtonOutcome nw;
-  *st = rr__plan_newton(sh, tol, maxit, z, &nw);
+  *st = path ? rr__plan_homotopy(sh, rho, tol, maxit, z, &nw)
+                      : rr__plan_newton(sh, tol, maxit, z, &nw);
   if (*st == RR_OK && !nw.converged && keep && nw.iterations > 0)
     memcpy(z0, z, (size_t)n * sizeof(double)); /* the full solve from the best iterate */
   if (*st != RR_OK || !nw.converged) {
@@ -251,11 +252,15 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   r->iterations = nw.iterations;
   r->solver_objective = r->objective;
   r->status = RR_PLAN_REACHED;
+  char along[96] = "";
+  if (path && nw.stages > 1)
+    snprintf(along, sizeof along, " along a path of %d target%s from where it ended", nw.stages,
+             nw.stages == 1 ? "" : "s");
   snprintf(r->message, sizeof r->message,
            "verified within the tolerance: the %s corrected onto the constraints by %d "
-           "Gauss-Newton step%s (%s; plan.newton: false for Ipopt alone)",
+           "Gauss-Newton step%s%s (%s; plan.newton: false for Ipopt alone)",
            prob->warm_params ? "warm start" : "initial guess", nw.iterations,
-           nw.iterations == 1 ? "" : "s",
+           nw.iterations == 1 ? "" : "s", along,
            opt->objective == RR_OBJECTIVE_NONE ? "no objective" : "the objective not minimized further");
   return 1;
 }

@@ -8,6 +8,8 @@ typedef struct rr__NewtonOutcome {
   int converged;    /* every constraint within tol at z */
   int iterations;   /* steps taken */
   double violation; /* the worst constraint violation at the last accepted iterate */
+  int stages;       /* rr__plan_homotopy: the targets of its path reached */
+  double lambda;    /* ... and how far along the path (1: the target) */
   char why[256];    /* why it did not converge */
 } rr__NewtonOutcome;
 
@@ -18,19 +20,33 @@ typedef struct rr__NewtonOutcome {
  * or RR_ERR_MEMORY otherwise. */
 rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out);
 
+/* Continuation in the target (plan_homotopy.c): from z (n; updated: the
+ * converged point, else the last stage reached), the target walked from
+ * where z's gait ends to sh's target in stages (the first the whole way,
+ * halved while they fail; the pose metric, heading weighted by rho (m/rad)), each corrected by
+ * rr__plan_newton; the last to tol, at most budget steps in all. sh's
+ * target is restored before it returns. RR_OK whether or not it converged
+ * (out says); RR_ERR_INTERRUPTED or RR_ERR_MEMORY otherwise. */
+rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
+                            double *z, rr__NewtonOutcome *out);
+
+/* Gauss-Newton steps the path from a map guess may take in all. */
+#define RR_PLAN_PATH_STEPS 30
+
 /* Steps a warm start may take before the full solve takes over. */
 #define RR_PLAN_NEWTON_STEPS 6
 /* Steps from the problem's guess in a plan with objective none. */
 #define RR_PLAN_REACH_STEPS 10
 
 /* The start z0 (n), corrected by rr__plan_newton (at most maxit steps) to
- * tol and verified: 1 when r then holds a reached plan (status, gait,
+ * tol, or with path along rr__plan_homotopy's path of targets (heading
+ * weighted by rho), and verified: 1 when r then holds a reached plan (status, gait,
  * message; the work is counted by the caller from sh and by the
  * verification into r); 0 with why, for the full solve to take over from
  * z0, which with keep is replaced by the best iterate. *st: RR_OK, or
  * RR_ERR_INTERRUPTED / RR_ERR_MEMORY to stop. */
 int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
-                         double *z0, int keep, int maxit, double tol,
+                         double *z0, int keep, int maxit, double tol, int path, double rho,
                          const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st,
                          char *why, size_t whylen);
 

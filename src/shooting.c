@@ -202,6 +202,16 @@ int rr_shooting_ngait(const rr_Shooting *sh) { return sh->is0; }
 const char *rr_shooting_error(const rr_Shooting *sh) { return sh->err; }
 void rr_shooting_work(const rr_Shooting *sh, rr_ShootingWork *w) { *w = sh->work; }
 
+int rr_shooting_terminal(const rr_Shooting *sh, int *first, int comp[3]) {
+  *first = sh->r_term;
+  for (int a = 0; a < sh->nterm; a++) comp[a] = sh->term[a];
+  return sh->nterm;
+}
+
+void rr_shooting_set_target(rr_Shooting *sh, const double pose[3]) {
+  for (int a = 0; a < sh->nterm; a++) sh->prob.target.pose[sh->term[a]] = pose[sh->term[a]];
+}
+
 /* --- the finite-difference baseline ------------------------------------------------
  * Central differences of plain integrations, h = rtol^(1/3) max(1, |z_j|):
  * the step that balances the truncation error (h^2) against the

@@ -75,6 +75,14 @@ rr_Status rr_shooting_jacobian(rr_Shooting *sh, const double *z, double *values)
 void rr_shooting_decode(const rr_Shooting *sh, const double *z, rr_GaitParams *params,
                         double *times, double *phases, int *nnodes, double *T);
 
+/* The terminal rows: the constrained pose components comp[0..n-1] (0 x,
+ * 1 y, 2 phi_1, of the target point), component comp[a] in row first + a of
+ * g; returns n. */
+int rr_shooting_terminal(const rr_Shooting *sh, int *first, int comp[3]);
+/* Move the target of the constrained components to pose (free ones are
+ * ignored): the terminal rows' bounds from now on. */
+void rr_shooting_set_target(rr_Shooting *sh, const double pose[3]);
+
 void rr_shooting_work(const rr_Shooting *sh, rr_ShootingWork *w);
 const char *rr_shooting_error(const rr_Shooting *sh);
 

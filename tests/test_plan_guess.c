@@ -13,6 +13,8 @@
 #include "rootless/dynamics.h"
 #include "rootless/plan.h"
 #include "test_util.h"
+#include "plan_newton.h"
+#include "shooting.h"
 
 #define RR_PI_TEST 3.14159265358979323846
 
@@ -221,6 +223,52 @@ static void test_heading_modulo_two_pi(void **state) {
   rr_model_destroy(m);
 }
 
+/* Continuation in the target (src/plan_homotopy.c): from a gait whose end
+ * is over a metre from the target, Gauss-Newton steps aimed at the target
+ * itself stall, while the same steps along a path of targets from the
+ * gait's own end get there; the transcription's target is restored. */
+static void test_path_of_targets(void **state) {
+  (void)state;
+  rr_Model *m = rod();
+  rr_PlanProblem p = problem(m);
+  const double T = 8.0;
+  const rr_GaitParams to = {0.6, 10.0, -1.2, 0.05}, from = {0.4, 12.0, -2.8, 0.2};
+  double goal[3], start[3];
+  end_pose(&p, &to, T, goal);
+  end_pose(&p, &from, T, start);
+  assert_true(hypot(goal[0] - start[0], goal[1] - start[1]) > 1.0);
+  p.target.pose[0] = goal[0];
+  p.target.pose[1] = goal[1];
+  rr_PlanOptions o = options(T);
+  char err[256];
+  rr_Shooting *sh = rr_shooting_create(&p, &o, 1, err, sizeof err);
+  assert_non_null(sh);
+  const int n = rr_shooting_nvar(sh), mc = rr_shooting_ncon(sh);
+  double *z0 = malloc((size_t)n * sizeof(double)), *z = malloc((size_t)n * sizeof(double));
+  double *b = malloc((size_t)(2 * n + 2 * mc) * sizeof(double));
+  assert_int_equal(rr_shooting_guess(sh, &from, 1, T, z0), RR_OK);
+  rr__NewtonOutcome out;
+  memcpy(z, z0, (size_t)n * sizeof(double));
+  assert_int_equal(rr__plan_newton(sh, 1e-4, RR_PLAN_PATH_STEPS, z, &out), RR_OK);
+  assert_false(out.converged);
+  memcpy(z, z0, (size_t)n * sizeof(double));
+  const double L = 0.5;
+  assert_int_equal(rr__plan_homotopy(sh, L / sqrt(12.0), 1e-4, RR_PLAN_PATH_STEPS, z, &out), RR_OK);
+  assert_true(out.converged);
+  assert_true(out.stages > 1);
+  assert_true(out.lambda == 1.0);
+  double *g = b, *gl = g + mc, *gu = gl + mc, *zl = gu + mc, *zu = zl + n;
+  rr_shooting_bounds(sh, zl, zu, gl, gu);
+  int first, comp[3];
+  assert_int_equal(rr_shooting_terminal(sh, &first, comp), 2);
+  assert_true(gl[first] == goal[0] && gl[first + 1] == goal[1]); /* restored */
+  assert_int_equal(rr_shooting_constraints(sh, z, g), RR_OK);
+  assert_true(hypot(g[first] - goal[0], g[first + 1] - goal[1]) < 2e-4);
+  free(z0), free(z), free(b);
+  rr_shooting_destroy(sh);
+  rr_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_map_reaches_where_problem_gait_does_not),
@@ -228,6 +276,7 @@ int main(void) {
       cmocka_unit_test(test_segments_auto),
       cmocka_unit_test(test_single_and_multiple_shooting_agree),
       cmocka_unit_test(test_heading_modulo_two_pi),
+      cmocka_unit_test(test_path_of_targets),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
