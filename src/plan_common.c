@@ -113,6 +113,24 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   return RR_OK;
 }
 
+int rr__plan_verified(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanResult *r,
+                      const volatile sig_atomic_t *interrupt, const char *gait, const char *note,
+                      char *why, size_t whylen, rr_Status *st) {
+  char verr[512] = "";
+  *st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
+  if (*st == RR_OK) return 1;
+  if (*st == RR_ERR_INTERRUPTED) return 0;
+  *st = RR_OK;
+  if (!why) {
+    r->status = RR_PLAN_FAILED;
+    why = r->message;
+    whylen = sizeof r->message;
+  }
+  snprintf(why, whylen, "the verification run of the %s failed: %.*s%s%s%s", gait, note ? 280 : 400,
+           verr, note ? " (" : "", note ? note : "", note ? ")" : "");
+  return 0;
+}
+
 int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r) {
   return opt->torque_limit > 0 && r->peak_torque > opt->torque_limit * (1.0 + RR_PLAN_TORQUE_SLACK);
 }

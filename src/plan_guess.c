@@ -141,14 +141,8 @@ rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions
   r->guess_gait = r->params[0];
   r->simulations = g->simulations;
   r->rhs_evaluations = g->rhs_evaluations;
-  char verr[512] = "";
-  rr_Status st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
-  if (st == RR_ERR_INTERRUPTED) return st;
-  if (st != RR_OK) {
-    r->status = RR_PLAN_FAILED;
-    snprintf(r->message, sizeof r->message, "the verification run of the nearest gait failed: %.400s", verr);
-    return RR_OK;
-  }
+  rr_Status st;
+  if (!rr__plan_verified(prob, opt, r, interrupt, "nearest gait", NULL, NULL, 0, &st)) return st;
   (void)err, (void)errlen;
   r->status = RR_PLAN_NOT_REACHED;
   const double factor = RR_MAP_REACH_FACTOR;
@@ -232,12 +226,6 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     if (st != RR_OK) return st;
   }
   /* the first solve's gait, its objective verified as the plan defines it */
-  char verr[512] = "";
-  st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
-  if (st == RR_ERR_INTERRUPTED) return st;
-  if (st != RR_OK) {
-    r->status = RR_PLAN_FAILED;
-    snprintf(r->message, sizeof r->message, "the verification run of the returned gait failed: %.400s", verr);
-  }
-  return RR_OK;
+  rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);
+  return st;
 }

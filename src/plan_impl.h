@@ -19,6 +19,15 @@ rr_SimOptions rr__plan_sim_options(const rr_PlanProblem *prob, double rtol, doub
 rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr_PlanResult *r, const volatile sig_atomic_t *interrupt, char *err,
                           size_t errlen);
+/* rr__plan_verify, a failed run put in words: "the verification run of the
+ * GAIT failed: ERROR" (ERROR to 400 characters), then " (NOTE)" (ERROR to
+ * 280 then) unless note is NULL. With why NULL those words are r's verdict
+ * (r->status RR_PLAN_FAILED, r->message); else they go to why (whylen
+ * bytes) and r's status and message are left alone. 1 when the run
+ * succeeded; else 0 with *st RR_ERR_INTERRUPTED (nothing said) or RR_OK. */
+int rr__plan_verified(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanResult *r,
+                      const volatile sig_atomic_t *interrupt, const char *gait, const char *note,
+                      char *why, size_t whylen, rr_Status *st);
 /* does r's verified peak torque exceed plan.torque_limit (beyond the slack)? */
 int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r);
 /* position and heading errors of a reached pose (free components ignored) */

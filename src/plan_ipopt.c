@@ -170,14 +170,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   free(z);
   if (out.interrupted) return RR_ERR_INTERRUPTED;
 
-  char verr[512] = "";
-  st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
-  if (st == RR_ERR_INTERRUPTED) return st;
-  if (st != RR_OK) {
-    r->status = RR_PLAN_FAILED;
-    snprintf(r->message, sizeof r->message, "the verification run of the returned gait failed: %.400s", verr);
-    return RR_OK;
-  }
+  if (!rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st)) return st;
   int over = rr__plan_torque_exceeded(opt, r);
   if (rr__plan_within(prob, r) && !over) {
     r->status = RR_PLAN_REACHED;

@@ -233,13 +233,7 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   free(z);
   r->mode = opt->mode;
   r->phase0 = prob->phase0;
-  char verr[256] = "";
-  *st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
-  if (*st != RR_OK) {
-    snprintf(why, whylen, "the verification run failed: %.200s", verr);
-    if (*st != RR_ERR_INTERRUPTED) *st = RR_OK;
-    return 0;
-  }
+  if (!rr__plan_verified(prob, opt, r, interrupt, "corrected gait", NULL, why, whylen, st)) return 0;
   if (!rr__plan_within(prob, r) || rr__plan_torque_exceeded(opt, r)) {
     snprintf(why, whylen, "the corrected gait verified %.3g m and %.3g rad off%s", r->err_position,
              r->err_heading, rr__plan_torque_exceeded(opt, r) ? ", over the torque limit" : "");

@@ -350,7 +350,7 @@ static rr_Status fill_result(Cost *c, const Algorithm *a, nlopt_result res, rr_P
 
 /* verify r and set its status and message */
 static rr_Status judge(Cost *c, const Algorithm *a, rr_PlanResult *r) {
-  char verr[512] = "", what[160];
+  char what[160];
   snprintf(what, sizeof what, "NLopt %s: %s after %ld evaluations", a->name, r->solver_status,
            c->evals);
   if (!(c->best_f < PENALTY)) {
@@ -359,14 +359,9 @@ static rr_Status judge(Cost *c, const Algorithm *a, rr_PlanResult *r) {
              c->last_error);
     return RR_OK;
   }
-  rr_Status st = rr__plan_verify(c->prob, c->opt, r, c->interrupt, verr, sizeof verr);
-  if (st == RR_ERR_INTERRUPTED) return st;
-  if (st != RR_OK) {
-    r->status = RR_PLAN_FAILED;
-    snprintf(r->message, sizeof r->message,
-             "the verification run of the returned gait failed: %.280s (%s)", verr, what);
-    return RR_OK;
-  }
+  rr_Status st;
+  if (!rr__plan_verified(c->prob, c->opt, r, c->interrupt, "returned gait", what, NULL, 0, &st))
+    return st;
   if (rr__plan_within(c->prob, r)) {
     r->status = RR_PLAN_REACHED;
     snprintf(r->message, sizeof r->message, "verified within the tolerance (%s)", what);

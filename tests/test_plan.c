@@ -1,7 +1,8 @@
 /* test_plan.c: the planner: its whole constraint Jacobian and objective
  * gradient against central differences (every transcription variant), a
  * target it must reach (the end pose of a known gait, planned from another
- * guess), a target it cannot reach, and the result file round trip. */
+ * guess), a target it cannot reach, the verdict on a gait whose verification
+ * run fails, and the result file round trip. */
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -14,6 +15,7 @@
 #include "rootless/dynamics.h"
 #include "rootless/plan.h"
 #include "rootless/result.h"
+#include "plan_impl.h"
 #include "test_util.h"
 
 /* the small robot of test_util.h with soft, damped joints */
@@ -365,6 +367,61 @@ static void test_unreachable(void **state) {
   rr_model_destroy(m);
 }
 
+/* rr__plan_verified: a verification run that fails (three steps allowed)
+ * is r's verdict "failed" with the words every planner uses, or only words
+ * in the caller's buffer; a run that succeeds says nothing */
+static void test_verification_verdict(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  rr_SimOptions few = rr_default_sim_options();
+  few.max_steps = 3;
+  p.sim = &few;
+  rr_PlanResult r;
+  memset(&r, 0, sizeof r);
+  assert_true(rr__plan_result_alloc(&r, 1));
+  r.params[0] = p.gait;
+  r.phases[0] = r.phase0 = p.phase0;
+  r.horizon = o.horizon;
+  r.mode = RR_PLAN_CONSTANT;
+  const char *words = "the verification run of the returned gait failed: ";
+  rr_Status st = RR_ERR_SOLVER;
+  r.status = RR_PLAN_REACHED;
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "returned gait", NULL, NULL, 0, &st), 0);
+  assert_int_equal(st, RR_OK);
+  assert_int_equal(r.status, RR_PLAN_FAILED);
+  assert_int_equal(strncmp(r.message, words, strlen(words)), 0);
+  assert_true(strlen(r.message) > strlen(words));
+  char plain[512];
+  snprintf(plain, sizeof plain, "%s", r.message);
+  /* a note follows the error in parentheses */
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "returned gait", "NLopt x", NULL, 0, &st), 0);
+  size_t n = strlen(r.message);
+  assert_true(n > 10 && strcmp(r.message + n - 10, " (NLopt x)") == 0);
+  assert_int_equal(strncmp(r.message, plain, strlen(plain)), 0); /* the same words before it */
+  assert_int_equal(n, strlen(plain) + 10);
+  /* words to a buffer of the caller's leave r's status and message alone */
+  char why[300] = "";
+  r.status = RR_PLAN_REACHED;
+  snprintf(r.message, sizeof r.message, "kept");
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "corrected gait", NULL, why, sizeof why, &st), 0);
+  assert_int_equal(st, RR_OK);
+  assert_int_equal(r.status, RR_PLAN_REACHED);
+  assert_string_equal(r.message, "kept");
+  assert_non_null(strstr(why, "the verification run of the corrected gait failed: "));
+  /* the integrator's default steps: verified, nothing said */
+  p.sim = NULL;
+  why[0] = '\0';
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "corrected gait", NULL, why, sizeof why, &st), 1);
+  assert_int_equal(st, RR_OK);
+  assert_string_equal(why, "");
+  assert_string_equal(r.message, "kept");
+  assert_true(isfinite(r.err_position) && r.simulations == 1.0);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
 static void test_bad_options(void **state) {
   (void)state;
   rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
@@ -448,7 +505,7 @@ int main(void) {
       cmocka_unit_test(test_unreachable),      cmocka_unit_test(test_bad_options),
       cmocka_unit_test(test_result_round_trip), cmocka_unit_test(test_warm_start_order),
       cmocka_unit_test(test_warm_newton), cmocka_unit_test(test_warm_newton_fallback),
-      cmocka_unit_test(test_reach_newton),
+      cmocka_unit_test(test_reach_newton), cmocka_unit_test(test_verification_verdict),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
