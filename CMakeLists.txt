@@ -80,6 +80,7 @@ add_library(rootless
   src/initial.c
   src/sim_options.c
   src/sim_cvodes.c
+  src/sim_tangent.c
   src/linsol_structured.c
   src/sundials_fast.c
   src/read_bounded.c
