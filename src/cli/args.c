@@ -104,8 +104,15 @@ int rr_cli_getopt(const char *cmd, int argc, char **argv, const struct option *o
   optind = 1;
   opterr = 0;
   for (;;) {
+    int at = optind;
     int c = getopt_long(argc, argv, "+:", opts, NULL);
-    int code;
+    int code = -1;
+    if (c == -1 && at < argc && optind == at + 1 && !strcmp(argv[at], "--")) {
+      /* "--" ends the options: all after it is positional (getopt, asked
+       * again, would hand the first of them back over and over) */
+      while (optind < argc && code < 0) code = on_arg(argv[optind++], user);
+      return code;
+    }
     if (c == -1) {
       if (optind >= argc) return -1;
       /* a positional argument, with options allowed after it */

@@ -84,8 +84,9 @@ int rr_cli_parse(const char *cmd, int argc, char **argv, const struct option *ex
 /* The one getopt loop every command's parsing goes through: options and
  * positional arguments in any order; on_opt gets each option (its val and
  * value), on_arg each positional; both return -1 to go on or an exit code
- * to return now. A missing value or an unknown option is reported here
- * ("option '--x' needs a value", "unknown option"), exit 2. */
+ * to return now; after "--" every argument is positional. A missing value
+ * or an unknown option is reported here ("option '--x' needs a value",
+ * "unknown option"), exit 2. */
 typedef int (*rr_ArgFn)(const char *arg, void *user);
 int rr_cli_getopt(const char *cmd, int argc, char **argv, const struct option *opts,
                   rr_OptionFn on_opt, rr_ArgFn on_arg, void *user);

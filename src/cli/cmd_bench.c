@@ -5,7 +5,7 @@
  * in the output directory. */
 #include <dirent.h>
 #include <errno.h>
-#include <getopt.h>
+#include <getopt.h> /* struct option */
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -81,6 +81,47 @@ static int int_arg(const char *opt, const char *s, int lo, int hi, int *out) {
   return 0;
 }
 
+/* the parse's state: what argv sets (rr_cli_getopt's user) */
+typedef struct Parse {
+  BenchArgs *a;
+  rr_Bench *b;
+} Parse;
+
+static int on_opt(int c, const char *arg, void *user) {
+  BenchArgs *a = ((Parse *)user)->a;
+  rr_Bench *b = ((Parse *)user)->b;
+  switch (c) {
+    case OPT_SOLVERS: a->solvers = arg; return -1;
+    case OPT_OUT: a->out = arg; return -1;
+    case OPT_SET: b->sets[b->nsets++] = arg; return -1;
+    case OPT_QUIET: b->quiet = 1; return -1;
+    case OPT_MODES: a->modes = arg; return -1;
+    case OPT_EFFORT_WEIGHT:
+      if (rr_cli_parse_double(arg, &b->effort_weight) != 0 || !(b->effort_weight > 0) ||
+          !isfinite(b->effort_weight)) {
+        rr_cli_error("bench", "--effort-weight: expected a number > 0, got '%s'", arg);
+        return RR_EXIT_INPUT;
+      }
+      return -1;
+    case OPT_HELP: usage(stdout); return RR_EXIT_OK;
+    case OPT_REPEAT: return int_arg("--repeat", arg, 1, 64, &a->repeat) ? RR_EXIT_INPUT : -1;
+    case OPT_JOBS: return int_arg("--jobs", arg, 1, 256, &a->jobs) ? RR_EXIT_INPUT : -1;
+    case OPT_TIMEOUT:
+      if (rr_cli_parse_double(arg, &a->timeout) != 0 || a->timeout < 0) {
+        rr_cli_error("bench", "--timeout: expected seconds >= 0, got '%s'", arg);
+        return RR_EXIT_INPUT;
+      }
+      return -1;
+    default: return RR_EXIT_INPUT; /* not reached: getopt knows only ours */
+  }
+}
+
+static int on_arg(const char *arg, void *user) {
+  BenchArgs *a = ((Parse *)user)->a;
+  a->inputs[a->ninputs++] = arg;
+  return -1;
+}
+
 /* parse argv into a and b (sets, quiet); -1 to go on, else the exit code */
 static int parse(int argc, char **argv, BenchArgs *a, rr_Bench *b) {
   static const struct option opts[] = {
@@ -96,115 +137,74 @@ static int parse(int argc, char **argv, BenchArgs *a, rr_Bench *b) {
   a->out = DEFAULT_OUT;
   b->effort_weight = RR_BENCH_EFFORT_WEIGHT;
   a->repeat = a->jobs = 1;
-  optind = 1;
-  opterr = 0;
-  for (;;) {
-    int c = getopt_long(argc, argv, ":", opts, NULL);
-    if (c == -1) break;
-    switch (c) {
-      case OPT_SOLVERS: a->solvers = optarg; break;
-      case OPT_OUT: a->out = optarg; break;
-      case OPT_SET: b->sets[b->nsets++] = optarg; break;
-      case OPT_QUIET: b->quiet = 1; break;
-      case OPT_MODES: a->modes = optarg; break;
-      case OPT_EFFORT_WEIGHT:
-        if (rr_cli_parse_double(optarg, &b->effort_weight) != 0 || !(b->effort_weight > 0) ||
-            !isfinite(b->effort_weight)) {
-          rr_cli_error("bench", "--effort-weight: expected a number > 0, got '%s'", optarg);
-          return RR_EXIT_INPUT;
-        }
-        break;
-      case OPT_HELP: usage(stdout); return RR_EXIT_OK;
-      case OPT_REPEAT:
-        if (int_arg("--repeat", optarg, 1, 64, &a->repeat)) return RR_EXIT_INPUT;
-        break;
-      case OPT_JOBS:
-        if (int_arg("--jobs", optarg, 1, 256, &a->jobs)) return RR_EXIT_INPUT;
-        break;
-      case OPT_TIMEOUT:
-        if (rr_cli_parse_double(optarg, &a->timeout) != 0 || a->timeout < 0) {
-          rr_cli_error("bench", "--timeout: expected seconds >= 0, got '%s'", optarg);
-          return RR_EXIT_INPUT;
-        }
-        break;
-      case ':':
-        rr_cli_error("bench", "option '%s' needs a value (see rootless bench --help)", argv[optind - 1]);
-        return RR_EXIT_INPUT;
-      default:
-        rr_cli_error("bench", "unknown option '%s' (see rootless bench --help)", argv[optind - 1]);
-        return RR_EXIT_INPUT;
-    }
-  }
-  for (int i = optind; i < argc; i++) a->inputs[a->ninputs++] = argv[i];
-  return -1;
+  Parse k = {a, b};
+  return rr_cli_getopt("bench", argc, argv, opts, on_opt, on_arg, &k);
 }
 
-/* --solvers into b->solvers, each checked by the planner's own option check;
- * an empty name (ipopt,,nlopt:cobyla or a trailing comma) or one given twice
- * is an error, not silently dropped */
-static int parse_solvers(const char *list, rr_Bench *b) {
-  char buf[1024], err[512];
-  if (strlen(list) >= sizeof buf) {
-    rr_cli_error("bench", "--solvers: the list is too long");
+/* Each comma-separated item of list, in place, to fn with its position k
+ * (from 1); a list of cap characters or more is refused ("OPT: the list is
+ * too long"). 0, or -1 at the first item fn refuses (fn says why). */
+typedef int (*ItemFn)(char *item, int k, const char *list, rr_Bench *b);
+static int each_item(const char *opt, const char *list, size_t cap, ItemFn fn, rr_Bench *b) {
+  char buf[1024];
+  if (strlen(list) >= cap || strlen(list) >= sizeof buf) {
+    rr_cli_error("bench", "%s: the list is too long", opt);
     return -1;
   }
   snprintf(buf, sizeof buf, "%s", list);
-  int k = 0;
+  int k = 1;
   for (char *next = buf, *t; next; k++) {
     t = next;
     next = strchr(t, ',');
     if (next) *next++ = '\0';
-    while (*t == ' ') t++;
-    for (size_t n = strlen(t); n > 0 && t[n - 1] == ' '; n--) t[n - 1] = '\0';
-    if (!*t) {
-      rr_cli_error("bench", "--solvers: solver %d of '%s' is empty", k + 1, list);
-      return -1;
-    }
-    rr_PlanOptions o = rr_default_plan_options();
-    if (strlen(t) >= sizeof o.solver || b->nsolvers == RR_BENCH_MAX_SOLVERS) {
-      rr_cli_error("bench", "--solvers: '%.40s' is too long, or too many solvers", t);
-      return -1;
-    }
-    snprintf(o.solver, sizeof o.solver, "%s", t);
-    if (rr_plan_options_check(&o, NULL, err, sizeof err) != RR_OK) {
-      rr_cli_error("bench", "--solvers: %s", err);
-      return -1;
-    }
-    for (int s = 0; s < b->nsolvers; s++)
-      if (!strcmp(b->solvers[s], t)) {
-        rr_cli_error("bench", "--solvers: '%s' given twice", t);
-        return -1;
-      }
-    snprintf(b->solvers[b->nsolvers++], sizeof b->solvers[0], "%s", t);
+    if (fn(t, k, list, b) != 0) return -1;
   }
   return 0;
 }
 
-/* --modes into b->modes: each known, none twice, none empty */
-static int parse_modes(const char *list, rr_Bench *b) {
-  char buf[256];
-  if (strlen(list) >= sizeof buf) {
-    rr_cli_error("bench", "--modes: the list is too long");
+/* one --solvers item into b->solvers, spaces around it dropped, checked by
+ * the planner's own option check; an empty name (ipopt,,nlopt:cobyla or a
+ * trailing comma) or one given twice is an error, not silently dropped */
+static int add_solver(char *t, int k, const char *list, rr_Bench *b) {
+  char err[512];
+  while (*t == ' ') t++;
+  for (size_t n = strlen(t); n > 0 && t[n - 1] == ' '; n--) t[n - 1] = '\0';
+  if (!*t) {
+    rr_cli_error("bench", "--solvers: solver %d of '%s' is empty", k, list);
     return -1;
   }
-  snprintf(buf, sizeof buf, "%s", list);
-  int k = 0;
-  for (char *next = buf, *t; next; k++) {
-    t = next;
-    next = strchr(t, ',');
-    if (next) *next++ = '\0';
-    int m = rr_bench_mode_parse(t);
-    if (m < 0) {
-      rr_cli_error("bench", "--modes: mode %d of '%s' is '%s'; expected reach or effort", k + 1, list, t);
+  rr_PlanOptions o = rr_default_plan_options();
+  if (strlen(t) >= sizeof o.solver || b->nsolvers == RR_BENCH_MAX_SOLVERS) {
+    rr_cli_error("bench", "--solvers: '%.40s' is too long, or too many solvers", t);
+    return -1;
+  }
+  snprintf(o.solver, sizeof o.solver, "%s", t);
+  if (rr_plan_options_check(&o, NULL, err, sizeof err) != RR_OK) {
+    rr_cli_error("bench", "--solvers: %s", err);
+    return -1;
+  }
+  for (int s = 0; s < b->nsolvers; s++)
+    if (!strcmp(b->solvers[s], t)) {
+      rr_cli_error("bench", "--solvers: '%s' given twice", t);
       return -1;
     }
-    for (int i = 0; i < b->nmodes; i++)
-      if (b->modes[i] == (rr_BenchMode)m) {
-        rr_cli_error("bench", "--modes: '%s' given twice", t);
-        return -1;
-      }
-    b->modes[b->nmodes++] = (rr_BenchMode)m;
+  snprintf(b->solvers[b->nsolvers++], sizeof b->solvers[0], "%s", t);
+  return 0;
+}
+
+/* one --modes item into b->modes: known, not given twice, not empty */
+static int add_mode(char *t, int k, const char *list, rr_Bench *b) {
+  int m = rr_bench_mode_parse(t);
+  if (m < 0) {
+    rr_cli_error("bench", "--modes: mode %d of '%s' is '%s'; expected reach or effort", k, list, t);
+    return -1;
   }
+  for (int i = 0; i < b->nmodes; i++)
+    if (b->modes[i] == (rr_BenchMode)m) {
+      rr_cli_error("bench", "--modes: '%s' given twice", t);
+      return -1;
+    }
+  b->modes[b->nmodes++] = (rr_BenchMode)m;
   return 0;
 }
 
@@ -505,7 +505,8 @@ int rr_cmd_bench(int argc, char **argv) {
   b.sets = calloc((size_t)argc + 1, sizeof(char *));
   a.inputs = calloc((size_t)argc + 1, sizeof(char *));
   int code = b.sets && a.inputs ? parse(argc, argv, &a, &b) : RR_EXIT_INTERNAL;
-  if (code < 0 && (parse_solvers(a.solvers, &b) != 0 || parse_modes(a.modes, &b) != 0))
+  if (code < 0 && (each_item("--solvers", a.solvers, 1024, add_solver, &b) != 0 ||
+                   each_item("--modes", a.modes, 256, add_mode, &b) != 0))
     code = RR_EXIT_INPUT;
   if (code < 0) {
     b.repeat = a.repeat;

@@ -177,6 +177,11 @@ run 2 -- bench "$WORK/no-such-dir" --out "$WORK/bad"
 run 2 -- bench "$DATA" --repeat 0 --out "$WORK/bad"
 run 2 -- bench "$DATA" --jobs x --out "$WORK/bad"
 run 2 -- bench "$DATA" --frobnicate
+# "--" ends the options: what follows is a problem path, even "--modes"
+run 2 -- bench --out "$WORK/bad" -- "$WORK/no-such.yaml" --modes walk
+stderr_has "skipping --modes: --modes: cannot open"
+stderr_has "skipping walk: walk: cannot open"
+no_file "$WORK/bad/bench.csv"
 run 0 -- bench --help
 stdout_has "--solvers"
 

@@ -28,6 +28,11 @@ run 2 -- frobnicate; stderr_has "unknown command"
 run 2 -- simulate; stderr_has "no problem file"
 run 2 -- simulate "$P" --bogus; stderr_has "unknown option"
 run 2 -- simulate "$P" --out; stderr_has "needs a value"
+# "--" ends the options: the problem after it, once; an option after it is a file
+run 0 -- simulate --set simulation.duration=0.1 --out "$WORK/dd.csv" --quiet -- "$P"
+[ -s "$WORK/dd.csv" ] || fail "simulate -- PROBLEM: no trajectory"
+run 2 -- simulate -- "$P" --out "$WORK/dd2.csv"; stderr_has "more than one problem file \('.*' and '--out'\)"
+no_file "$WORK/dd2.csv"
 
 # --- the happy path: a short run with every documented column ---
 run 0 -- simulate "$P" --set simulation.duration=0.5 --out "$OUT"
