@@ -35,10 +35,8 @@ static int count_call(const rr_PlanProgress *p, void *user) {
 }
 
 static void plan_two_starts(int threads, rr_PlanCallback cb, void *user, rr_PlanResult *r) {
-  static const double K[4] = {50, 50, 50, 50}, D[4] = {0.05, 0.05, 0.05, 0.05};
   char err[512];
-  rr_Model *m = tu_rod_robot(RR_DRIVE_COMPLIANT, K, D, err, sizeof err);
-  if (!m) fail_msg("%s", err);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p;
   memset(&p, 0, sizeof p);
   p.model = m;

@@ -21,12 +21,7 @@ static const char *ALGS[] = {"cobyla", "bobyqa", "neldermead", "sbplx", "direct"
 #define NALGS ((int)(sizeof ALGS / sizeof ALGS[0]))
 
 /* the small robot of test_util.h with prescribed joints: ~1 ms a run */
-static rr_Model *robot(void) {
-  char err[256];
-  rr_Model *mod = tu_rod_robot(RR_DRIVE_PRESCRIBED, NULL, NULL, err, sizeof err);
-  if (!mod) fail_msg("%s", err);
-  return mod;
-}
+static rr_Model *robot(void) { return tu_rod(RR_DRIVE_PRESCRIBED, 0); }
 
 static rr_GaitParams gait(double A, double w, double b, double g) {
   rr_GaitParams p = {A, w, b, g};

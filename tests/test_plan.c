@@ -18,15 +18,6 @@
 #include "plan_impl.h"
 #include "test_util.h"
 
-/* the small robot of test_util.h with soft, damped joints */
-static rr_Model *small_robot(rr_DriveType drive) {
-  static const double K[4] = {50, 50, 50, 50}, D[4] = {0.05, 0.05, 0.05, 0.05};
-  char err[256];
-  rr_Model *mod = tu_rod_robot(drive, K, D, err, sizeof err);
-  if (!mod) fail_msg("%s", err);
-  return mod;
-}
-
 static rr_PlanProblem problem(const rr_Model *m) {
   rr_PlanProblem p;
   memset(&p, 0, sizeof p);
@@ -47,36 +38,12 @@ static rr_PlanOptions quick_options(void) {
   return o;
 }
 
-/* a tight simulation of the problem's own gait g, started at t = 0 in y
- * (the 5-link robot: 14 states at most) */
-static rr_Sim *start_sim(const rr_PlanProblem *p, const rr_Gait *g, double *y) {
-  rr_SimOptions so = rr_default_sim_options();
-  so.rtol = 1e-10;
-  so.atol = 1e-12;
-  char err[256];
-  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
-  assert_non_null(sim);
-  assert_int_equal(rr_initial_state(p->model, g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
-  assert_int_equal(rr_sim_reset(sim, 0, y, g), RR_OK);
-  return sim;
-}
-
-/* the end head pose of the problem's own gait over the horizon */
-static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
-  rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
-  double y[14];
-  rr_Sim *sim = start_sim(p, &g, y);
-  assert_int_equal(rr_sim_advance(sim, T, y), RR_OK);
-  rr_head_pose(p->model, y, pose);
-  rr_sim_destroy(sim);
-}
-
 /* the largest |tau_j| of gait p->gait over [0, T], sampled every dt
  * independently of the planner: a compliant 5-link robot (10 states) */
 static double peak_torque_of(const rr_PlanProblem *p, double T, double dt) {
   rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
   double y[14], ref[4], refd[4], tau[4], peak = 0;
-  rr_Sim *sim = start_sim(p, &g, y);
+  rr_Sim *sim = tu_start_sim(p, &g, y);
   for (double t = 0; t <= T + 1e-12; t += dt) {
     if (t > 0) assert_int_equal(rr_sim_advance(sim, t, y), RR_OK);
     rr_gait_reference(&g, t, 4, ref, refd, NULL);
@@ -103,7 +70,7 @@ static void check_derivatives(rr_PlanProblem *p, rr_PlanOptions *o, const char *
 
 static void test_derivatives(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   p.target.pose[0] = 0.2;
   p.target.pose[1] = 0.05;
@@ -147,7 +114,7 @@ static void test_derivatives(void **state) {
   check_derivatives(&p, &o, "momentum-free start, schedule in one segment, 4 nodes");
   rr_model_destroy(m);
 
-  m = small_robot(RR_DRIVE_PRESCRIBED);
+  m = tu_rod(RR_DRIVE_PRESCRIBED, 1);
   p = problem(m);
   p.target.pose[0] = 0.2;
   p.target.pose[1] = 0.05;
@@ -174,10 +141,10 @@ static int record_first(const rr_PlanProgress *pr, void *user) {
  * the first Halton guess. Compared by each start's objective at its guess. */
 static void test_warm_start_order(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
-  end_pose(&p, o.horizon, p.target.pose);
+  tu_end_pose(&p, &p.gait, o.horizon, p.target.pose);
   rr_SolverOption none = {"max_iter", RR_OPT_INTEGER, 0, 0, ""};
   o.ipopt.n = 1;
   o.ipopt.items = &none;
@@ -205,11 +172,11 @@ static void test_warm_start_order(void **state) {
 
 static void test_reaches_target(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   /* a target the problem's gait reaches, planned from a different guess */
-  end_pose(&p, o.horizon, p.target.pose);
+  tu_end_pose(&p, &p.gait, o.horizon, p.target.pose);
   p.gait.amplitude = 0.4;
   p.gait.phase_lag = -0.8;
   rr_PlanResult r;
@@ -223,7 +190,7 @@ static void test_reaches_target(void **state) {
   rr_PlanProblem q = p;
   q.gait = r.params[0];
   double again[3];
-  end_pose(&q, r.horizon, again);
+  tu_end_pose(&q, &q.gait, r.horizon, again);
   assert_true(hypot(again[0] - p.target.pose[0], again[1] - p.target.pose[1]) <= p.target.tol_position);
   assert_true(fabs(again[0] - r.head[0]) < 1e-8 && fabs(again[1] - r.head[1]) < 1e-8);
   assert_true(r.iterations > 0 && r.simulations > 0 && r.rhs_evaluations > 0);
@@ -258,10 +225,10 @@ static void test_reaches_target(void **state) {
  * included (issue 14.3); the full solve from the same warm start takes more. */
 static void test_warm_newton(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
-  end_pose(&p, o.horizon, p.target.pose);
+  tu_end_pose(&p, &p.gait, o.horizon, p.target.pose);
   p.gait.amplitude = 0.4;
   p.gait.phase_lag = -0.8;
   rr_PlanResult cold, r;
@@ -295,11 +262,11 @@ static void test_warm_newton(void **state) {
  * Ipopt alone, as before. */
 static void test_reach_newton(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   o.objective = RR_OBJECTIVE_NONE;
-  end_pose(&p, o.horizon, p.target.pose);
+  tu_end_pose(&p, &p.gait, o.horizon, p.target.pose);
   p.gait.amplitude = 0.45;
   p.gait.phase_lag = -0.9;
   rr_PlanResult r;
@@ -322,7 +289,7 @@ static void test_reach_newton(void **state) {
  * solve takes over from the warm start and says so. */
 static void test_warm_newton_fallback(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   p.target.pose[0] = 5.0;
@@ -348,7 +315,7 @@ static void test_warm_newton_fallback(void **state) {
 
 static void test_unreachable(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   /* 5 m in 1.5 s: far beyond anything a 0.5 m robot can crawl */
@@ -372,7 +339,7 @@ static void test_unreachable(void **state) {
  * in the caller's buffer; a run that succeeds says nothing */
 static void test_verification_verdict(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   rr_SimOptions few = rr_default_sim_options();
@@ -424,7 +391,7 @@ static void test_verification_verdict(void **state) {
 
 static void test_bad_options(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   rr_PlanResult r;

@@ -14,14 +14,6 @@
 #include "rootless/plan.h"
 #include "test_util.h"
 
-/* the small rod of test_util.h, joints prescribed: 0.5 m long */
-static rr_Model *rod(void) {
-  char err[256];
-  rr_Model *m = tu_rod_robot(RR_DRIVE_PRESCRIBED, NULL, NULL, err, sizeof err);
-  if (!m) fail_msg("%s", err);
-  return m;
-}
-
 /* a problem whose own gait (phase lag +1.5) carries the rod backwards */
 static rr_PlanProblem problem(const rr_Model *m) {
   rr_PlanProblem p;
@@ -31,23 +23,6 @@ static rr_PlanProblem problem(const rr_Model *m) {
   p.phase0 = 0.3;
   p.target = rr_default_target();
   return p;
-}
-
-/* the end head pose of constant gait g over T, simulated tightly */
-static void end_pose(const rr_PlanProblem *p, const rr_GaitParams *gp, double T, double pose[3]) {
-  rr_SimOptions so = rr_default_sim_options();
-  so.rtol = 1e-10;
-  so.atol = 1e-12;
-  char err[256];
-  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
-  assert_non_null(sim);
-  rr_Gait g = rr_gait_constant(gp, p->phase0);
-  double y[14];
-  assert_int_equal(rr_initial_state(p->model, &g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
-  assert_int_equal(rr_sim_reset(sim, 0, y, &g), RR_OK);
-  assert_int_equal(rr_sim_advance(sim, T, y), RR_OK);
-  rr_head_pose(p->model, y, pose);
-  rr_sim_destroy(sim);
 }
 
 static rr_PlanOptions options(double T) {
@@ -67,17 +42,17 @@ static rr_PlanOptions options(double T) {
  * iterations; the map's guess does, and the result says it won. */
 static void test_map_reaches_where_problem_gait_does_not(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   const double T = 8.0;
   const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
   double pose[3];
-  end_pose(&p, &forward, T, pose);
+  tu_end_pose(&p, &forward, T, pose);
   assert_true(hypot(pose[0], pose[1]) > 1.5); /* three body lengths */
   p.target.pose[0] = pose[0];
   p.target.pose[1] = pose[1];
   double own[3];
-  end_pose(&p, &p.gait, T, own);
+  tu_end_pose(&p, &p.gait, T, own);
   assert_true(hypot(own[0] - pose[0], own[1] - pose[1]) > 1.0);
 
   char err[512];
@@ -104,7 +79,7 @@ static void test_map_reaches_where_problem_gait_does_not(void **state) {
  * (horizon equivalents: the map's screen and one verification) */
 static void test_beyond_reach(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   p.target.pose[0] = 30.0;
   p.target.pose[1] = 0.0;
@@ -144,11 +119,11 @@ static void test_segments_auto(void **state) {
   o.horizon = 5;
   assert_int_equal(rr_plan_auto_segments(&o), RR_PLAN_AUTO_SCHEDULE_SEGMENTS);
   /* a plan says what it used */
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   p.gait = (rr_GaitParams){0.5, 6.0, -1.0, 0.05};
   double pose[3];
-  end_pose(&p, &p.gait, 1.0, pose);
+  tu_end_pose(&p, &p.gait, 1.0, pose);
   p.target.pose[0] = pose[0];
   p.target.pose[1] = pose[1];
   rr_PlanOptions q = options(1.0);
@@ -165,13 +140,13 @@ static void test_segments_auto(void **state) {
 /* single and multiple shooting reach the same target, from the same guess */
 static void test_single_and_multiple_shooting_agree(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   p.gait = (rr_GaitParams){0.5, 6.0, -1.0, 0.05};
   const rr_GaitParams goal = {0.55, 7.0, -1.1, 0.1};
   const double T = 2.0;
   double pose[3];
-  end_pose(&p, &goal, T, pose);
+  tu_end_pose(&p, &goal, T, pose);
   memcpy(p.target.pose, pose, sizeof pose);
   for (int S = 1; S <= 4; S += 3) {
     rr_PlanOptions o = options(T);

@@ -17,13 +17,7 @@
 #include "rootless/replay.h"
 #include "test_util.h"
 
-static rr_Model *robot(rr_DriveType drive) {
-  static const double K[4] = {50, 50, 50, 50}, D[4] = {0.05, 0.05, 0.05, 0.05};
-  char err[256];
-  rr_Model *mod = tu_rod_robot(drive, K, D, err, sizeof err);
-  if (!mod) fail_msg("%s", err);
-  return mod;
-}
+static rr_Model *robot(rr_DriveType drive) { return tu_rod(drive, 1); }
 
 static const rr_GaitParams GAIT = {0.5, 6.0, -1.0, 0.05};
 static const double HEAD[3] = {0.0, 0.0, 0.0};

@@ -38,6 +38,15 @@ no_file() {
   if [ -e "$1" ] || ls "$1".tmp.* >/dev/null 2>&1; then fail "$LAST: left a file at $1"; fi
 }
 
+# expect CODE PATTERN -- ARGS...: exit CODE, stderr matches PATTERN, and no
+# output (or temporary) left at $OUT or $JSON, the script's output paths
+expect() {
+  local code=$1 pat=$2; shift 3
+  run "$code" -- "$@" && stderr_has "$pat"
+  no_file "${OUT:?expect: the script sets OUT}"
+  no_file "${JSON:?expect: the script sets JSON}"
+}
+
 # problem NAME <<EOF ... EOF: write a problem file into $WORK
 problem() { cat >"$WORK/$1"; }
 

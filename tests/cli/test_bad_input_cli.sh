@@ -11,15 +11,8 @@
 P="$SRC/problems/paper-8r.yaml"
 F="$SRC/problems/forward.yaml"
 OUT="$WORK/out.csv"
-JSON="$WORK/result.json"
+JSON="$WORK/result.json" # expect (lib.sh): nothing is left here or at OUT
 
-# expect CODE PATTERN -- ARGS...: exit CODE, stderr matches, no --out file left
-expect() {
-  local code=$1 pat=$2; shift 3
-  run "$code" -- "$@" && stderr_has "$pat"
-  no_file "$OUT"
-  no_file "$JSON"
-}
 sim() { expect "$1" "$2" -- simulate "$3" "${@:4}" --out "$OUT"; }
 
 problem base.yaml <<'Y'

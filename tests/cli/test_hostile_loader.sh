@@ -9,15 +9,8 @@ M="$SRC/problems/library/motion.yaml"
 T="$SRC/problems/library/targets.yaml"
 F="$SRC/problems/forward.yaml"
 OUT="$WORK/out.csv"
-JSON="$WORK/result.json"
+JSON="$WORK/result.json" # expect (lib.sh): nothing is left here or at OUT
 
-# expect CODE PATTERN -- ARGS...: exit CODE, stderr matches, no output left
-expect() {
-  local code=$1 pat=$2; shift 3
-  run "$code" -- "$@" && stderr_has "$pat"
-  no_file "$OUT"
-  no_file "$JSON"
-}
 sim() { expect "$1" "$2" -- simulate "$3" "${@:4}" --quiet --out "$OUT"; }
 
 problem base.yaml <<'Y'
