@@ -14,8 +14,9 @@ int main(int argc, char **argv) {
   double *y = calloc((size_t)(m ? rr_model_nstates(m) : 1), sizeof *y);
   rr_Gait g;
   if (!sim || !y || rr_problem_gait(p, &g) != RR_OK) return fprintf(stderr, "%s\n", err), 1;
-  if (rr_initial_state(m, &g, 0.0, p->head, p->nominal_rates, y, err, sizeof err) != RR_OK ||
-      rr_sim_reset(sim, 0.0, y, &g) != RR_OK || rr_sim_advance(sim, p->sim.duration, y) != RR_OK)
+  if (rr_initial_state(m, &g, 0.0, p->head, p->nominal_rates, y, err, sizeof err) != RR_OK)
+    return fprintf(stderr, "%s\n", err), 3; /* the message is in err, not on the integrator */
+  if (rr_sim_reset(sim, 0.0, y, &g) != RR_OK || rr_sim_advance(sim, p->sim.duration, y) != RR_OK)
     return fprintf(stderr, "%s\n", rr_sim_error(sim)), 3;
   /* with the PPR nominal mechanism the first coordinates are the head's x, y, phi */
   printf("t = %g s: head at x = %.6f m, y = %.6f m, phi = %.6f rad\n", p->sim.duration, y[0], y[1], y[2]);

@@ -43,19 +43,19 @@ rr_ModelDef rr_default_model_def(void) {
   return d;
 }
 
-static int fail(char *err, int errlen, const char *msg, const char *field, int index) {
-  if (err && errlen > 0) {
+static int fail(char *err, size_t errlen, const char *msg, const char *field, int index) {
+  if (err && errlen) {
     if (index >= 0)
-      snprintf(err, (size_t)errlen, "%s[%d]: %s", field, index, msg);
+      snprintf(err, errlen, "%s[%d]: %s", field, index, msg);
     else
-      snprintf(err, (size_t)errlen, "%s: %s", field, msg);
+      snprintf(err, errlen, "%s: %s", field, msg);
   }
   return 0;
 }
 
 /* every entry finite and > 0 (positive) or >= 0 */
 static int check_array(const double *a, int n, int positive, const char *field,
-                       char *err, int errlen) {
+                       char *err, size_t errlen) {
   if (!a) return fail(err, errlen, "missing", field, -1);
   for (int i = 0; i < n; i++) {
     if (!isfinite(a[i])) return fail(err, errlen, "not a finite number", field, i);
@@ -65,7 +65,7 @@ static int check_array(const double *a, int n, int positive, const char *field,
   return 1;
 }
 
-static int check_def(const rr_ModelDef *d, char *err, int errlen) {
+static int check_def(const rr_ModelDef *d, char *err, size_t errlen) {
   const rr_FrictionDef *f = &d->friction;
   if (d->nlinks < 2) return fail(err, errlen, "need at least 2 links", "nlinks", -1);
   if (d->nlinks > RR_MAX_LINKS) return fail(err, errlen, "more links than supported", "nlinks", -1);
@@ -98,7 +98,7 @@ static int check_def(const rr_ModelDef *d, char *err, int errlen) {
   return 1;
 }
 
-rr_Model *rr_model_create(const rr_ModelDef *def, char *err, int errlen) {
+rr_Model *rr_model_create(const rr_ModelDef *def, char *err, size_t errlen) {
   if (!def) {
     fail(err, errlen, "no definition", "model", -1);
     return NULL;

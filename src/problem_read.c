@@ -476,10 +476,10 @@ static rr_Status report_check(Loader *L, const char *fallback_key, const char *m
 /* The library's own checks, so that nothing the schema missed slips through. */
 static rr_Status library_checks(Loader *L) {
   char msg[256] = "";
-  rr_Model *m = rr_model_create(&L->p->model, msg, (int)sizeof msg);
+  rr_Model *m = rr_model_create(&L->p->model, msg, sizeof msg);
   if (!m) return rr__report(L, RR_ERR_INPUT, NOWHERE, "", "model: %s", msg);
   rr_model_destroy(m);
-  if (rr_sim_options_check(&L->p->sim, msg, (int)sizeof msg) != RR_OK)
+  if (rr_sim_options_check(&L->p->sim, msg, sizeof msg) != RR_OK)
     return report_check(L, "", msg);
   if (rr_plan_options_check(&L->p->plan, NULL, msg, (int)sizeof msg) != RR_OK)
     return report_check(L, "plan", msg);

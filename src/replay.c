@@ -66,7 +66,7 @@ static rr_Status replay_init(Replay *r, const rr_Model *m, const rr_Gait *g,
   const size_t nx = (size_t)rr_model_nstates(m), n = (size_t)rr_model_ncoords(m);
   const size_t nj = (size_t)rr_model_njoints(m);
   char msg[512] = "";
-  r->sim = rr_sim_create(m, &o->sim, msg, (int)sizeof msg);
+  r->sim = rr_sim_create(m, &o->sim, msg, sizeof msg);
   if (!r->sim) {
     if (err && errlen) snprintf(err, errlen, "%s", msg);
     return RR_ERR_INPUT;

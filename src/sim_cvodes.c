@@ -130,9 +130,9 @@ static int quad_rhs(realtype t, N_Vector yv, N_Vector qdot, void *user) {
 
 /* --- life cycle ----------------------------------------------------------------- */
 
-rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt, char *err, int errlen) {
+rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt, char *err, size_t errlen) {
   if (!model || !opt) {
-    if (err) snprintf(err, (size_t)errlen, "rr_sim_create: no model or options");
+    if (err && errlen) snprintf(err, errlen, "rr_sim_create: no model or options");
     return NULL;
   }
   if (rr_sim_options_check(opt, err, errlen) != RR_OK) return NULL;
@@ -181,7 +181,7 @@ rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt, char *err
   CVodeSetErrHandlerFn(s->cv, err_handler, s);
   return s;
 oom:
-  if (err) snprintf(err, (size_t)errlen, "rr_sim_create: out of memory");
+  if (err && errlen) snprintf(err, errlen, "rr_sim_create: out of memory");
   rr_sim_destroy(s);
   return NULL;
 }

@@ -21,12 +21,12 @@ rr_SimOptions rr_default_sim_options(void) {
   return o;
 }
 
-static rr_Status bad(char *err, int errlen, const char *msg) {
-  if (err && errlen > 0) snprintf(err, (size_t)errlen, "%s", msg);
+static rr_Status bad(char *err, size_t errlen, const char *msg) {
+  if (err && errlen) snprintf(err, errlen, "%s", msg);
   return RR_ERR_INPUT;
 }
 
-rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, int errlen) {
+rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, size_t errlen) {
   if (!(o->duration > 0) || !isfinite(o->duration))
     return bad(err, errlen, "simulation.duration: must be a finite number > 0");
   if (!(o->output_step > 0) || !isfinite(o->output_step))

@@ -425,6 +425,45 @@ static void test_integrator_failure_message(void **state) {
   run_close(&r);
 }
 
+/* The error buffers of model, options, integrator and initial state, as
+ * rr_plan's: size_t errlen (checked at compile time), err may be NULL, and a
+ * message is cut to errlen bytes. */
+#define TAKES(f, type) _Static_assert(_Generic(&(f), type: 1, default: 0), #f ": " #type)
+TAKES(rr_model_create, rr_Model *(*)(const rr_ModelDef *, char *, size_t));
+TAKES(rr_sim_options_check, rr_Status (*)(const rr_SimOptions *, char *, size_t));
+TAKES(rr_sim_create, rr_Sim *(*)(const rr_Model *, const rr_SimOptions *, char *, size_t));
+TAKES(rr_initial_state, rr_Status (*)(const rr_Model *, const rr_Gait *, double, const double *,
+                                      rr_NominalRates, double *, char *, size_t));
+static void test_error_buffers(void **state) {
+  (void)state;
+  rr_ModelDef def = rr_default_model_def();
+  def.nlinks = 1;
+  char err[8];
+  assert_null(rr_model_create(&def, NULL, 0));
+  assert_null(rr_model_create(&def, NULL, sizeof err));
+  memset(err, 'x', sizeof err);
+  assert_null(rr_model_create(&def, err, 6));
+  assert_string_equal(err, "nlink"); /* "nlinks: need at least 2 links", cut to 6 bytes */
+  assert_int_equal(err[6], 'x');
+  def = rr_default_model_def();
+  rr_Model *m = rr_model_create(&def, NULL, 0);
+  assert_non_null(m);
+  rr_SimOptions o = rr_default_sim_options();
+  o.rtol = 1.0;
+  assert_int_equal(rr_sim_options_check(&o, NULL, 0), RR_ERR_INPUT);
+  assert_null(rr_sim_create(m, &o, NULL, 0));
+  memset(err, 'x', sizeof err);
+  assert_null(rr_sim_create(m, &o, err, 5));
+  assert_string_equal(err, "simu"); /* "simulation.rtol: ..." */
+  assert_int_equal(err[5], 'x');
+  assert_null(rr_sim_create(NULL, &o, NULL, 0));
+  o = rr_default_sim_options();
+  rr_Sim *sim = rr_sim_create(m, &o, NULL, 0);
+  assert_non_null(sim);
+  rr_sim_destroy(sim);
+  rr_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rpr_equals_ppr),
@@ -435,6 +474,7 @@ int main(void) {
       cmocka_unit_test(test_sensitivities),
       cmocka_unit_test(test_singularity_mid_run),
       cmocka_unit_test(test_integrator_failure_message),
+      cmocka_unit_test(test_error_buffers),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

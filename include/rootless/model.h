@@ -7,6 +7,8 @@
 #ifndef ROOTLESS_MODEL_H
 #define ROOTLESS_MODEL_H
 
+#include <stddef.h>
+
 #include "rootless/status.h"
 
 #ifdef __cplusplus
@@ -69,7 +71,7 @@ typedef struct rr_Model rr_Model;
 
 /* Validate a definition and make a model. On failure returns NULL and, when
  * err is not NULL, writes a message of at most errlen bytes naming the field. */
-rr_Model *rr_model_create(const rr_ModelDef *def, char *err, int errlen);
+rr_Model *rr_model_create(const rr_ModelDef *def, char *err, size_t errlen);
 void rr_model_destroy(rr_Model *model);
 
 int rr_model_nlinks(const rr_Model *m);   /* N */

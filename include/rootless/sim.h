@@ -62,7 +62,9 @@ typedef struct rr_SimOptions {
 /* duration 10 s, output_step 0.01 s, rtol 1e-8, atol 1e-10, BDF, structured,
  * max_steps 100000, max_step 0. */
 rr_SimOptions rr_default_sim_options(void);
-rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, int errlen);
+/* RR_OK, or RR_ERR_INPUT with a message naming the key in err (at most errlen
+ * bytes; err may be NULL). */
+rr_Status rr_sim_options_check(const rr_SimOptions *o, char *err, size_t errlen);
 
 /* Counts since the last reset (CVodeReInit starts CVODES' counters afresh). */
 typedef struct rr_SimStats {
@@ -90,9 +92,9 @@ enum {
 typedef struct rr_Sim rr_Sim;
 
 /* Make an integrator for the model. Returns NULL on failure with a message in
- * err. The model must outlive the handle. */
+ * err (at most errlen bytes; err may be NULL). The model must outlive the handle. */
 rr_Sim *rr_sim_create(const rr_Model *model, const rr_SimOptions *opt,
-                      char *err, int errlen);
+                      char *err, size_t errlen);
 void rr_sim_destroy(rr_Sim *sim);
 
 /* Replace tolerances (takes effect at the next reset). */
