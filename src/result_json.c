@@ -1,5 +1,4 @@
 /* result_json.c: plan results written and read as JSON with cJSON. */
-#include <errno.h>
 #include <locale.h>
 #include <math.h>
 #include <stdio.h>
@@ -9,6 +8,8 @@
 #include <cjson/cJSON.h>
 
 #include "json_number.h"
+#include "read_bounded.h"
+#include "result_impl.h"
 #include "rootless/result.h"
 
 static const char *objective_name(rr_Objective o) {
@@ -264,41 +265,21 @@ rr_Status rr_result_parse_json(const char *text, const char *name, rr_PlanResult
   return st;
 }
 
-rr_Status rr_result_read_json(const char *path, rr_PlanResult *r, char *err, int errlen) {
+rr_Status rr__result_read_json(const char *path, const volatile sig_atomic_t *stop,
+                               rr_PlanResult *r, char *err, int errlen) {
   memset(r, 0, sizeof *r);
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    if (err) snprintf(err, (size_t)errlen, "%s: cannot open: %s", path, strerror(errno));
-    return RR_ERR_IO;
+  char *text = NULL, why[256];
+  size_t len = 0;
+  rr_Status st = rr__read_bounded(path, RR_READ_CAP, stop, &text, &len, why, sizeof why);
+  if (st != RR_OK) {
+    if (err && errlen > 0) snprintf(err, (size_t)errlen, "%s: %s", path, why);
+    return st;
   }
-  size_t cap = 1 << 16, len = 0;
-  char *text = malloc(cap);
-  while (text) {
-    size_t n = fread(text + len, 1, cap - len - 1, f);
-    len += n;
-    if (n == 0) break;
-    if (len + 1 == cap) {
-      if (cap > (64u << 20)) {
-        free(text);
-        fclose(f);
-        if (err) snprintf(err, (size_t)errlen, "%s: larger than 64 MiB, not a plan result", path);
-        return RR_ERR_INPUT;
-      }
-      char *t = realloc(text, cap *= 2);
-      if (!t) free(text);
-      text = t;
-    }
-  }
-  int bad = ferror(f);
-  fclose(f);
-  if (!text) return RR_ERR_MEMORY;
-  if (bad) {
-    free(text);
-    if (err) snprintf(err, (size_t)errlen, "%s: read error", path);
-    return RR_ERR_IO;
-  }
-  text[len] = '\0';
-  rr_Status st = rr_result_parse_json(text, path, r, err, errlen);
+  st = rr_result_parse_json(text, path, r, err, errlen);
   free(text);
   return st;
+}
+
+rr_Status rr_result_read_json(const char *path, rr_PlanResult *r, char *err, int errlen) {
+  return rr__result_read_json(path, NULL, r, err, errlen);
 }

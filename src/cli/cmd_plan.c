@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "result_impl.h"
 #include "rootless/library.h"
 #include "rootless/result.h"
 
@@ -369,7 +370,7 @@ int rr_cmd_plan(int argc, char **argv) {
   rr_PlanProblem prob;
   rr_problem_plan_input(p, m, &prob);
   if (pa.warm) {
-    rr_Status st = rr_result_read_json(pa.warm, &warm, err, sizeof err);
+    rr_Status st = rr__result_read_json(pa.warm, &rr_cli_interrupted, &warm, err, sizeof err);
     if (st != RR_OK) {
       rr_cli_error("plan", "--warm-start: %s", err);
       code = rr_cli_exit_code(st);

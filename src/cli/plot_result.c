@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "cli/plot.h"
-#include "read_bounded.h"
+#include "result_impl.h"
 #include "rootless/result.h"
 
 /* the four gait parameters: result fields, axis labels */
@@ -22,19 +22,10 @@ int rr_plot_schedule(FILE *f, const Plot *p, char *err, int errlen) {
   for (int i = 0; i < p->ninputs; i++) {
     rr_PlanResult r;
     memset(&r, 0, sizeof r);
-    char *text = NULL, why[256];
-    size_t len = 0;
-    rr_Status st = rr__read_bounded(p->inputs[i], RR_READ_CAP, &rr_cli_interrupted, &text, &len, why,
-                                    sizeof why);
-    if (st != RR_OK) {
-      snprintf(err, (size_t)errlen, "%s: %s", p->inputs[i], why);
-      return rr_cli_exit_code(st == RR_ERR_IO ? RR_ERR_INPUT : st);
-    }
-    st = rr_result_parse_json(text, p->inputs[i], &r, err, errlen);
-    free(text);
+    rr_Status st = rr__result_read_json(p->inputs[i], &rr_cli_interrupted, &r, err, errlen);
     if (st != RR_OK) {
       rr_plan_result_free(&r);
-      return RR_EXIT_INPUT;
+      return rr_cli_exit_code(st == RR_ERR_IO ? RR_ERR_INPUT : st);
     }
     /* $G: t and the 4 parameters, 50 samples per segment; $N: the nodes */
     fprintf(f, "$G%d << EOD\n", i);

@@ -45,14 +45,22 @@ run 0 -- simulate "$B" --quiet --out "$WORK/tr.csv"
 run 2 -- animate "$WORK/tr.csv" --problem /dev/zero --out "$WORK/a.html"
 stderr_has '--problem: /dev/zero: larger than 64 MiB'
 no_file "$WORK/a.html"
-# ... and interruptible: a pipe that never ends, SIGTERM and SIGINT heard
-for sig in TERM INT; do
+# a plan result read back (--warm-start) has the same cap
+TURN="$SRC/problems/turn.yaml"
+expect 2 '^rootless plan: --warm-start: /dev/zero: larger than 64 MiB, the cap on an input file' \
+  -- plan "$TURN" --warm-start /dev/zero --quiet --out "$JSON"
+# ... and interruptible: a pipe that never ends, SIGTERM and SIGINT heard.
+# interrupted SIG PATTERN -- ARGS...: rootless ARGS, reading $WORK/fifo (a
+# writer stays: the read blocks, never at EOF), hears SIG: exit 130, stderr
+# matches PATTERN, nothing left at OUT or JSON
+interrupted() {
+  local sig=$1 pat=$2 pid got; shift 3
   CHECKS=$((CHECKS + 1))
-  LAST="rootless simulate FIFO (SIG$sig)"
+  LAST="rootless $* (SIG$sig)"
   rm -f "$WORK/fifo"
   mkfifo "$WORK/fifo"
-  exec 7<>"$WORK/fifo" # a writer that stays: the read blocks, never at EOF
-  "$ROOTLESS" simulate "$WORK/fifo" --quiet --out "$OUT" >"$WORK/out" 2>"$WORK/err" &
+  exec 7<>"$WORK/fifo"
+  "$ROOTLESS" "$@" >"$WORK/out" 2>"$WORK/err" &
   pid=$!
   sleep 0.5
   kill -"$sig" "$pid"
@@ -60,8 +68,14 @@ for sig in TERM INT; do
   got=$?
   exec 7>&-
   [ "$got" = 130 ] || fail "$LAST: exit $got, expected 130; stderr: $(head -c 300 "$WORK/err")"
-  grep -q 'fifo: interrupted' "$WORK/err" || fail "$LAST: stderr lacks 'interrupted': $(cat "$WORK/err")"
+  grep -Eq -- "$pat" "$WORK/err" || fail "$LAST: stderr lacks /$pat/: $(cat "$WORK/err")"
   no_file "$OUT"
+  no_file "$JSON"
+}
+for sig in TERM INT; do
+  interrupted "$sig" 'fifo: interrupted' -- simulate "$WORK/fifo" --quiet --out "$OUT"
+  interrupted "$sig" '--warm-start: .*fifo: interrupted' -- plan "$TURN" --warm-start "$WORK/fifo" \
+    --quiet --out "$JSON"
 done
 
 # --- the node limit first: large flow lists and mappings fail fast and say why ---
