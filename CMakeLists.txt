@@ -101,6 +101,7 @@ add_library(rootless
   src/plan.c
   src/plan_common.c
   src/plan_guess.c
+  src/plan_history.c
   src/plan_ipopt.c
   src/plan_newton.c
   src/plan_starts.c

@@ -30,8 +30,11 @@ void rr_plan_result_free(rr_PlanResult *r) {
   free(r->params);
   free(r->times);
   free(r->phases);
+  free(r->history);
   r->params = NULL;
   r->times = r->phases = NULL;
+  r->history = NULL;
+  r->nhistory = 0;
 }
 
 rr_Gait rr_plan_result_gait(const rr_PlanResult *r) {

@@ -7,6 +7,7 @@
 
 #include "gait_map.h"
 #include "plan_guess.h"
+#include "plan_history.h"
 #include "plan_impl.h"
 #include "rootless/dynamics.h"
 
@@ -214,7 +215,15 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     if (!polish_items) return RR_ERR_MEMORY;
     st = solve(ctx, &warm, &polish, 0, &second);
     free(polish_items);
+    /* both solves' history: the second's numbered on from the first's */
+    rr__history_as_polish(&second, k, r->iterations);
+    if (!rr__history_append(r, &second)) st = st == RR_OK ? RR_ERR_MEMORY : st;
     if (st == RR_OK && second.status == RR_PLAN_REACHED) {
+      free(second.history);
+      second.history = r->history;
+      second.nhistory = r->nhistory;
+      r->history = NULL;
+      r->nhistory = 0;
       second.simulations += r->simulations;
       second.rhs_evaluations += r->rhs_evaluations;
       second.iterations += r->iterations;

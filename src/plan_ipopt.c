@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "plan_guess.h"
+#include "plan_history.h"
 #include "plan_impl.h"
 #include "schedule_impl.h"
 #include "plan_newton.h"
@@ -152,8 +153,15 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     }
   }
   rr_IpoptOutcome out;
-  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, cb, user, k, opt->starts, interrupt, &out,
-                      err, errlen);
+  rr__History hist;
+  if (!rr__history_init(&hist, k)) {
+    free(z);
+    return RR_ERR_MEMORY;
+  }
+  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, cb, user, k, opt->starts, interrupt, &hist,
+                      &out, err, errlen);
+  if (st == RR_OK && !rr__history_into(r, &hist)) st = RR_ERR_MEMORY;
+  rr__history_free(&hist);
   if (st != RR_OK) {
     free(z);
     return st;
@@ -341,7 +349,19 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     }
     if (best < 0 || rr__plan_better(&res[k], &res[best])) best = k;
   }
-  if (best >= 0) rr__plan_take(out, &res[best]);
+  /* every start's history, in start order, not just the winner's */
+  rr_PlanIterate *history = NULL;
+  int nhistory = 0;
+  if (best >= 0 && !rr__history_gather(res, ran, &history, &nhistory) && st == RR_OK) {
+    st = RR_ERR_MEMORY;
+    snprintf(err, errlen, "out of memory");
+  }
+  if (best >= 0) {
+    rr__plan_take(out, &res[best]);
+    free(out->history);
+    out->history = history;
+    out->nhistory = nhistory;
+  }
   for (int k = 0; k < most; k++) rr_plan_result_free(&res[k]);
   free(res);
   free(sts);

@@ -37,6 +37,7 @@
 #include <string.h>
 
 #include "data_impl.h"
+#include "plan_history.h"
 #include "plan_impl.h"
 #include "plan_newton.h"
 
@@ -250,6 +251,10 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   snprintf(r->solver_status, sizeof r->solver_status, "Newton_Converged");
   r->iterations = nw.iterations;
   r->solver_objective = r->objective;
+  if (!rr__history_push(r, nw.iterations, r->objective, nw.violation)) {
+    *st = RR_ERR_MEMORY;
+    return 0;
+  }
   r->status = RR_PLAN_REACHED;
   snprintf(r->message, sizeof r->message,
            "verified within the tolerance: the %s corrected onto the constraints by %d "

@@ -34,7 +34,7 @@ static int forward(const rr_PlanProgress *p, void *user) {
 }
 
 /* the result as bytes: the status, the fixed part (its arrays NULL), then
- * nnodes entries of params, times and phases */
+ * nnodes entries of params, times and phases, then nhistory of history */
 static void start_job(void *state, long job, rr_PoolChannel *ch) {
   Starts *s = state;
   rr_PlanResult r;
@@ -42,21 +42,26 @@ static void start_job(void *state, long job, rr_PoolChannel *ch) {
   r.jacobian_check = -1;
   rr_Status st = s->fn(s->ctx, (int)job, s->cb ? forward : NULL, ch, &r);
   size_t n = (size_t)(r.params && r.nnodes > 0 ? r.nnodes : 0);
-  size_t len = sizeof st + sizeof r + n * (sizeof *r.params + 2 * sizeof(double));
+  size_t nh = (size_t)(r.history && r.nhistory > 0 ? r.nhistory : 0);
+  size_t len = sizeof st + sizeof r + n * (sizeof *r.params + 2 * sizeof(double)) +
+               nh * sizeof *r.history;
   unsigned char *buf = malloc(len);
   if (buf) {
     rr_PlanResult head = r;
     head.params = NULL;
     head.times = head.phases = NULL;
+    head.history = NULL;
     head.nnodes = (int)n;
+    head.nhistory = (int)nh;
     unsigned char *at = buf;
     memcpy(at, &st, sizeof st), at += sizeof st;
     memcpy(at, &head, sizeof head), at += sizeof head;
     if (n) {
       memcpy(at, r.params, n * sizeof *r.params), at += n * sizeof *r.params;
       memcpy(at, r.times, n * sizeof(double)), at += n * sizeof(double);
-      memcpy(at, r.phases, n * sizeof(double));
+      memcpy(at, r.phases, n * sizeof(double)), at += n * sizeof(double);
     }
+    if (nh) memcpy(at, r.history, nh * sizeof *r.history);
     rr_pool_result(ch, buf, len);
   }
   free(buf);
@@ -85,9 +90,20 @@ static int decode(const unsigned char *d, size_t len, rr_Status *st, rr_PlanResu
   memcpy(r, d + sizeof *st, sizeof *r);
   d += sizeof *st + sizeof *r;
   size_t n = (size_t)(r->nnodes > 0 ? r->nnodes : 0);
+  size_t nh = (size_t)(r->nhistory > 0 ? r->nhistory : 0);
   r->params = NULL;
   r->times = r->phases = NULL;
-  if (len != sizeof *st + sizeof *r + n * (sizeof *r->params + 2 * sizeof(double))) return -1;
+  r->history = NULL;
+  r->nhistory = 0;
+  if (len != sizeof *st + sizeof *r + n * (sizeof *r->params + 2 * sizeof(double)) +
+                 nh * sizeof *r->history)
+    return -1;
+  if (nh) {
+    r->history = malloc(nh * sizeof *r->history);
+    if (!r->history) return -1;
+    memcpy(r->history, d + n * (sizeof *r->params + 2 * sizeof(double)), nh * sizeof *r->history);
+    r->nhistory = (int)nh;
+  }
   if (n == 0) return 0;
   r->params = malloc(n * sizeof *r->params);
   r->times = malloc(n * sizeof *r->times);

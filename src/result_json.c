@@ -79,6 +79,45 @@ static cJSON *gait_json(const rr_PlanResult *r) {
   return g;
 }
 
+/* The history, one line per entry: cJSON_Print would spread each small
+ * object over seven lines, so the array is printed here (unformatted
+ * entries) and added as raw text. NULL when out of memory. */
+static cJSON *history_json(const rr_PlanResult *r) {
+  size_t cap = 64 + (size_t)r->nhistory * 128, len = 0;
+  char *text = malloc(cap);
+  if (!text) return NULL;
+  text[len++] = '[';
+  for (int i = 0; i < r->nhistory; i++) {
+    const rr_PlanIterate *h = &r->history[i];
+    cJSON *e = cJSON_CreateObject();
+    if (e) {
+      add_number(e, "start", h->start);
+      add_number(e, "phase", h->phase);
+      add_number(e, "iteration", h->iteration);
+      add_number(e, "objective", h->objective);
+      add_number(e, "infeasibility", h->infeasibility);
+    }
+    char *one = e ? cJSON_PrintUnformatted(e) : NULL;
+    cJSON_Delete(e);
+    size_t n = one ? strlen(one) : 0;
+    char *grown = one && len + n + 8 > cap ? realloc(text, cap = 2 * (len + n + 8)) : text;
+    if (!one || !grown) {
+      free(one);
+      free(grown ? grown : text);
+      return NULL;
+    }
+    text = grown;
+    if (i) memcpy(text + len, ",\n\t\t", 4), len += 4;
+    memcpy(text + len, one, n), len += n;
+    free(one);
+  }
+  text[len++] = ']';
+  text[len] = '\0';
+  cJSON *raw = cJSON_CreateRaw(text);
+  free(text);
+  return raw;
+}
+
 char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial) {
   cJSON *o = cJSON_CreateObject();
   if (!o) return NULL;
@@ -134,6 +173,15 @@ char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial
     add_number(pt, "t", r->peak_torque_time);
     add_number(pt, "joint", r->peak_torque_joint);
     if (p && p->plan.torque_limit > 0) add_number(pt, "limit", p->plan.torque_limit);
+  }
+  /* every start's solver history (rootless/plan.h: rr_PlanIterate) */
+  if (r->nhistory > 0) {
+    cJSON *h = history_json(r);
+    if (!h) {
+      cJSON_Delete(o);
+      return NULL;
+    }
+    cJSON_AddItemToObject(o, "history", h);
   }
   if (p) {
     char *pj = rr_problem_to_json(p);
@@ -228,6 +276,48 @@ static rr_Status read_gait(const Reader *R, const cJSON *g, rr_PlanResult *r) {
   return RR_OK;
 }
 
+/* an integer in [0, 2^31) at key of o (field names it) */
+static rr_Status count(const Reader *R, const cJSON *o, const char *key, const char *field,
+                       int *out) {
+  double v;
+  rr_Status st = number(R, o, key, field, &v);
+  if (st) return st;
+  if (!(v >= 0 && v < 2147483648.0 && v == floor(v))) return fail(R, field, "expected an integer >= 0");
+  *out = (int)v;
+  return RR_OK;
+}
+
+/* `history` (optional: files before it have none), every entry checked */
+static rr_Status read_history(const Reader *R, const cJSON *h, rr_PlanResult *r) {
+  if (!h) return RR_OK;
+  if (!cJSON_IsArray(h)) return fail(R, "history", "expected a list of iterates");
+  int n = cJSON_GetArraySize(h);
+  if (n == 0) return RR_OK;
+  r->history = calloc((size_t)n, sizeof *r->history);
+  if (!r->history) return RR_ERR_MEMORY;
+  r->nhistory = n;
+  int i = 0;
+  for (const cJSON *e = h->child; e; e = e->next, i++) {
+    rr_PlanIterate *it = &r->history[i];
+    char at[48], field[80];
+    snprintf(at, sizeof at, "history[%d]", i);
+    if (!cJSON_IsObject(e)) return fail(R, at, "expected an object");
+    rr_Status st;
+    snprintf(field, sizeof field, "%s.start", at);
+    if ((st = count(R, e, "start", field, &it->start))) return st;
+    snprintf(field, sizeof field, "%s.iteration", at);
+    if ((st = count(R, e, "iteration", field, &it->iteration))) return st;
+    snprintf(field, sizeof field, "%s.phase", at);
+    if (cJSON_GetObjectItemCaseSensitive(e, "phase") && (st = count(R, e, "phase", field, &it->phase)))
+      return st;
+    snprintf(field, sizeof field, "%s.objective", at);
+    if ((st = number(R, e, "objective", field, &it->objective))) return st;
+    snprintf(field, sizeof field, "%s.infeasibility", at);
+    if ((st = number(R, e, "infeasibility", field, &it->infeasibility))) return st;
+  }
+  return RR_OK;
+}
+
 rr_Status rr_result_parse_json(const char *text, const char *name, rr_PlanResult *r, char *err,
                                int errlen) {
   Reader R = {name ? name : "result", err, errlen};
@@ -252,6 +342,7 @@ rr_Status rr_result_parse_json(const char *text, const char *name, rr_PlanResult
     for (int i = 0; i < 4; i++)
       if (strcmp(s->valuestring, rr_plan_status_str(all[i])) == 0) r->status = all[i];
   }
+  if (!st) st = read_history(&R, cJSON_GetObjectItemCaseSensitive(o, "history"), r);
   const cJSON *e = st ? NULL : cJSON_GetObjectItemCaseSensitive(o, "error");
   if (!st && cJSON_IsObject(e)) {
     double v;

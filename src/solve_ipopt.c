@@ -19,6 +19,7 @@ typedef struct Ctx {
   void *user;
   int start, starts;
   const volatile sig_atomic_t *interrupt;
+  rr__History *hist;    /* every iteration, or NULL */
   int iterations;
   int stopped;          /* the callback or an interrupt asked to stop */
   rr_Status eval_status;/* the last failed evaluation */
@@ -94,6 +95,7 @@ static Bool intermediate(Index alg_mod, Index iter, Number obj, Number inf_pr, N
   (void)alpha_pr, (void)ls_trials;
   Ctx *c = u;
   c->iterations = iter;
+  rr__history_add(c->hist, iter, obj, inf_pr);
   if (c->interrupt && *c->interrupt) {
     c->stopped = 1;
     return FALSE;
@@ -290,7 +292,8 @@ static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, c
 
 rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol, double *z,
                          rr_PlanCallback cb, void *user, int start, int starts,
-                         const volatile sig_atomic_t *interrupt, rr_IpoptOutcome *out,
+                         const volatile sig_atomic_t *interrupt, rr__History *hist,
+                         rr_IpoptOutcome *out,
                          char *err, size_t errlen) {
   const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh);
   memset(out, 0, sizeof *out);
@@ -316,7 +319,7 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
     free(buf);
     return RR_ERR_INPUT;
   }
-  Ctx c = {sh, cb, user, start, starts, interrupt, 0, 0, RR_OK, "", now()};
+  Ctx c = {sh, cb, user, start, starts, interrupt, hist, 0, 0, RR_OK, "", now()};
   SetIntermediateCallback(p, intermediate);
   double obj = 0;
   enum ApplicationReturnStatus code = IpoptSolve(p, z, g, &obj, mult_g, mult_zl, mult_zu, &c);

@@ -2,6 +2,7 @@
 #ifndef ROOTLESS_SOLVE_IPOPT_H
 #define ROOTLESS_SOLVE_IPOPT_H
 
+#include "plan_history.h"
 #include "shooting.h"
 
 typedef struct rr_IpoptOutcome {
@@ -16,12 +17,14 @@ typedef struct rr_IpoptOutcome {
 } rr_IpoptOutcome;
 
 /* Solve from the guess z (nvar), leaving Ipopt's last iterate in z; viol is
- * Ipopt's constr_viol_tol (plan.ipopt may override it).
+ * Ipopt's constr_viol_tol (plan.ipopt may override it). Every iteration
+ * is offered to hist (may be NULL).
  * Returns RR_ERR_INPUT for a rejected option, RR_OK otherwise (the outcome
  * says how it went). */
 rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol, double *z,
                          rr_PlanCallback cb, void *user, int start, int starts,
-                         const volatile sig_atomic_t *interrupt, rr_IpoptOutcome *out,
+                         const volatile sig_atomic_t *interrupt, rr__History *hist,
+                         rr_IpoptOutcome *out,
                          char *err, size_t errlen);
 
 /* Check solver options as plan.ipopt gives them, without solving and with

@@ -27,6 +27,7 @@
 
 #include <nlopt.h>
 
+#include "plan_history.h"
 #include "plan_impl.h"
 #include "schedule_impl.h"
 #include "rootless/dynamics.h"
@@ -86,6 +87,8 @@ typedef struct Cost {
   double best_f, best_err;
   double *best_x;       /* (nfree) */
   int stopped;          /* the callback asked to stop */
+  rr__History hist;     /* every improvement of best_f */
+  long improved;        /* the evaluation of the last one */
   /* every start */
   long failures;
   double sims;
@@ -205,6 +208,8 @@ static double cost_fn(unsigned n, const double *x, double *grad, void *data) {
     c->best_f = f;
     c->best_err = e;
     memcpy(c->best_x, x, (size_t)c->nfree * sizeof(double));
+    rr__history_add(&c->hist, (int)c->evals, f, e);
+    c->improved = c->evals;
   }
   if (c->evals == 1 || c->evals % REPORT_EVERY == 0) report(c);
   return f;
@@ -345,7 +350,9 @@ static rr_Status fill_result(Cost *c, const Algorithm *a, nlopt_result res, rr_P
   r->horizon = c->T;
   r->iterations = (int)c->evals;
   r->solver_objective = c->best_f;
-  return RR_OK;
+  /* the history ends at the last evaluation, with the best cost so far */
+  if (c->improved != c->evals) rr__history_add(&c->hist, (int)c->evals, c->best_f, c->best_err);
+  return rr__history_into(r, &c->hist) ? RR_OK : RR_ERR_MEMORY;
 }
 
 /* verify r and set its status and message */
@@ -382,7 +389,11 @@ static rr_Status judge(Cost *c, const Algorithm *a, rr_PlanResult *r) {
 static rr_Status run_start(Cost *c, const Algorithm *a, int k, rr_PlanResult *r, char *err,
                            size_t errlen) {
   double *x = malloc((size_t)(c->nfree > 0 ? c->nfree : 1) * sizeof(double));
-  if (!x) return RR_ERR_MEMORY;
+  if (!x || !rr__history_init(&c->hist, k)) {
+    free(x);
+    return RR_ERR_MEMORY;
+  }
+  c->improved = 0;
   c->start = k;
   c->evals = 0;
   c->stopped = 0;
@@ -398,6 +409,7 @@ static rr_Status run_start(Cost *c, const Algorithm *a, int k, rr_PlanResult *r,
     rr_Status st = configure(c, a, k, err, errlen);
     if (st != RR_OK) {
       free(x);
+      rr__history_free(&c->hist);
       return st;
     }
     double fmin = 0;
@@ -406,9 +418,13 @@ static rr_Status run_start(Cost *c, const Algorithm *a, int k, rr_PlanResult *r,
     c->o = NULL;
   }
   free(x);
-  if (c->interrupt && *c->interrupt) return RR_ERR_INTERRUPTED;
+  if (c->interrupt && *c->interrupt) {
+    rr__history_free(&c->hist);
+    return RR_ERR_INTERRUPTED;
+  }
   r->start = k;
   rr_Status st = fill_result(c, a, res, r);
+  rr__history_free(&c->hist);
   r->simulations = c->sims - sims0;
   r->rhs_evaluations = c->rhs - rhs0;
   if (st == RR_OK) st = judge(c, a, r);
@@ -453,8 +469,9 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   c.starts = opt->starts;
   c.t0 = t0;
   if (st == RR_OK) rr_sim_set_interrupt(c.sim, interrupt);
-  rr_PlanResult best, cur;
+  rr_PlanResult best, cur, all; /* all: every start's history */
   memset(&best, 0, sizeof best);
+  memset(&all, 0, sizeof all);
   int have = 0;
   double sims = 0;
   long rhs = 0;
@@ -464,6 +481,7 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     st = run_start(&c, a, k, &cur, err, errlen);
     sims += cur.simulations;
     rhs += cur.rhs_evaluations;
+    if (st == RR_OK && !rr__history_append(&all, &cur)) st = RR_ERR_MEMORY;
     if (st == RR_OK && (!have || rr__plan_better(&cur, &best))) {
       rr__plan_take(&best, &cur);
       have = 1;
@@ -473,10 +491,14 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   cost_free(&c);
   if (!have) {
     rr_plan_result_free(&best);
+    rr_plan_result_free(&all);
     return st;
   }
   /* the work of every start and of its verification */
   *out = best;
+  free(out->history);
+  out->history = all.history;
+  out->nhistory = all.nhistory;
   out->jacobian_check = -1;
   out->starts = opt->starts;
   out->simulations = sims;

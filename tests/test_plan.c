@@ -1,7 +1,8 @@
 /* test_plan.c: the planner: its whole constraint Jacobian and objective
  * gradient against central differences (every transcription variant), a
  * target it must reach (the end pose of a known gait, planned from another
- * guess), a target it cannot reach, and the result file round trip. */
+ * guess), a target it cannot reach, the result file round trip, and the
+ * solver history a result records (every start's, bounded). */
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -14,6 +15,7 @@
 #include "rootless/dynamics.h"
 #include "rootless/plan.h"
 #include "rootless/result.h"
+#include "plan_history.h"
 #include "test_util.h"
 
 /* the small robot of test_util.h with soft, damped joints */
@@ -442,13 +444,203 @@ static void test_result_round_trip(void **state) {
   assert_non_null(strstr(err, "gait.amplitude"));
 }
 
+
+/* --- the solver history --------------------------------------------------------- */
+
+/* every progress report of a plan, as the history would hold it */
+typedef struct Reports {
+  int n;
+  rr_PlanIterate it[512];
+} Reports;
+
+static int record_all(const rr_PlanProgress *pr, void *user) {
+  Reports *rp = user;
+  if (rp->n < 512) rp->it[rp->n++] = (rr_PlanIterate){pr->start, 0, pr->iteration, pr->objective,
+                                                       pr->infeasibility};
+  return 0;
+}
+
+/* The history of start k in r: its entries, each start's one run of
+ * entries, iterations 0, 1, 2, ... (Ipopt's every iteration) */
+static int start_history(const rr_PlanResult *r, int k, const rr_PlanIterate **first) {
+  int n = 0;
+  *first = NULL;
+  for (int i = 0; i < r->nhistory; i++) {
+    if (r->history[i].start != k) continue;
+    if (!*first) *first = &r->history[i];
+    if (&r->history[i] != *first + n) fail_msg("start %d: its history is not in one run", k);
+    if (r->history[i].iteration != n || r->history[i].phase != 0)
+      fail_msg("start %d: entry %d is iteration %d (phase %d)", k, n, r->history[i].iteration,
+               r->history[i].phase);
+    n++;
+  }
+  return n;
+}
+
+/* Ipopt, one start and two in worker processes: the history holds every
+ * iteration of every start, equal to what the progress callback saw; its
+ * last entry of the winning start is the result's iterations and the
+ * objective Ipopt reported, its violation down from the guess's (inf_pr is
+ * Ipopt's scaled violation of its slack form, not the verified error, so
+ * within 10 times constr_viol_tol, 1e-4, not 1). */
+static void test_history_ipopt(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  end_pose(&p, o.horizon, p.target.pose);
+  p.gait.amplitude = 0.4;
+  p.gait.phase_lag = -0.8;
+  char err[512];
+  for (int starts = 1; starts <= 2; starts++) {
+    o.starts = starts;
+    o.threads = 2; /* two starts: each in a worker process (plan_starts.c) */
+    Reports seen = {0};
+    rr_PlanResult r;
+    assert_int_equal(rr_plan(&p, &o, record_all, &seen, NULL, &r, err, sizeof err), RR_OK);
+    if (r.status != RR_PLAN_REACHED) fail_msg("%d starts: %s", starts, r.message);
+    assert_string_equal(r.solver_status, "Solve_Succeeded");
+    assert_int_equal(r.starts, starts);
+    /* the callback's reports, start by start, are the history */
+    int total = 0;
+    for (int k = 0; k < starts; k++) {
+      const rr_PlanIterate *h;
+      int n = start_history(&r, k, &h);
+      if (n < 2) fail_msg("%d starts: start %d has %d history entries", starts, k, n);
+      total += n;
+      int j = 0;
+      for (int i = 0; i < seen.n; i++) {
+        if (seen.it[i].start != k) continue;
+        assert_true(j < n);
+        assert_int_equal(seen.it[i].iteration, h[j].iteration);
+        assert_true(seen.it[i].objective == h[j].objective);
+        assert_true(seen.it[i].infeasibility == h[j].infeasibility);
+        j++;
+      }
+      assert_int_equal(j, n);
+      if (k != r.start) continue;
+      const rr_PlanIterate *last = &h[n - 1];
+      assert_int_equal(last->iteration, r.iterations);
+      if (!(last->objective == r.solver_objective))
+        fail_msg("last objective %.17g, Ipopt's %.17g", last->objective, r.solver_objective);
+      if (!(last->infeasibility <= 1e-3 && last->infeasibility < h[0].infeasibility))
+        fail_msg("last violation %g, first %g", last->infeasibility, h[0].infeasibility);
+    }
+    assert_int_equal(total, r.nhistory);
+    rr_plan_result_free(&r);
+    assert_null(r.history);
+  }
+  rr_model_destroy(m);
+}
+
+/* NLopt: every improvement of the cost, then the last evaluation, so the
+ * last entry is the result's evaluations and best cost. */
+static void test_history_nlopt(void **state) {
+  (void)state;
+  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  end_pose(&p, o.horizon, p.target.pose);
+  p.gait.amplitude = 0.4;
+  snprintf(o.solver, sizeof o.solver, "nlopt:cobyla");
+  o.nlopt.maxeval = 40;
+  o.starts = 2;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  int seen[2] = {0, 0};
+  for (int i = 0; i < r.nhistory; i++) {
+    const rr_PlanIterate *h = &r.history[i];
+    assert_true(h->start == 0 || h->start == 1);
+    if (i > 0 && h[-1].start == h->start) {
+      assert_true(h->iteration > h[-1].iteration);
+      assert_true(h->objective <= h[-1].objective); /* improvements only */
+    } else {
+      assert_int_equal(h->start, i == 0 ? 0 : 1); /* start 0's run, then start 1's */
+      assert_int_equal(h->iteration, 1);          /* the first evaluation improves on nothing */
+    }
+    seen[h->start]++;
+    if (h->start == r.start && (i + 1 == r.nhistory || h[1].start != h->start)) {
+      assert_int_equal(h->iteration, r.iterations);
+      assert_true(h->objective == r.solver_objective);
+    }
+  }
+  assert_true(seen[0] >= 2 && seen[1] >= 2);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+/* The recorder keeps a long solve bounded: 3000 iterations give at most
+ * RR_PLAN_HISTORY_MAX + 1 entries, evenly spaced, the first and the last
+ * kept; the result's JSON stays small and reads back bit for bit; a file
+ * without a history (before it) still reads, a bad entry is named. */
+static void test_history_bounded(void **state) {
+  (void)state;
+  rr__History h;
+  assert_true(rr__history_init(&h, 3));
+  for (int i = 0; i < 3000; i++) rr__history_add(&h, i, 1.0 / (i + 1), i == 7 ? NAN : 1e-3 * i);
+  rr_PlanResult r;
+  memset(&r, 0, sizeof r);
+  rr_GaitParams g = {0.5, 3, -2, 0};
+  double t0 = 0, ph = 0.1;
+  r.params = &g;
+  r.times = &t0;
+  r.phases = &ph;
+  r.nnodes = 1;
+  r.horizon = 5;
+  assert_true(rr__history_into(&r, &h));
+  if (!(r.nhistory > 300 && r.nhistory <= RR_PLAN_HISTORY_MAX + 1)) fail_msg("%d entries", r.nhistory);
+  assert_int_equal(r.history[0].iteration, 0);
+  assert_int_equal(r.history[r.nhistory - 1].iteration, 2999);
+  /* evenly spaced after iteration 7 (its NaN left out, the rest one on) */
+  int step = r.history[2].iteration - r.history[1].iteration;
+  assert_true(step >= 4);
+  for (int i = 0; i + 1 < r.nhistory; i++) {
+    assert_int_equal(r.history[i].start, 3);
+    assert_true(r.history[i].iteration != 7 && isfinite(r.history[i].infeasibility));
+    if (i > 0 && i + 2 < r.nhistory)
+      assert_int_equal(r.history[i + 1].iteration - r.history[i].iteration, step);
+  }
+  char *text = rr_result_to_json(&r, NULL, 0);
+  assert_non_null(text);
+  size_t len = strlen(text);
+  if (len > 64 * 1024) fail_msg("a 3000-iteration history makes %zu bytes of JSON", len);
+  rr_PlanResult back;
+  char err[256];
+  assert_int_equal(rr_result_parse_json(text, "mem", &back, err, sizeof err), RR_OK);
+  assert_int_equal(back.nhistory, r.nhistory);
+  for (int i = 0; i < r.nhistory; i++) {
+    const rr_PlanIterate *a = &back.history[i], *b = &r.history[i];
+    assert_true(a->start == b->start && a->phase == b->phase && a->iteration == b->iteration);
+    assert_true(a->objective == b->objective && a->infeasibility == b->infeasibility);
+  }
+  rr_plan_result_free(&back);
+  free(text);
+  free(r.history);
+  const char *old = "{\"gait\": {\"mode\": \"constant\", \"phase0\": 0, \"amplitude\": 0.5, "
+                    "\"frequency\": 3, \"phase_lag\": -2, \"offset\": 0}, \"horizon\": 5%s}";
+  char doc[512];
+  snprintf(doc, sizeof doc, old, "");
+  assert_int_equal(rr_result_parse_json(doc, "mem", &back, err, sizeof err), RR_OK);
+  assert_int_equal(back.nhistory, 0);
+  assert_null(back.history);
+  rr_plan_result_free(&back);
+  snprintf(doc, sizeof doc, old, ", \"history\": [{\"start\": 0, \"iteration\": 0, \"objective\": 1, "
+           "\"infeasibility\": 0}, {\"start\": 0, \"iteration\": -1, \"objective\": 1, "
+           "\"infeasibility\": 0}]");
+  assert_int_equal(rr_result_parse_json(doc, "mem", &back, err, sizeof err), RR_ERR_INPUT);
+  if (!strstr(err, "history[1].iteration")) fail_msg("%s", err);
+  assert_null(back.history);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_derivatives),      cmocka_unit_test(test_reaches_target),
       cmocka_unit_test(test_unreachable),      cmocka_unit_test(test_bad_options),
       cmocka_unit_test(test_result_round_trip), cmocka_unit_test(test_warm_start_order),
       cmocka_unit_test(test_warm_newton), cmocka_unit_test(test_warm_newton_fallback),
-      cmocka_unit_test(test_reach_newton),
+      cmocka_unit_test(test_reach_newton), cmocka_unit_test(test_history_ipopt),
+      cmocka_unit_test(test_history_nlopt), cmocka_unit_test(test_history_bounded),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -164,6 +164,30 @@ typedef enum rr_PlanStatus {
 } rr_PlanStatus;
 const char *rr_plan_status_str(rr_PlanStatus s); /* "reached", "not_reached", ... */
 
+/* One entry of a plan's solver history: an iterate of one start.
+ * Ipopt: every iteration (its intermediate callback: the objective and
+ * inf_pr, the max-norm constraint violation, scaled, as rr_PlanProgress). A Gauss-Newton landing
+ * (plan.newton): one entry, its step count, the verified objective and the
+ * violation it left. NLopt: every improvement of the best cost (the
+ * evaluation number, the cost f of solve_nlopt.c, the larger pose error in
+ * m or rad), and a last entry at the final evaluation count. Reach first
+ * (plan.guess map): the reach solve is phase 0, the minimizing one phase 1,
+ * its iterations numbered on from the reach solve's last (so the last entry
+ * of a start is its `iterations`). Iterates with a non-finite value are
+ * left out. */
+typedef struct rr_PlanIterate {
+  int start;            /* the start (0-based), as rr_PlanResult.start */
+  int phase;            /* 0, or 1 for reach first's minimizing solve */
+  int iteration;
+  double objective;
+  double infeasibility;
+} rr_PlanIterate;
+/* At most this many entries per solve (a reach-first start has two solves):
+ * past it every other entry is dropped and only every 2nd, 4th, ...
+ * iterate kept from then on, so a long solve keeps its whole course at a
+ * coarser step; its last iterate is always kept. */
+#define RR_PLAN_HISTORY_MAX 500
+
 /* What a plan found. Arrays are owned by the result. */
 typedef struct rr_PlanResult {
   rr_PlanStatus status;
@@ -198,6 +222,9 @@ typedef struct rr_PlanResult {
   int segments;             /* the shooting segments used (plan.segments auto resolved) */
   char guess[16];           /* where the winning start began: "map", "problem", "spread", "warm" */
   rr_GaitParams guess_gait; /* and its gait (the first node's for a warm schedule) */
+  int nhistory;
+  rr_PlanIterate *history;  /* (nhistory) every start's iterates that ran, start by start
+                               in the order they ran, each in iteration order */
 } rr_PlanResult;
 
 void rr_plan_result_free(rr_PlanResult *r); /* frees the arrays, not r */

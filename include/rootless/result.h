@@ -1,7 +1,8 @@
 /* rootless/result.h: plan results as JSON files (cJSON).
  *
  * The file holds what rr_PlanResult holds (status, solver, verified pose,
- * errors, the gait, horizon, objective, counts of work) with the target and
+ * errors, the gait, horizon, objective, counts of work, every start's solver
+ * history, one line per iterate) with the target and
  * the fully resolved problem, so a run can be repeated and a gait replayed. */
 #ifndef ROOTLESS_RESULT_H
 #define ROOTLESS_RESULT_H
@@ -21,10 +22,10 @@ rr_Status rr_result_write_json(const rr_PlanResult *r, const rr_Problem *p, int 
 /* The same JSON text (malloc'd, free it), or NULL when out of memory. */
 char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial);
 
-/* Read the gait and horizon (and the status, errors and counts) of a result
- * file into r (arrays owned by r: rr_plan_result_free). Every field read is
- * checked for type and finiteness; a message naming the file and the field
- * goes to err. */
+/* Read the gait and horizon (and the status, errors and the solver history,
+ * `history`, which files before it lack) of a result file into r (arrays
+ * owned by r: rr_plan_result_free). Every field read is checked for type and
+ * finiteness; a message naming the file and the field goes to err. */
 rr_Status rr_result_read_json(const char *path, rr_PlanResult *r, char *err, int errlen);
 
 /* The same from a string (a fuzzing entry point); name labels messages. */
