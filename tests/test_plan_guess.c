@@ -99,6 +99,48 @@ static void test_map_reaches_where_problem_gait_does_not(void **state) {
   rr_model_destroy(m);
 }
 
+
+/* Reach first (a map guess, then a minimizing solve from what reached):
+ * the history keeps both solves of the start, the reach as phase 0 and the
+ * minimizing one as phase 1 numbered on from it, so the start's last entry
+ * is the result's iterations and the objective its solver reported (here
+ * both solves are Gauss-Newton landings, an entry each). */
+static void test_reach_first_history(void **state) {
+  (void)state;
+  rr_Model *m = rod();
+  rr_PlanProblem p = problem(m);
+  const double T = 8.0;
+  const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
+  double pose[3];
+  end_pose(&p, &forward, T, pose);
+  p.target.pose[0] = pose[0];
+  p.target.pose[1] = pose[1];
+  char err[512];
+  rr_PlanResult r;
+  rr_PlanOptions o = options(T);
+  o.objective = RR_OBJECTIVE_EFFORT;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  if (r.status != RR_PLAN_REACHED) fail_msg("%s", r.message);
+  assert_string_equal(r.guess, "map");
+  int n[2] = {0, 0}, last0 = -1;
+  const rr_PlanIterate *end = NULL;
+  for (int i = 0; i < r.nhistory; i++) {
+    const rr_PlanIterate *h = &r.history[i];
+    if (h->start != r.start) continue;
+    assert_true(h->phase == 0 || h->phase == 1);
+    if (end) assert_true(h->phase >= end->phase); /* the reach, then the minimizing solve */
+    if (h->phase == 0) last0 = h->iteration;
+    else assert_true(h->iteration >= last0);
+    n[h->phase]++;
+    end = h;
+  }
+  if (!(n[0] >= 1 && n[1] >= 1)) fail_msg("reach %d entries, minimizing %d", n[0], n[1]);
+  assert_int_equal(end->iteration, r.iterations);
+  assert_true(end->objective == r.solver_objective && end->objective > 0);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
 /* 30 m in 10 s is far beyond the rod's reach (about 4 m): not_reached at
  * once, with the reason and the distance it can cover, in a few simulations
  * (horizon equivalents: the map's screen and one verification) */
@@ -191,7 +233,7 @@ static void test_single_and_multiple_shooting_agree(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_map_reaches_where_problem_gait_does_not),
+      cmocka_unit_test(test_map_reaches_where_problem_gait_does_not), cmocka_unit_test(test_reach_first_history),
       cmocka_unit_test(test_beyond_reach),
       cmocka_unit_test(test_segments_auto),
       cmocka_unit_test(test_single_and_multiple_shooting_agree),

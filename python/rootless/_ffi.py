@@ -33,6 +33,13 @@ char *rr_problem_to_json(const rr_Problem *p);
 typedef struct rr_GaitParams {
   double amplitude, frequency, phase_lag, offset;
 } rr_GaitParams;
+typedef struct rr_PlanIterate {
+  int start;
+  int phase;
+  int iteration;
+  double objective;
+  double infeasibility;
+} rr_PlanIterate;
 typedef struct rr_PlanResult {
   int status;
   char solver[32];
@@ -66,6 +73,8 @@ typedef struct rr_PlanResult {
   int segments;
   char guess[16];
   rr_GaitParams guess_gait;
+  int nhistory;
+  rr_PlanIterate *history;
 } rr_PlanResult;
 void rr_plan_result_free(rr_PlanResult *r);
 typedef struct rr_PlanProgress {

@@ -231,6 +231,23 @@ run 0 -- plot "$WORK/conv.json" --kind convergence --out "$WORK/conv.svg"
 [ "$(svg_curves "$WORK/conv.svg")" = 4 ] || fail "convergence: $(svg_curves "$WORK/conv.svg") curves, expected 2 starts x 2 panels"
 grep -q '>start 2<' "$WORK/conv.svg" || fail "convergence: no start 2"
 bad "sched.json: no iteration history" -- "$WORK/sched.json" --kind convergence
+# ... and of a real plan: two starts (in worker processes where there are two
+# cores), each start's every iteration in the result, a curve per start
+run 0 -- plan "$T" --set plan.starts=2 --set plan.ipopt.max_iter=15 --quiet --out "$WORK/plan2.json"
+run 0 -- plot "$WORK/plan2.json" --kind convergence --script "$WORK/plan2.gp" --out "$WORK/plan2.svg"
+is_svg "$WORK/plan2.svg" || fail "convergence of a plan: not a complete SVG"
+[ "$(svg_curves "$WORK/plan2.svg")" = 4 ] || fail "convergence of a plan: $(svg_curves "$WORK/plan2.svg") curves, expected 2 starts x 2 panels"
+for s in 1 2; do grep -q ">start $s<" "$WORK/plan2.svg" || fail "convergence of a plan: no start $s"; done
+# every entry of the history is a point, and the winning start's last is its iterations
+entries=$(grep -c '"iteration":' "$WORK/plan2.json")
+points=$(awk '/^\$H[0-9]+ << EOD/ { on = 1; next } /^EOD/ { on = 0 } on { n++ } END { print n + 0 }' "$WORK/plan2.gp")
+[ "$entries" -gt 4 ] && [ "$points" = "$entries" ] || fail "convergence of a plan: $points points for $entries history entries"
+best=$(grep -o '"best":[[:space:]]*[0-9]*' "$WORK/plan2.json" | grep -o '[0-9]*$')
+iters=$(grep -o '"iterations":[[:space:]]*[0-9]*' "$WORK/plan2.json" | grep -o '[0-9]*$')
+last=$(grep -o "{\"start\":$best,[^}]*}" "$WORK/plan2.json" | tail -1 | grep -o '"iteration":[0-9]*' | grep -o '[0-9]*$')
+[ "$last" = "$iters" ] || fail "convergence of a plan: start $best's last iteration $last, the result's iterations $iters"
+# a result with its history is still a warm start
+run 0 -- plan "$T" --warm-start "$WORK/plan2.json" --quiet --out "$WORK/warm2.json"
 # a motion library over two gait axes: a cell per stored gait of the slice
 DB="$WORK/motion.db"
 run 0 -- library build "$SRC/problems/library/motion.yaml" --db "$DB" --quiet --set library.grid.amplitude.count=3 \

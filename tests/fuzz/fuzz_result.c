@@ -5,7 +5,8 @@
  * The input is the JSON text. The reader must return a status with a message
  * and never crash or leak. A result it accepts must describe a usable gait
  * (rr_gait_check passes) and survive the round trip: written back with
- * rr_result_write_json and read again, it gives the same gait. */
+ * rr_result_write_json and read again, it gives the same gait and the same
+ * solver history. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdint.h>
 #include <stdio.h>
@@ -35,8 +36,14 @@ static void round_trip(const rr_PlanResult *r) {
              same_bits(q.params, r->params, (size_t)r->nnodes * sizeof *r->params);
   for (int i = 0; same && r->nnodes > 1 && i < r->nnodes; i++)
     same = q.times[i] == r->times[i] && q.phases[i] == r->phases[i];
+  same = same && q.nhistory == r->nhistory;
+  for (int i = 0; same && i < r->nhistory; i++) {
+    const rr_PlanIterate *a = &q.history[i], *b = &r->history[i];
+    same = a->start == b->start && a->phase == b->phase && a->iteration == b->iteration &&
+           a->objective == b->objective && a->infeasibility == b->infeasibility;
+  }
   if (!same) {
-    fprintf(stderr, "fuzz_result: the round trip changed the gait\n%s\n", buf);
+    fprintf(stderr, "fuzz_result: the round trip changed the gait or the history\n%s\n", buf);
     abort();
   }
   rr_plan_result_free(&q);
@@ -52,7 +59,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   char err[512] = "";
   rr_Status st = rr_result_parse_json(text, "fuzz", &r, err, sizeof err);
   if (st != RR_OK) {
-    if (!err[0] || r.params || r.times || r.phases) abort();
+    if (!err[0] || r.params || r.times || r.phases || r.history) abort();
   } else {
     rr_Gait g = rr_plan_result_gait(&r);
     char gerr[256];
