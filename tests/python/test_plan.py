@@ -31,6 +31,10 @@ def test_plan_equals_cli(cli_turn):
     assert its == list(range(len(its))) and its[-1] == r["iterations"]
     assert all(set(c) == {"start", "starts", "iteration", "objective", "infeasibility",
                           "elapsed"} for c in calls)
+    # the result's history is what the callback saw, iteration by iteration
+    assert [(h["start"], h["iteration"], h["objective"], h["infeasibility"]) for h in r["history"]] \
+        == [(c["start"], c["iteration"], c["objective"], c["infeasibility"]) for c in calls]
+    assert r["history"][-1]["objective"] == r["objective"]["solver_value"]
 
 
 def test_target_and_solver_equal_cli(tmp):
