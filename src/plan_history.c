@@ -6,11 +6,24 @@
 
 #include "plan_history.h"
 
+/* an entry with its padding zeroed (see rr__history_init) */
+static rr_PlanIterate iterate(int start, int iteration, double objective, double infeasibility) {
+  rr_PlanIterate e;
+  memset(&e, 0, sizeof e);
+  e.start = start;
+  e.iteration = iteration;
+  e.objective = objective;
+  e.infeasibility = infeasibility;
+  return e;
+}
+
 int rr__history_init(rr__History *h, int start) {
   memset(h, 0, sizeof *h);
   h->stride = 1;
   h->start = start;
-  h->items = malloc((RR_PLAN_HISTORY_MAX + 1) * sizeof *h->items);
+  /* zeroed: whether an entry's copy writes its padding or not, none is
+   * uninitialised when the entries cross as bytes (plan_starts.c) */
+  h->items = calloc(RR_PLAN_HISTORY_MAX + 1, sizeof *h->items);
   return h->items != NULL;
 }
 
@@ -22,7 +35,7 @@ void rr__history_free(rr__History *h) {
 
 void rr__history_add(rr__History *h, int iteration, double objective, double infeasibility) {
   if (!h || !h->items || !isfinite(objective) || !isfinite(infeasibility)) return;
-  rr_PlanIterate e = {h->start, 0, iteration, objective, infeasibility};
+  rr_PlanIterate e = iterate(h->start, iteration, objective, infeasibility);
   h->last = e;
   if (h->offered++ % h->stride != 0) return;
   if (h->n == RR_PLAN_HISTORY_MAX) {
@@ -53,7 +66,8 @@ int rr__history_push(rr_PlanResult *r, int iteration, double objective, double i
   if (!isfinite(objective) || !isfinite(infeasibility)) return 1;
   rr_PlanIterate *all = realloc(r->history, (size_t)(r->nhistory + 1) * sizeof *all);
   if (!all) return 0;
-  all[r->nhistory++] = (rr_PlanIterate){r->start, 0, iteration, objective, infeasibility};
+  memset(&all[r->nhistory], 0, sizeof *all);
+  all[r->nhistory++] = iterate(r->start, iteration, objective, infeasibility);
   r->history = all;
   return 1;
 }

@@ -30,7 +30,15 @@ typedef struct Starts {
 /* --- in a worker ---------------------------------------------------------------------------- */
 
 static int forward(const rr_PlanProgress *p, void *user) {
-  return rr_pool_progress(user, p, sizeof *p);
+  rr_PlanProgress q; /* its padding zeroed: no uninitialised byte is sent */
+  memset(&q, 0, sizeof q);
+  q.start = p->start;
+  q.starts = p->starts;
+  q.iteration = p->iteration;
+  q.objective = p->objective;
+  q.infeasibility = p->infeasibility;
+  q.elapsed = p->elapsed;
+  return rr_pool_progress(user, &q, sizeof q);
 }
 
 /* the result as bytes: the status, the fixed part (its arrays NULL), then

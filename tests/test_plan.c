@@ -71,6 +71,16 @@ static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
   rr_sim_destroy(sim);
 }
 
+/* a target the problem's own gait reaches over o's horizon, to be planned
+ * from another guess (A 0.4, beta -0.8) */
+static rr_PlanProblem reachable(const rr_Model *m, const rr_PlanOptions *o) {
+  rr_PlanProblem p = problem(m);
+  end_pose(&p, o->horizon, p.target.pose);
+  p.gait.amplitude = 0.4;
+  p.gait.phase_lag = -0.8;
+  return p;
+}
+
 /* the largest |tau_j| of gait p->gait over [0, T], sampled every dt
  * independently of the planner: a compliant 5-link robot (10 states) */
 static double peak_torque_of(const rr_PlanProblem *p, double T, double dt) {
@@ -206,12 +216,9 @@ static void test_warm_start_order(void **state) {
 static void test_reaches_target(void **state) {
   (void)state;
   rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
-  rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   /* a target the problem's gait reaches, planned from a different guess */
-  end_pose(&p, o.horizon, p.target.pose);
-  p.gait.amplitude = 0.4;
-  p.gait.phase_lag = -0.8;
+  rr_PlanProblem p = reachable(m, &o);
   rr_PlanResult r;
   char err[512];
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
@@ -259,11 +266,8 @@ static void test_reaches_target(void **state) {
 static void test_warm_newton(void **state) {
   (void)state;
   rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
-  rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
-  end_pose(&p, o.horizon, p.target.pose);
-  p.gait.amplitude = 0.4;
-  p.gait.phase_lag = -0.8;
+  rr_PlanProblem p = reachable(m, &o);
   rr_PlanResult cold, r;
   char err[512];
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &cold, err, sizeof err), RR_OK);
@@ -486,11 +490,8 @@ static int start_history(const rr_PlanResult *r, int k, const rr_PlanIterate **f
 static void test_history_ipopt(void **state) {
   (void)state;
   rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
-  rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
-  end_pose(&p, o.horizon, p.target.pose);
-  p.gait.amplitude = 0.4;
-  p.gait.phase_lag = -0.8;
+  rr_PlanProblem p = reachable(m, &o);
   char err[512];
   for (int starts = 1; starts <= 2; starts++) {
     o.starts = starts;
@@ -538,10 +539,8 @@ static void test_history_ipopt(void **state) {
 static void test_history_nlopt(void **state) {
   (void)state;
   rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
-  rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
-  end_pose(&p, o.horizon, p.target.pose);
-  p.gait.amplitude = 0.4;
+  rr_PlanProblem p = reachable(m, &o);
   snprintf(o.solver, sizeof o.solver, "nlopt:cobyla");
   o.nlopt.maxeval = 40;
   o.starts = 2;

@@ -50,6 +50,15 @@ static void end_pose(const rr_PlanProblem *p, const rr_GaitParams *gp, double T,
   rr_sim_destroy(sim);
 }
 
+/* the target: where the forward gait (A 0.6, omega 10, beta -1.2, gamma
+ * 0.05) takes the rod in T */
+static void forward_target(rr_PlanProblem *p, double T, double pose[3]) {
+  const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
+  end_pose(p, &forward, T, pose);
+  p->target.pose[0] = pose[0];
+  p->target.pose[1] = pose[1];
+}
+
 static rr_PlanOptions options(double T) {
   rr_PlanOptions o = rr_default_plan_options();
   o.horizon = T;
@@ -70,12 +79,9 @@ static void test_map_reaches_where_problem_gait_does_not(void **state) {
   rr_Model *m = rod();
   rr_PlanProblem p = problem(m);
   const double T = 8.0;
-  const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
   double pose[3];
-  end_pose(&p, &forward, T, pose);
+  forward_target(&p, T, pose);
   assert_true(hypot(pose[0], pose[1]) > 1.5); /* three body lengths */
-  p.target.pose[0] = pose[0];
-  p.target.pose[1] = pose[1];
   double own[3];
   end_pose(&p, &p.gait, T, own);
   assert_true(hypot(own[0] - pose[0], own[1] - pose[1]) > 1.0);
@@ -110,11 +116,8 @@ static void test_reach_first_history(void **state) {
   rr_Model *m = rod();
   rr_PlanProblem p = problem(m);
   const double T = 8.0;
-  const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
   double pose[3];
-  end_pose(&p, &forward, T, pose);
-  p.target.pose[0] = pose[0];
-  p.target.pose[1] = pose[1];
+  forward_target(&p, T, pose);
   char err[512];
   rr_PlanResult r;
   rr_PlanOptions o = options(T);
