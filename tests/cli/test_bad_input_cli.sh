@@ -258,7 +258,8 @@ run 3 -- plan "$F" --quiet --set plan.ipopt.max_iter=1 --out "$JSON"
 grep -q '"status":[[:space:]]*"not_reached"' "$JSON" || fail "max_iter 1: status not_reached expected"
 grep -q '"partial":[[:space:]]*false' "$JSON" || fail "max_iter 1: a finished plan is not partial"
 grep -q 'Maximum_Iterations_Exceeded' "$JSON" || fail "max_iter 1: the Ipopt status is not named"
-grep -qiE '\bnan\b|inf' "$JSON" && fail "non-finite number in a result"
+# (a non-finite value as a word: the keys "infeasibility" of the history are not one)
+grep -qiE '\b(nan|inf|infinity)\b' "$JSON" && fail "non-finite number in a result"
 rm -f "$JSON"
 
 # --- signals mid-run: exit 130, nothing left behind ---
