@@ -279,7 +279,7 @@ static rr_Status read_gait(const Reader *R, const cJSON *g, rr_PlanResult *r) {
 /* an integer in [0, 2^31) at key of o (field names it) */
 static rr_Status count(const Reader *R, const cJSON *o, const char *key, const char *field,
                        int *out) {
-  double v;
+  double v = 0;
   rr_Status st = number(R, o, key, field, &v);
   if (st) return st;
   if (!(v >= 0 && v < 2147483648.0 && v == floor(v))) return fail(R, field, "expected an integer >= 0");
