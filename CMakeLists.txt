@@ -80,6 +80,7 @@ add_library(rootless
   src/initial.c
   src/sim_options.c
   src/sim_cvodes.c
+  src/sim_tangent.c
   src/linsol_structured.c
   src/sundials_fast.c
   src/read_bounded.c
@@ -101,6 +102,7 @@ add_library(rootless
   src/plan.c
   src/plan_common.c
   src/plan_guess.c
+  src/plan_history.c
   src/plan_ipopt.c
   src/plan_newton.c
   src/plan_homotopy.c

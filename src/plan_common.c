@@ -30,8 +30,11 @@ void rr_plan_result_free(rr_PlanResult *r) {
   free(r->params);
   free(r->times);
   free(r->phases);
+  free(r->history);
   r->params = NULL;
   r->times = r->phases = NULL;
+  r->history = NULL;
+  r->nhistory = 0;
 }
 
 rr_Gait rr_plan_result_gait(const rr_PlanResult *r) {
@@ -111,6 +114,24 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   r->simulations += 1.0;
   r->rhs_evaluations += v.stats.rhs_evals + v.stats.tangent_evals;
   return RR_OK;
+}
+
+int rr__plan_verified(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanResult *r,
+                      const volatile sig_atomic_t *interrupt, const char *gait, const char *note,
+                      char *why, size_t whylen, rr_Status *st) {
+  char verr[512] = "";
+  *st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
+  if (*st == RR_OK) return 1;
+  if (*st == RR_ERR_INTERRUPTED) return 0;
+  *st = RR_OK;
+  if (!why) {
+    r->status = RR_PLAN_FAILED;
+    why = r->message;
+    whylen = sizeof r->message;
+  }
+  snprintf(why, whylen, "the verification run of the %s failed: %.*s%s%s%s", gait, note ? 280 : 400,
+           verr, note ? " (" : "", note ? note : "", note ? ")" : "");
+  return 0;
 }
 
 int rr__plan_torque_exceeded(const rr_PlanOptions *opt, const rr_PlanResult *r) {

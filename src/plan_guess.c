@@ -7,6 +7,7 @@
 
 #include "gait_map.h"
 #include "plan_guess.h"
+#include "plan_history.h"
 #include "plan_impl.h"
 #include "rootless/dynamics.h"
 #include "rr_math.h"
@@ -153,14 +154,8 @@ rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions
   r->guess_gait = r->params[0];
   r->simulations = g->simulations;
   r->rhs_evaluations = g->rhs_evaluations;
-  char verr[512] = "";
-  rr_Status st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
-  if (st == RR_ERR_INTERRUPTED) return st;
-  if (st != RR_OK) {
-    r->status = RR_PLAN_FAILED;
-    snprintf(r->message, sizeof r->message, "the verification run of the nearest gait failed: %.400s", verr);
-    return RR_OK;
-  }
+  rr_Status st;
+  if (!rr__plan_verified(prob, opt, r, interrupt, "nearest gait", NULL, NULL, 0, &st)) return st;
   (void)err, (void)errlen;
   r->status = RR_PLAN_NOT_REACHED;
   const double factor = RR_MAP_REACH_FACTOR;
@@ -229,7 +224,15 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     polish.newton = 0;
     st = solve(ctx, &warm, &polish, 0, &second);
     free(polish_items);
+    /* both solves' history: the second's numbered on from the first's */
+    rr__history_as_polish(&second, k, r->iterations);
+    if (!rr__history_append(r, &second)) st = st == RR_OK ? RR_ERR_MEMORY : st;
     if (st == RR_OK && second.status == RR_PLAN_REACHED) {
+      free(second.history);
+      second.history = r->history;
+      second.nhistory = r->nhistory;
+      r->history = NULL;
+      r->nhistory = 0;
       second.simulations += r->simulations;
       second.rhs_evaluations += r->rhs_evaluations;
       second.iterations += r->iterations;
@@ -247,12 +250,6 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     if (st != RR_OK) return st;
   }
   /* the first solve's gait, its objective verified as the plan defines it */
-  char verr[512] = "";
-  st = rr__plan_verify(prob, opt, r, interrupt, verr, sizeof verr);
-  if (st == RR_ERR_INTERRUPTED) return st;
-  if (st != RR_OK) {
-    r->status = RR_PLAN_FAILED;
-    snprintf(r->message, sizeof r->message, "the verification run of the returned gait failed: %.400s", verr);
-  }
-  return RR_OK;
+  rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);
+  return st;
 }

@@ -1,7 +1,9 @@
 /* test_plan.c: the planner: its whole constraint Jacobian and objective
  * gradient against central differences (every transcription variant), a
  * target it must reach (the end pose of a known gait, planned from another
- * guess), a target it cannot reach, and the result file round trip. */
+ * guess), a target it cannot reach, the verdict on a gait whose verification
+ * run fails, the result file round trip, and the solver history a result
+ * records (every start's, bounded). */
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -14,16 +16,9 @@
 #include "rootless/dynamics.h"
 #include "rootless/plan.h"
 #include "rootless/result.h"
+#include "plan_impl.h"
+#include "plan_history.h"
 #include "test_util.h"
-
-/* the small robot of test_util.h with soft, damped joints */
-static rr_Model *small_robot(rr_DriveType drive) {
-  static const double K[4] = {50, 50, 50, 50}, D[4] = {0.05, 0.05, 0.05, 0.05};
-  char err[256];
-  rr_Model *mod = tu_rod_robot(drive, K, D, err, sizeof err);
-  if (!mod) fail_msg("%s", err);
-  return mod;
-}
 
 static rr_PlanProblem problem(const rr_Model *m) {
   rr_PlanProblem p;
@@ -45,28 +40,14 @@ static rr_PlanOptions quick_options(void) {
   return o;
 }
 
-/* a tight simulation of the problem's own gait g, started at t = 0 in y
- * (the 5-link robot: 14 states at most) */
-static rr_Sim *start_sim(const rr_PlanProblem *p, const rr_Gait *g, double *y) {
-  rr_SimOptions so = rr_default_sim_options();
-  so.rtol = 1e-10;
-  so.atol = 1e-12;
-  char err[256];
-  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
-  assert_non_null(sim);
-  assert_int_equal(rr_initial_state(p->model, g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
-  assert_int_equal(rr_sim_reset(sim, 0, y, g), RR_OK);
-  return sim;
-}
-
-/* the end head pose of the problem's own gait over the horizon */
-static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
-  rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
-  double y[14];
-  rr_Sim *sim = start_sim(p, &g, y);
-  assert_int_equal(rr_sim_advance(sim, T, y), RR_OK);
-  rr_head_pose(p->model, y, pose);
-  rr_sim_destroy(sim);
+/* a target the problem's own gait reaches over o's horizon, to be planned
+ * from another guess (A 0.4, beta -0.8) */
+static rr_PlanProblem reachable(const rr_Model *m, const rr_PlanOptions *o) {
+  rr_PlanProblem p = problem(m);
+  tu_end_pose(&p, &p.gait, o->horizon, p.target.pose);
+  p.gait.amplitude = 0.4;
+  p.gait.phase_lag = -0.8;
+  return p;
 }
 
 /* the largest |tau_j| of gait p->gait over [0, T], sampled every dt
@@ -74,7 +55,7 @@ static void end_pose(const rr_PlanProblem *p, double T, double pose[3]) {
 static double peak_torque_of(const rr_PlanProblem *p, double T, double dt) {
   rr_Gait g = rr_gait_constant(&p->gait, p->phase0);
   double y[14], ref[4], refd[4], tau[4], peak = 0;
-  rr_Sim *sim = start_sim(p, &g, y);
+  rr_Sim *sim = tu_start_sim(p, &g, y);
   for (double t = 0; t <= T + 1e-12; t += dt) {
     if (t > 0) assert_int_equal(rr_sim_advance(sim, t, y), RR_OK);
     rr_gait_reference(&g, t, 4, ref, refd, NULL);
@@ -101,7 +82,7 @@ static void check_derivatives(rr_PlanProblem *p, rr_PlanOptions *o, const char *
 
 static void test_derivatives(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   p.target.pose[0] = 0.2;
   p.target.pose[1] = 0.05;
@@ -145,7 +126,7 @@ static void test_derivatives(void **state) {
   check_derivatives(&p, &o, "momentum-free start, schedule in one segment, 4 nodes");
   rr_model_destroy(m);
 
-  m = small_robot(RR_DRIVE_PRESCRIBED);
+  m = tu_rod(RR_DRIVE_PRESCRIBED, 1);
   p = problem(m);
   p.target.pose[0] = 0.2;
   p.target.pose[1] = 0.05;
@@ -172,10 +153,10 @@ static int record_first(const rr_PlanProgress *pr, void *user) {
  * the first Halton guess. Compared by each start's objective at its guess. */
 static void test_warm_start_order(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
-  end_pose(&p, o.horizon, p.target.pose);
+  tu_end_pose(&p, &p.gait, o.horizon, p.target.pose);
   rr_SolverOption none = {"max_iter", RR_OPT_INTEGER, 0, 0, ""};
   o.ipopt.n = 1;
   o.ipopt.items = &none;
@@ -203,13 +184,10 @@ static void test_warm_start_order(void **state) {
 
 static void test_reaches_target(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
-  rr_PlanProblem p = problem(m);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanOptions o = quick_options();
   /* a target the problem's gait reaches, planned from a different guess */
-  end_pose(&p, o.horizon, p.target.pose);
-  p.gait.amplitude = 0.4;
-  p.gait.phase_lag = -0.8;
+  rr_PlanProblem p = reachable(m, &o);
   rr_PlanResult r;
   char err[512];
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
@@ -221,7 +199,7 @@ static void test_reaches_target(void **state) {
   rr_PlanProblem q = p;
   q.gait = r.params[0];
   double again[3];
-  end_pose(&q, r.horizon, again);
+  tu_end_pose(&q, &q.gait, r.horizon, again);
   assert_true(hypot(again[0] - p.target.pose[0], again[1] - p.target.pose[1]) <= p.target.tol_position);
   assert_true(fabs(again[0] - r.head[0]) < 1e-8 && fabs(again[1] - r.head[1]) < 1e-8);
   assert_true(r.iterations > 0 && r.simulations > 0 && r.rhs_evaluations > 0);
@@ -256,12 +234,9 @@ static void test_reaches_target(void **state) {
  * included (issue 14.3); the full solve from the same warm start takes more. */
 static void test_warm_newton(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
-  rr_PlanProblem p = problem(m);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanOptions o = quick_options();
-  end_pose(&p, o.horizon, p.target.pose);
-  p.gait.amplitude = 0.4;
-  p.gait.phase_lag = -0.8;
+  rr_PlanProblem p = reachable(m, &o);
   rr_PlanResult cold, r;
   char err[512];
   assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &cold, err, sizeof err), RR_OK);
@@ -293,11 +268,11 @@ static void test_warm_newton(void **state) {
  * Ipopt alone, as before. */
 static void test_reach_newton(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   o.objective = RR_OBJECTIVE_NONE;
-  end_pose(&p, o.horizon, p.target.pose);
+  tu_end_pose(&p, &p.gait, o.horizon, p.target.pose);
   p.gait.amplitude = 0.45;
   p.gait.phase_lag = -0.9;
   rr_PlanResult r;
@@ -320,7 +295,7 @@ static void test_reach_newton(void **state) {
  * solve takes over from the warm start and says so. */
 static void test_warm_newton_fallback(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   p.target.pose[0] = 5.0;
@@ -346,7 +321,7 @@ static void test_warm_newton_fallback(void **state) {
 
 static void test_unreachable(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   /* 5 m in 1.5 s: far beyond anything a 0.5 m robot can crawl */
@@ -365,9 +340,64 @@ static void test_unreachable(void **state) {
   rr_model_destroy(m);
 }
 
+/* rr__plan_verified: a verification run that fails (three steps allowed)
+ * is r's verdict "failed" with the words every planner uses, or only words
+ * in the caller's buffer; a run that succeeds says nothing */
+static void test_verification_verdict(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = quick_options();
+  rr_SimOptions few = rr_default_sim_options();
+  few.max_steps = 3;
+  p.sim = &few;
+  rr_PlanResult r;
+  memset(&r, 0, sizeof r);
+  assert_true(rr__plan_result_alloc(&r, 1));
+  r.params[0] = p.gait;
+  r.phases[0] = r.phase0 = p.phase0;
+  r.horizon = o.horizon;
+  r.mode = RR_PLAN_CONSTANT;
+  const char *words = "the verification run of the returned gait failed: ";
+  rr_Status st = RR_ERR_SOLVER;
+  r.status = RR_PLAN_REACHED;
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "returned gait", NULL, NULL, 0, &st), 0);
+  assert_int_equal(st, RR_OK);
+  assert_int_equal(r.status, RR_PLAN_FAILED);
+  assert_int_equal(strncmp(r.message, words, strlen(words)), 0);
+  assert_true(strlen(r.message) > strlen(words));
+  char plain[512];
+  snprintf(plain, sizeof plain, "%s", r.message);
+  /* a note follows the error in parentheses */
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "returned gait", "NLopt x", NULL, 0, &st), 0);
+  size_t n = strlen(r.message);
+  assert_true(n > 10 && strcmp(r.message + n - 10, " (NLopt x)") == 0);
+  assert_int_equal(strncmp(r.message, plain, strlen(plain)), 0); /* the same words before it */
+  assert_int_equal(n, strlen(plain) + 10);
+  /* words to a buffer of the caller's leave r's status and message alone */
+  char why[300] = "";
+  r.status = RR_PLAN_REACHED;
+  snprintf(r.message, sizeof r.message, "kept");
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "corrected gait", NULL, why, sizeof why, &st), 0);
+  assert_int_equal(st, RR_OK);
+  assert_int_equal(r.status, RR_PLAN_REACHED);
+  assert_string_equal(r.message, "kept");
+  assert_non_null(strstr(why, "the verification run of the corrected gait failed: "));
+  /* the integrator's default steps: verified, nothing said */
+  p.sim = NULL;
+  why[0] = '\0';
+  assert_int_equal(rr__plan_verified(&p, &o, &r, NULL, "corrected gait", NULL, why, sizeof why, &st), 1);
+  assert_int_equal(st, RR_OK);
+  assert_string_equal(why, "");
+  assert_string_equal(r.message, "kept");
+  assert_true(isfinite(r.err_position) && r.simulations == 1.0);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
 static void test_bad_options(void **state) {
   (void)state;
-  rr_Model *m = small_robot(RR_DRIVE_COMPLIANT);
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanProblem p = problem(m);
   rr_PlanOptions o = quick_options();
   rr_PlanResult r;
@@ -442,13 +472,199 @@ static void test_result_round_trip(void **state) {
   assert_non_null(strstr(err, "gait.amplitude"));
 }
 
+
+/* --- the solver history --------------------------------------------------------- */
+
+/* every progress report of a plan, as the history would hold it */
+typedef struct Reports {
+  int n;
+  rr_PlanIterate it[512];
+} Reports;
+
+static int record_all(const rr_PlanProgress *pr, void *user) {
+  Reports *rp = user;
+  if (rp->n < 512) rp->it[rp->n++] = (rr_PlanIterate){pr->start, 0, pr->iteration, pr->objective,
+                                                       pr->infeasibility};
+  return 0;
+}
+
+/* The history of start k in r: its entries, each start's one run of
+ * entries, iterations 0, 1, 2, ... (Ipopt's every iteration) */
+static int start_history(const rr_PlanResult *r, int k, const rr_PlanIterate **first) {
+  int n = 0;
+  *first = NULL;
+  for (int i = 0; i < r->nhistory; i++) {
+    if (r->history[i].start != k) continue;
+    if (!*first) *first = &r->history[i];
+    if (&r->history[i] != *first + n) fail_msg("start %d: its history is not in one run", k);
+    if (r->history[i].iteration != n || r->history[i].phase != 0)
+      fail_msg("start %d: entry %d is iteration %d (phase %d)", k, n, r->history[i].iteration,
+               r->history[i].phase);
+    n++;
+  }
+  return n;
+}
+
+/* Ipopt, one start and two in worker processes: the history holds every
+ * iteration of every start, equal to what the progress callback saw; its
+ * last entry of the winning start is the result's iterations and the
+ * objective Ipopt reported, its violation down from the guess's (inf_pr is
+ * Ipopt's scaled violation of its slack form, not the verified error, so
+ * within 10 times constr_viol_tol, 1e-4, not 1). */
+static void test_history_ipopt(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
+  rr_PlanOptions o = quick_options();
+  rr_PlanProblem p = reachable(m, &o);
+  char err[512];
+  for (int starts = 1; starts <= 2; starts++) {
+    o.starts = starts;
+    o.threads = 2; /* two starts: each in a worker process (plan_starts.c) */
+    Reports seen = {0};
+    rr_PlanResult r;
+    assert_int_equal(rr_plan(&p, &o, record_all, &seen, NULL, &r, err, sizeof err), RR_OK);
+    if (r.status != RR_PLAN_REACHED) fail_msg("%d starts: %s", starts, r.message);
+    assert_string_equal(r.solver_status, "Solve_Succeeded");
+    assert_int_equal(r.starts, starts);
+    /* the callback's reports, start by start, are the history */
+    int total = 0;
+    for (int k = 0; k < starts; k++) {
+      const rr_PlanIterate *h;
+      int n = start_history(&r, k, &h);
+      if (n < 2) fail_msg("%d starts: start %d has %d history entries", starts, k, n);
+      total += n;
+      int j = 0;
+      for (int i = 0; i < seen.n; i++) {
+        if (seen.it[i].start != k) continue;
+        assert_true(j < n);
+        assert_int_equal(seen.it[i].iteration, h[j].iteration);
+        assert_true(seen.it[i].objective == h[j].objective);
+        assert_true(seen.it[i].infeasibility == h[j].infeasibility);
+        j++;
+      }
+      assert_int_equal(j, n);
+      if (k != r.start) continue;
+      const rr_PlanIterate *last = &h[n - 1];
+      assert_int_equal(last->iteration, r.iterations);
+      if (!(last->objective == r.solver_objective))
+        fail_msg("last objective %.17g, Ipopt's %.17g", last->objective, r.solver_objective);
+      if (!(last->infeasibility <= 1e-3 && last->infeasibility < h[0].infeasibility))
+        fail_msg("last violation %g, first %g", last->infeasibility, h[0].infeasibility);
+    }
+    assert_int_equal(total, r.nhistory);
+    rr_plan_result_free(&r);
+    assert_null(r.history);
+  }
+  rr_model_destroy(m);
+}
+
+/* NLopt: every improvement of the cost, then the last evaluation, so the
+ * last entry is the result's evaluations and best cost. */
+static void test_history_nlopt(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
+  rr_PlanOptions o = quick_options();
+  rr_PlanProblem p = reachable(m, &o);
+  snprintf(o.solver, sizeof o.solver, "nlopt:cobyla");
+  o.nlopt.maxeval = 40;
+  o.starts = 2;
+  rr_PlanResult r;
+  char err[512];
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  int seen[2] = {0, 0};
+  for (int i = 0; i < r.nhistory; i++) {
+    const rr_PlanIterate *h = &r.history[i];
+    assert_true(h->start == 0 || h->start == 1);
+    if (i > 0 && h[-1].start == h->start) {
+      assert_true(h->iteration > h[-1].iteration);
+      assert_true(h->objective <= h[-1].objective); /* improvements only */
+    } else {
+      assert_int_equal(h->start, i == 0 ? 0 : 1); /* start 0's run, then start 1's */
+      assert_int_equal(h->iteration, 1);          /* the first evaluation improves on nothing */
+    }
+    seen[h->start]++;
+    if (h->start == r.start && (i + 1 == r.nhistory || h[1].start != h->start)) {
+      assert_int_equal(h->iteration, r.iterations);
+      assert_true(h->objective == r.solver_objective);
+    }
+  }
+  assert_true(seen[0] >= 2 && seen[1] >= 2);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
+/* The recorder keeps a long solve bounded: 3000 iterations give at most
+ * RR_PLAN_HISTORY_MAX + 1 entries, evenly spaced, the first and the last
+ * kept; the result's JSON stays small and reads back bit for bit; a file
+ * without a history (before it) still reads, a bad entry is named. */
+static void test_history_bounded(void **state) {
+  (void)state;
+  rr__History h;
+  assert_true(rr__history_init(&h, 3));
+  for (int i = 0; i < 3000; i++) rr__history_add(&h, i, 1.0 / (i + 1), i == 7 ? NAN : 1e-3 * i);
+  rr_PlanResult r;
+  memset(&r, 0, sizeof r);
+  rr_GaitParams g = {0.5, 3, -2, 0};
+  double t0 = 0, ph = 0.1;
+  r.params = &g;
+  r.times = &t0;
+  r.phases = &ph;
+  r.nnodes = 1;
+  r.horizon = 5;
+  assert_true(rr__history_into(&r, &h));
+  if (!(r.nhistory > 300 && r.nhistory <= RR_PLAN_HISTORY_MAX + 1)) fail_msg("%d entries", r.nhistory);
+  assert_int_equal(r.history[0].iteration, 0);
+  assert_int_equal(r.history[r.nhistory - 1].iteration, 2999);
+  /* evenly spaced after iteration 7 (its NaN left out, the rest one on) */
+  int step = r.history[2].iteration - r.history[1].iteration;
+  assert_true(step >= 4);
+  for (int i = 0; i + 1 < r.nhistory; i++) {
+    assert_int_equal(r.history[i].start, 3);
+    assert_true(r.history[i].iteration != 7 && isfinite(r.history[i].infeasibility));
+    if (i > 0 && i + 2 < r.nhistory)
+      assert_int_equal(r.history[i + 1].iteration - r.history[i].iteration, step);
+  }
+  char *text = rr_result_to_json(&r, NULL, 0);
+  assert_non_null(text);
+  size_t len = strlen(text);
+  if (len > 64 * 1024) fail_msg("a 3000-iteration history makes %zu bytes of JSON", len);
+  rr_PlanResult back;
+  char err[256];
+  assert_int_equal(rr_result_parse_json(text, "mem", &back, err, sizeof err), RR_OK);
+  assert_int_equal(back.nhistory, r.nhistory);
+  for (int i = 0; i < r.nhistory; i++) {
+    const rr_PlanIterate *a = &back.history[i], *b = &r.history[i];
+    assert_true(a->start == b->start && a->phase == b->phase && a->iteration == b->iteration);
+    assert_true(a->objective == b->objective && a->infeasibility == b->infeasibility);
+  }
+  rr_plan_result_free(&back);
+  free(text);
+  free(r.history);
+  const char *old = "{\"gait\": {\"mode\": \"constant\", \"phase0\": 0, \"amplitude\": 0.5, "
+                    "\"frequency\": 3, \"phase_lag\": -2, \"offset\": 0}, \"horizon\": 5%s}";
+  char doc[512];
+  snprintf(doc, sizeof doc, old, "");
+  assert_int_equal(rr_result_parse_json(doc, "mem", &back, err, sizeof err), RR_OK);
+  assert_int_equal(back.nhistory, 0);
+  assert_null(back.history);
+  rr_plan_result_free(&back);
+  snprintf(doc, sizeof doc, old, ", \"history\": [{\"start\": 0, \"iteration\": 0, \"objective\": 1, "
+           "\"infeasibility\": 0}, {\"start\": 0, \"iteration\": -1, \"objective\": 1, "
+           "\"infeasibility\": 0}]");
+  assert_int_equal(rr_result_parse_json(doc, "mem", &back, err, sizeof err), RR_ERR_INPUT);
+  if (!strstr(err, "history[1].iteration")) fail_msg("%s", err);
+  assert_null(back.history);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_derivatives),      cmocka_unit_test(test_reaches_target),
       cmocka_unit_test(test_unreachable),      cmocka_unit_test(test_bad_options),
       cmocka_unit_test(test_result_round_trip), cmocka_unit_test(test_warm_start_order),
       cmocka_unit_test(test_warm_newton), cmocka_unit_test(test_warm_newton_fallback),
-      cmocka_unit_test(test_reach_newton),
+      cmocka_unit_test(test_reach_newton), cmocka_unit_test(test_verification_verdict),
+      cmocka_unit_test(test_history_ipopt), cmocka_unit_test(test_history_nlopt),
+      cmocka_unit_test(test_history_bounded),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

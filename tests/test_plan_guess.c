@@ -18,14 +18,6 @@
 
 #define RR_PI_TEST 3.14159265358979323846
 
-/* the small rod of test_util.h, joints prescribed: 0.5 m long */
-static rr_Model *rod(void) {
-  char err[256];
-  rr_Model *m = tu_rod_robot(RR_DRIVE_PRESCRIBED, NULL, NULL, err, sizeof err);
-  if (!m) fail_msg("%s", err);
-  return m;
-}
-
 /* a problem whose own gait (phase lag +1.5) carries the rod backwards */
 static rr_PlanProblem problem(const rr_Model *m) {
   rr_PlanProblem p;
@@ -37,21 +29,13 @@ static rr_PlanProblem problem(const rr_Model *m) {
   return p;
 }
 
-/* the end head pose of constant gait g over T, simulated tightly */
-static void end_pose(const rr_PlanProblem *p, const rr_GaitParams *gp, double T, double pose[3]) {
-  rr_SimOptions so = rr_default_sim_options();
-  so.rtol = 1e-10;
-  so.atol = 1e-12;
-  char err[256];
-  rr_Sim *sim = rr_sim_create(p->model, &so, err, sizeof err);
-  assert_non_null(sim);
-  rr_Gait g = rr_gait_constant(gp, p->phase0);
-  double y[14];
-  assert_int_equal(rr_initial_state(p->model, &g, 0, p->head, p->nominal_rates, y, err, sizeof err), RR_OK);
-  assert_int_equal(rr_sim_reset(sim, 0, y, &g), RR_OK);
-  assert_int_equal(rr_sim_advance(sim, T, y), RR_OK);
-  rr_head_pose(p->model, y, pose);
-  rr_sim_destroy(sim);
+/* the target: where the forward gait (A 0.6, omega 10, beta -1.2, gamma
+ * 0.05) takes the rod in T */
+static void forward_target(rr_PlanProblem *p, double T, double pose[3]) {
+  const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
+  tu_end_pose(p, &forward, T, pose);
+  p->target.pose[0] = pose[0];
+  p->target.pose[1] = pose[1];
 }
 
 static rr_PlanOptions options(double T) {
@@ -71,17 +55,14 @@ static rr_PlanOptions options(double T) {
  * iterations; the map's guess does, and the result says it won. */
 static void test_map_reaches_where_problem_gait_does_not(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   const double T = 8.0;
-  const rr_GaitParams forward = {0.6, 10.0, -1.2, 0.05};
   double pose[3];
-  end_pose(&p, &forward, T, pose);
+  forward_target(&p, T, pose);
   assert_true(hypot(pose[0], pose[1]) > 1.5); /* three body lengths */
-  p.target.pose[0] = pose[0];
-  p.target.pose[1] = pose[1];
   double own[3];
-  end_pose(&p, &p.gait, T, own);
+  tu_end_pose(&p, &p.gait, T, own);
   assert_true(hypot(own[0] - pose[0], own[1] - pose[1]) > 1.0);
 
   char err[512];
@@ -103,12 +84,51 @@ static void test_map_reaches_where_problem_gait_does_not(void **state) {
   rr_model_destroy(m);
 }
 
+
+/* Reach first (a map guess, then a minimizing solve from what reached):
+ * the history keeps both solves of the start, the reach as phase 0 and the
+ * minimizing one as phase 1 numbered on from it, so the start's last entry
+ * is the result's iterations and the objective its solver reported (here
+ * both solves are Gauss-Newton landings, an entry each). */
+static void test_reach_first_history(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
+  rr_PlanProblem p = problem(m);
+  const double T = 8.0;
+  double pose[3];
+  forward_target(&p, T, pose);
+  char err[512];
+  rr_PlanResult r;
+  rr_PlanOptions o = options(T);
+  o.objective = RR_OBJECTIVE_EFFORT;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  if (r.status != RR_PLAN_REACHED) fail_msg("%s", r.message);
+  assert_string_equal(r.guess, "map");
+  int n[2] = {0, 0}, last0 = -1;
+  const rr_PlanIterate *end = NULL;
+  for (int i = 0; i < r.nhistory; i++) {
+    const rr_PlanIterate *h = &r.history[i];
+    if (h->start != r.start) continue;
+    assert_true(h->phase == 0 || h->phase == 1);
+    if (end) assert_true(h->phase >= end->phase); /* the reach, then the minimizing solve */
+    if (h->phase == 0) last0 = h->iteration;
+    else assert_true(h->iteration >= last0);
+    n[h->phase]++;
+    end = h;
+  }
+  if (!(n[0] >= 1 && n[1] >= 1)) fail_msg("reach %d entries, minimizing %d", n[0], n[1]);
+  assert_int_equal(end->iteration, r.iterations);
+  assert_true(end->objective == r.solver_objective && end->objective > 0);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
 /* 30 m in 10 s is far beyond the rod's reach (about 4 m): not_reached at
  * once, with the reason and the distance it can cover, in a few simulations
  * (horizon equivalents: the map's screen and one verification) */
 static void test_beyond_reach(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   p.target.pose[0] = 30.0;
   p.target.pose[1] = 0.0;
@@ -148,11 +168,11 @@ static void test_segments_auto(void **state) {
   o.horizon = 5;
   assert_int_equal(rr_plan_auto_segments(&o), RR_PLAN_AUTO_SCHEDULE_SEGMENTS);
   /* a plan says what it used */
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   p.gait = (rr_GaitParams){0.5, 6.0, -1.0, 0.05};
   double pose[3];
-  end_pose(&p, &p.gait, 1.0, pose);
+  tu_end_pose(&p, &p.gait, 1.0, pose);
   p.target.pose[0] = pose[0];
   p.target.pose[1] = pose[1];
   rr_PlanOptions q = options(1.0);
@@ -169,13 +189,13 @@ static void test_segments_auto(void **state) {
 /* single and multiple shooting reach the same target, from the same guess */
 static void test_single_and_multiple_shooting_agree(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   p.gait = (rr_GaitParams){0.5, 6.0, -1.0, 0.05};
   const rr_GaitParams goal = {0.55, 7.0, -1.1, 0.1};
   const double T = 2.0;
   double pose[3];
-  end_pose(&p, &goal, T, pose);
+  tu_end_pose(&p, &goal, T, pose);
   memcpy(p.target.pose, pose, sizeof pose);
   for (int S = 1; S <= 4; S += 3) {
     rr_PlanOptions o = options(T);
@@ -201,12 +221,12 @@ static void test_single_and_multiple_shooting_agree(void **state) {
  * at the wrapped value, Ipopt would have to unwind a whole turn. */
 static void test_heading_modulo_two_pi(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   const double T = 10.0;
   p.gait = (rr_GaitParams){0.6, 10.0, -1.0, 0.2};
   double pose[3];
-  end_pose(&p, &p.gait, T, pose);
+  tu_end_pose(&p, &p.gait, T, pose);
   assert_true(fabs(pose[2]) > RR_PI_TEST + 0.5); /* it turns more than half a turn */
   assert_true(hypot(pose[0], pose[1]) > 0.5);    /* a body length or more away */
   p.target.pose[0] = pose[0];
@@ -229,13 +249,13 @@ static void test_heading_modulo_two_pi(void **state) {
  * gait's own end get there; the transcription's target is restored. */
 static void test_path_of_targets(void **state) {
   (void)state;
-  rr_Model *m = rod();
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   const double T = 8.0;
   const rr_GaitParams to = {0.6, 10.0, -1.2, 0.05}, from = {0.4, 12.0, -2.8, 0.2};
   double goal[3], start[3];
-  end_pose(&p, &to, T, goal);
-  end_pose(&p, &from, T, start);
+  tu_end_pose(&p, &to, T, goal);
+  tu_end_pose(&p, &from, T, start);
   assert_true(hypot(goal[0] - start[0], goal[1] - start[1]) > 1.0);
   p.target.pose[0] = goal[0];
   p.target.pose[1] = goal[1];
@@ -245,7 +265,7 @@ static void test_path_of_targets(void **state) {
   assert_non_null(sh);
   const int n = rr_shooting_nvar(sh), mc = rr_shooting_ncon(sh);
   double *z0 = malloc((size_t)n * sizeof(double)), *z = malloc((size_t)n * sizeof(double));
-  double *b = malloc((size_t)(2 * n + 2 * mc) * sizeof(double));
+  double *b = malloc((size_t)(2 * n + 3 * mc) * sizeof(double));
   assert_int_equal(rr_shooting_guess(sh, &from, 1, T, z0), RR_OK);
   rr__NewtonOutcome out;
   memcpy(z, z0, (size_t)n * sizeof(double));
@@ -271,7 +291,7 @@ static void test_path_of_targets(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_map_reaches_where_problem_gait_does_not),
+      cmocka_unit_test(test_map_reaches_where_problem_gait_does_not), cmocka_unit_test(test_reach_first_history),
       cmocka_unit_test(test_beyond_reach),
       cmocka_unit_test(test_segments_auto),
       cmocka_unit_test(test_single_and_multiple_shooting_agree),

@@ -11,15 +11,8 @@
 P="$SRC/problems/paper-8r.yaml"
 F="$SRC/problems/forward.yaml"
 OUT="$WORK/out.csv"
-JSON="$WORK/result.json"
+JSON="$WORK/result.json" # expect (lib.sh): nothing is left here or at OUT
 
-# expect CODE PATTERN -- ARGS...: exit CODE, stderr matches, no --out file left
-expect() {
-  local code=$1 pat=$2; shift 3
-  run "$code" -- "$@" && stderr_has "$pat"
-  no_file "$OUT"
-  no_file "$JSON"
-}
 sim() { expect "$1" "$2" -- simulate "$3" "${@:4}" --out "$OUT"; }
 
 problem base.yaml <<'Y'
@@ -258,7 +251,8 @@ run 3 -- plan "$F" --quiet --set plan.ipopt.max_iter=1 --out "$JSON"
 grep -q '"status":[[:space:]]*"not_reached"' "$JSON" || fail "max_iter 1: status not_reached expected"
 grep -q '"partial":[[:space:]]*false' "$JSON" || fail "max_iter 1: a finished plan is not partial"
 grep -q 'Maximum_Iterations_Exceeded' "$JSON" || fail "max_iter 1: the Ipopt status is not named"
-grep -qiE '\bnan\b|inf' "$JSON" && fail "non-finite number in a result"
+# (a non-finite value as a word: the keys "infeasibility" of the history are not one)
+grep -qiE '\b(nan|inf|infinity)\b' "$JSON" && fail "non-finite number in a result"
 rm -f "$JSON"
 
 # --- signals mid-run: exit 130, nothing left behind ---
