@@ -42,7 +42,6 @@
 #include "plan_newton.h"
 
 #define MAX_HALVINGS 2
-#define ACTIVE_PASSES 3 /* re-solves of a step for the bounds it runs into */
 #define SLOW 0.9 /* a step that leaves more than this of the violation: stalling, give up */
 
 /* the worst violation of the rows at g, and which rows enter the step
@@ -72,7 +71,7 @@ typedef struct Work {
   int n, m, nnz;
   double *zl, *zu, *gl, *gu, *g, *D2;
   int *row, *col, *rows, *map;
-  double *vals, *resid, *Jr, *A, *L, *dz, *ztry, *y, *Dw, *acc;
+  double *vals, *resid, *Jr, *A, *L, *dz, *ztry, *y;
 } Work;
 
 static void work_free(Work *w) {
@@ -87,7 +86,7 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   w->nnz = rr_shooting_nnz(sh);
   const size_t n = (size_t)w->n, m = (size_t)w->m, nnz = (size_t)w->nnz;
   /* one block of doubles, one of ints */
-  w->zl = malloc((2 * n + 3 * m + n + nnz + m + m * n + 2 * m * m + 2 * n + m + n + m) * sizeof(double));
+  w->zl = malloc((2 * n + 3 * m + n + nnz + m + m * n + 2 * m * m + 2 * n + m) * sizeof(double));
   w->row = malloc((2 * nnz + 2 * m + 1) * sizeof(int));
   if (!w->zl || !w->row) {
     work_free(w);
@@ -106,8 +105,6 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   w->dz = w->L + m * m;
   w->ztry = w->dz + n;
   w->y = w->ztry + n;
-  w->Dw = w->y + m;
-  w->acc = w->Dw + n;
   w->col = w->row + nnz;
   w->rows = w->col + nnz;
   w->map = w->rows + m; /* row of g -> row of the step, -1 when out */
@@ -120,9 +117,9 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   return 0;
 }
 
-/* the minimum-norm step dz for the nr rows (J evaluated at z) in the
- * scaling Dw; 0, or -1 when J Dw J^T cannot be factored */
-static int solve_step(Work *w, int nr) {
+/* the minimum-norm step dz for the nr rows at z (J evaluated there); 0, or
+ * -1 when J D^2 J^T cannot be factored */
+static int step(Work *w, int nr) {
   const int n = w->n;
   for (int i = 0; i < w->m; i++) w->map[i] = -1;
   for (int k = 0; k < nr; k++) w->map[w->rows[k]] = k;
@@ -133,57 +130,22 @@ static int solve_step(Work *w, int nr) {
   for (int a = 0; a < nr; a++)
     for (int b = 0; b <= a; b++) {
       double s = 0;
-      for (int j = 0; j < n; j++) s += w->Jr[(size_t)a * n + j] * w->Dw[j] * w->Jr[(size_t)b * n + j];
+      for (int j = 0; j < n; j++) s += w->Jr[(size_t)a * n + j] * w->D2[j] * w->Jr[(size_t)b * n + j];
       w->A[a * nr + b] = w->A[b * nr + a] = s;
       if (a == b) trace += s;
     }
   double mu = 1e-12 * (trace > 0 ? trace / nr : 1.0);
   for (int a = 0; a < nr; a++) w->A[a * nr + a] += mu;
   if (rru_cholesky(nr, w->A, w->L) != 0) return -1;
-  double *y = w->y; /* (J Dw J^T)^-1 r */
+  double *y = w->y; /* (J D^2 J^T)^-1 r */
   memcpy(y, w->resid, (size_t)nr * sizeof(double));
   rru_cholesky_solve(nr, w->L, y);
   for (int j = 0; j < n; j++) {
     double s = 0;
     for (int a = 0; a < nr; a++) s += w->Jr[(size_t)a * n + j] * y[a];
-    w->dz[j] = -w->Dw[j] * s;
+    w->dz[j] = -w->D2[j] * s;
   }
   return 0;
-}
-
-/* The step dz at z for the nr rows taken (*nr grows). A start on a bound
- * (the map's offsets are the bounds of gamma, its largest amplitudes meet
- * the joint limit) would have every step clipped there and Gauss-Newton
- * crawl; so while the step pushes a variable at a bound outward, that
- * variable is held (its scale zeroed), and while it carries an inequality
- * row across its bound (to first order), that row is taken at its bound;
- * then the step is solved again, at most ACTIVE_PASSES times. */
-static int step(Work *w, int *nr, const double *z) {
-  const int n = w->n, m = w->m;
-  memcpy(w->Dw, w->D2, (size_t)n * sizeof(double));
-  for (int pass = 0;; pass++) {
-    if (solve_step(w, *nr) != 0) return -1;
-    if (pass == ACTIVE_PASSES) return 0;
-    int changed = 0;
-    for (int j = 0; j < n; j++)
-      if (w->Dw[j] > 0 && ((w->dz[j] < 0 && z[j] <= w->zl[j]) || (w->dz[j] > 0 && z[j] >= w->zu[j]))) {
-        w->Dw[j] = 0;
-        changed = 1;
-      }
-    memset(w->acc, 0, (size_t)m * sizeof(double));
-    for (int k = 0; k < w->nnz; k++)
-      if (w->map[w->row[k]] < 0) w->acc[w->row[k]] += w->vals[k] * w->dz[w->col[k]];
-    for (int i = 0; i < m; i++) {
-      if (w->map[i] >= 0 || w->gl[i] == w->gu[i]) continue;
-      const double pred = w->g[i] + w->acc[i];
-      if (pred > w->gu[i] || pred < w->gl[i]) {
-        w->rows[*nr] = i;
-        w->resid[(*nr)++] = w->g[i] - (pred > w->gu[i] ? w->gu[i] : w->gl[i]);
-        changed = 1;
-      }
-    }
-    if (!changed) return 0;
-  }
 }
 
 rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out) {
@@ -234,7 +196,7 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       snprintf(out->why, sizeof out->why, "%d steps left a violation of %.3g (wanted %.3g)", maxit, v, tol);
       break;
     }
-    if (nr == 0 || step(&w, &nr, z) != 0) {
+    if (nr == 0 || step(&w, nr) != 0) {
       snprintf(out->why, sizeof out->why, "the constraint Jacobian is rank-deficient");
       break;
     }
