@@ -88,9 +88,6 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
     st = rr__plan_newton(sh, last ? tol : fmax(tol, STAGE_TOL * d),
                          last || left < STAGE_STEPS ? left : STAGE_STEPS, z, &o);
     out->iterations += o.iterations;
-    if (getenv("RR_DEBUG_PATH"))
-      fprintf(stderr, "path: lambda %.3f -> %.3f (%.3g m) %s in %d steps, violation %.3g%s%s\n", lambda, lt, d,
-              o.converged ? "converged" : "failed", o.iterations, o.violation, o.converged ? "" : ": ", o.why);
     out->violation = o.violation;
     if (st != RR_OK) break;
     if (o.converged) {
