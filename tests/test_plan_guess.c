@@ -84,12 +84,12 @@ static void test_map_reaches_where_problem_gait_does_not(void **state) {
   rr_model_destroy(m);
 }
 
-
 /* Reach first (a map guess, then a minimizing solve from what reached):
  * the history keeps both solves of the start, the reach as phase 0 and the
  * minimizing one as phase 1 numbered on from it, so the start's last entry
  * is the result's iterations and the objective its solver reported (here
- * both solves are Gauss-Newton landings, an entry each). */
+ * the reach is a Gauss-Newton landing, an entry, and the minimizing solve
+ * Ipopt's iterations from the feasible gait). */
 static void test_reach_first_history(void **state) {
   (void)state;
   rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
