@@ -198,6 +198,43 @@ int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem 
          opt->objective != RR_OBJECTIVE_NONE;
 }
 
+/* r becomes *won, a later solve of the same start k: the work and the
+ * history of both, the start's guess kept */
+static void adopt(rr_PlanResult *r, rr_PlanResult *won, int k) {
+  free(won->history);
+  won->history = r->history;
+  won->nhistory = r->nhistory;
+  r->history = NULL;
+  r->nhistory = 0;
+  won->simulations += r->simulations;
+  won->rhs_evaluations += r->rhs_evaluations;
+  won->iterations += r->iterations;
+  won->start = k;
+  memcpy(won->guess, r->guess, sizeof won->guess);
+  won->guess_gait = r->guess_gait;
+  rr_plan_result_free(r);
+  *r = *won;
+}
+
+/* a later solve's work and history onto r (it lost) */
+static int absorb(rr_PlanResult *r, rr_PlanResult *lost, int k) {
+  rr__history_as_polish(lost, k, r->iterations);
+  int ok = rr__history_append(r, lost);
+  r->simulations += lost->simulations;
+  r->rhs_evaluations += lost->rhs_evaluations;
+  r->iterations += lost->iterations;
+  return ok;
+}
+
+/* prob warm-started from res's gait */
+static rr_PlanProblem warm_from(const rr_PlanProblem *prob, const rr_PlanResult *res) {
+  rr_PlanProblem warm = *prob;
+  warm.warm_params = res->params;
+  warm.warm_nnodes = res->nnodes;
+  warm.warm_horizon = res->horizon;
+  return warm;
+}
+
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r) {
@@ -208,14 +245,12 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
   rr_Status st = solve(ctx, prob, &reach, k, r);
   free(items);
   if (st != RR_OK || r->status == RR_PLAN_FAILED) return st;
-  rr_PlanResult second;
+  rr_PlanResult second, third;
   memset(&second, 0, sizeof second);
+  memset(&third, 0, sizeof third);
   if (r->status == RR_PLAN_REACHED) {
     /* minimize from the feasible gait: a warm start of the same problem */
-    rr_PlanProblem warm = *prob;
-    warm.warm_params = r->params;
-    warm.warm_nnodes = r->nnodes;
-    warm.warm_horizon = r->horizon;
+    rr_PlanProblem warm = warm_from(prob, r);
     rr_PlanOptions polish;
     rr_SolverOption *polish_items = capped(opt, RR_GUESS_POLISH_ITER, &polish);
     if (!polish_items) return RR_ERR_MEMORY;
@@ -224,28 +259,43 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     polish.newton = 0;
     st = solve(ctx, &warm, &polish, 0, &second);
     free(polish_items);
-    /* both solves' history: the second's numbered on from the first's */
-    rr__history_as_polish(&second, k, r->iterations);
-    if (!rr__history_append(r, &second)) st = st == RR_OK ? RR_ERR_MEMORY : st;
     if (st == RR_OK && second.status == RR_PLAN_REACHED) {
-      free(second.history);
-      second.history = r->history;
-      second.nhistory = r->nhistory;
-      r->history = NULL;
-      r->nhistory = 0;
-      second.simulations += r->simulations;
-      second.rhs_evaluations += r->rhs_evaluations;
-      second.iterations += r->iterations;
-      second.start = k;
-      memcpy(second.guess, r->guess, sizeof second.guess);
-      second.guess_gait = r->guess_gait;
-      rr_plan_result_free(r);
-      *r = second;
-      return RR_OK;
+      /* both solves' history: the second's numbered on from the first's */
+      rr__history_as_polish(&second, k, r->iterations);
+      if (!rr__history_append(r, &second)) st = RR_ERR_MEMORY;
+      adopt(r, &second, k);
+      return st;
     }
-    r->simulations += second.simulations;
-    r->rhs_evaluations += second.rhs_evaluations;
-    r->iterations += second.iterations;
+    int ok = absorb(r, &second, k);
+    if (st == RR_OK && !ok) st = RR_ERR_MEMORY;
+    if (st == RR_OK && opt->newton && second.status == RR_PLAN_NOT_REACHED && second.nnodes > 0) {
+      /* the polish stopped (its iteration cap) before it was feasible again:
+       * its last gait corrected onto the constraints by Gauss-Newton, no
+       * Ipopt iteration after it, kept when it verifies at a lower objective
+       * than the reach's gait */
+      rr_PlanProblem warm2 = warm_from(prob, &second);
+      rr_PlanOptions fix;
+      rr_SolverOption *fix_items = capped(opt, 0, &fix);
+      if (!fix_items) st = RR_ERR_MEMORY;
+      if (st == RR_OK) st = solve(ctx, &warm2, &fix, 0, &third);
+      free(fix_items);
+      if (st == RR_OK && third.status == RR_PLAN_REACHED) {
+        rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);
+        if (st == RR_OK && !(r->status == RR_PLAN_REACHED && r->objective <= third.objective)) {
+          rr__history_as_polish(&third, k, r->iterations);
+          if (!rr__history_append(r, &third)) st = RR_ERR_MEMORY;
+          adopt(r, &third, k);
+          rr_plan_result_free(&second);
+          return st;
+        }
+        ok = absorb(r, &third, k);
+        rr_plan_result_free(&second);
+        rr_plan_result_free(&third);
+        return st == RR_OK && !ok ? RR_ERR_MEMORY : st;
+      }
+      if (!absorb(r, &third, k) && st == RR_OK) st = RR_ERR_MEMORY;
+      rr_plan_result_free(&third);
+    }
     rr_plan_result_free(&second);
     if (st != RR_OK) return st;
   }

@@ -1,7 +1,10 @@
 #!/bin/bash
 # test_far_problems: every reachable file of problems/far is the end pose of
 # the constant gait its comment names (problems/far/check.sh), and the
-# unreachable one ends not_reached quickly, beyond reach, exit 3.
+# unreachable one ends not_reached quickly, beyond reach, exit 3; and on
+# heavy10-back-12s the reach-first polish, stopped by its iteration cap
+# before it was feasible again, is corrected onto the constraints, so the
+# plan returns a gait of about a sixth of the reach's effort (112.7).
 source "$(dirname "$0")/lib.sh"
 
 CHECKS=$((CHECKS + 1))
@@ -16,5 +19,10 @@ grep -q '"Not_Started"' "$WORK/far.json" || fail "rod12-too-far-10s: Ipopt ran"
 sims=$(sed -n 's/^[[:space:]]*"simulations":[[:space:]]*\([0-9.e+-]*\),*$/\1/p' "$WORK/far.json" | head -1)
 awk -v s="$sims" 'BEGIN { exit !(s != "" && s + 0 <= 20) }' ||
   fail "rod12-too-far-10s: $sims simulations for a target beyond reach (at most 20 expected)"
+
+run 0 plan "$SRC/problems/far/heavy10-back-12s.yaml" --out "$WORK/back.json" --quiet
+effort=$(sed -n '/"objective"/,/}/s/^[[:space:]]*"value":[[:space:]]*\([0-9.e+-]*\),*$/\1/p' "$WORK/back.json" | head -1)
+awk -v e="$effort" 'BEGIN { exit !(e != "" && e + 0 < 50) }' ||
+  fail "heavy10-back-12s: effort $effort (the polish's end corrected should give about 18)"
 
 finish
