@@ -194,8 +194,8 @@ int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt
 
 int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
                                  const rr_PlanOptions *opt, int k) {
-  return g && g->used_map && k < g->n && !(k == 0 && prob->warm_params) &&
-         opt->objective != RR_OBJECTIVE_NONE;
+  (void)opt;
+  return g && g->used_map && k < g->n && !(k == 0 && prob->warm_params);
 }
 
 /* r becomes *won, a later solve of the same start k: the work and the
@@ -244,7 +244,8 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
   reach.objective = RR_OBJECTIVE_NONE;
   rr_Status st = solve(ctx, prob, &reach, k, r);
   free(items);
-  if (st != RR_OK || r->status == RR_PLAN_FAILED) return st;
+  /* a plan without an objective is done: the capped reach was all of it */
+  if (st != RR_OK || r->status == RR_PLAN_FAILED || opt->objective == RR_OBJECTIVE_NONE) return st;
   rr_PlanResult second, third;
   memset(&second, 0, sizeof second);
   memset(&third, 0, sizeof third);

@@ -75,7 +75,10 @@ void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
  * iterations), then minimizes the objective from the feasible gait it
  * found (at most RR_GUESS_POLISH_ITER; plan.ipopt.max_iter if fewer); it keeps the second solve's result when that
  * is verified reached, else the first one's (its objective verified under
- * the real objective). One start of the plan with the given options: */
+ * the real objective). A plan without an objective (the reach race) takes
+ * the capped reach alone, so a poor guess hands over to the next one after
+ * RR_GUESS_REACH_ITER iterations instead of Ipopt's max_iter. One start of
+ * the plan with the given options: */
 typedef rr_Status (*rr__PlanSolveFn)(void *ctx, const rr_PlanProblem *prob,
                                      const rr_PlanOptions *opt, int k, rr_PlanResult *r);
 int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob,

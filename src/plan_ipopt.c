@@ -143,10 +143,13 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   /* a warm start, or any first start without an objective: Gauss-Newton
    * onto the constraints first (plan_newton.c) */
   char newton[300] = "";
-  /* a simulated guess of the map in the reach phase: along a path of targets
-   * from where it ends (plan_homotopy.c), and Ipopt from as far as that got */
+  /* a simulated guess of the map in the reach phase, ending more than a body
+   * length from the target: along a path of targets from where it ends
+   * (plan_homotopy.c), and Ipopt from as far as that got; a nearer one gets
+   * the plain correction below, which the path's first stage would repeat */
   const int path = opt->newton && opt->objective == RR_OBJECTIVE_NONE && guesses &&
-                   guesses->used_map && k < guesses->n && !(k == 0 && prob->warm_params);
+                   guesses->used_map && k < guesses->n && !(k == 0 && prob->warm_params) &&
+                   guesses->gap[k] > guesses->length;
   if (path || (k == 0 && opt->newton && (prob->warm_params || opt->objective == RR_OBJECTIVE_NONE))) {
     int steps = path ? RR_PLAN_PATH_STEPS : prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
     const double rho = guesses ? guesses->length / sqrt(12.0) : 0;

@@ -31,7 +31,7 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
                             double *z, rr__NewtonOutcome *out);
 
 /* Gauss-Newton steps the path from a map guess may take in all. */
-#define RR_PLAN_PATH_STEPS 30
+#define RR_PLAN_PATH_STEPS 15
 
 /* Steps a warm start may take before the full solve takes over. */
 #define RR_PLAN_NEWTON_STEPS 6
