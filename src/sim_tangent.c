@@ -284,7 +284,7 @@ rr_Status rr_sim_set_sensitivities(rr_Sim *s, int ns, const double *S0, const do
   s->errcon = errcon;
   if (ns > 0) memcpy(s->S0, S0, (size_t)ns * (size_t)s->nx * sizeof(double));
   if (s->np > 0) {
-    memcpy(s->dp, dp, (size_t)ns * (size_t)np * sizeof(double));
+    if (need_dp > 0) memcpy(s->dp, dp, need_dp * sizeof(double)); /* none without directions */
     s->drefd = s->dref + (size_t)s->nj * (size_t)np;
     s->drefdd = s->drefd + (size_t)s->nj * (size_t)np;
   }
