@@ -252,13 +252,11 @@ static void test_path_of_targets(void **state) {
   rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);
   const double T = 8.0;
-  const rr_GaitParams to = {0.6, 10.0, -1.2, 0.05}, from = {0.4, 12.0, -2.8, 0.2};
+  const rr_GaitParams from = {0.4, 12.0, -2.8, 0.2};
   double goal[3], start[3];
-  tu_end_pose(&p, &to, T, goal);
+  forward_target(&p, T, goal);
   tu_end_pose(&p, &from, T, start);
   assert_true(hypot(goal[0] - start[0], goal[1] - start[1]) > 1.0);
-  p.target.pose[0] = goal[0];
-  p.target.pose[1] = goal[1];
   rr_PlanOptions o = options(T);
   char err[256];
   rr_Shooting *sh = rr_shooting_create(&p, &o, 1, err, sizeof err);
