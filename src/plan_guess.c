@@ -192,15 +192,16 @@ int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt
   return g->n < RR_GUESS_TRIES ? (g->n > opt->starts ? g->n : opt->starts) : RR_GUESS_TRIES;
 }
 
-int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
-                                 const rr_PlanOptions *opt, int k) {
-  (void)opt;
+int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob, int k) {
   return g && g->used_map && k < g->n && !(k == 0 && prob->warm_params);
 }
 
-/* r becomes *won, a later solve of the same start k: the work and the
- * history of both, the start's guess kept */
-static void adopt(rr_PlanResult *r, rr_PlanResult *won, int k) {
+/* r becomes *won, a later solve of the same start k: the history of both
+ * (won's numbered on from r's), the work of both, the start's guess kept;
+ * 0 when out of memory for the history (r becomes won all the same) */
+static int adopt(rr_PlanResult *r, rr_PlanResult *won, int k) {
+  rr__history_as_polish(won, k, r->iterations);
+  int ok = rr__history_append(r, won);
   free(won->history);
   won->history = r->history;
   won->nhistory = r->nhistory;
@@ -214,6 +215,7 @@ static void adopt(rr_PlanResult *r, rr_PlanResult *won, int k) {
   won->guess_gait = r->guess_gait;
   rr_plan_result_free(r);
   *r = *won;
+  return ok;
 }
 
 /* a later solve's work and history onto r (it lost) */
@@ -235,6 +237,34 @@ static rr_PlanProblem warm_from(const rr_PlanProblem *prob, const rr_PlanResult 
   return warm;
 }
 
+/* The polish *second stopped (its iteration cap) before it was feasible
+ * again: its last gait corrected onto the constraints by Gauss-Newton, no
+ * Ipopt iteration after it, and kept when it verifies at a lower objective
+ * than the reach's gait r. *done: r is final (verified, or the correction's). */
+static rr_Status land_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                             const rr_PlanOptions *opt, int k,
+                             const volatile sig_atomic_t *interrupt, const rr_PlanResult *second,
+                             rr_PlanResult *r, int *done) {
+  rr_PlanProblem warm = warm_from(prob, second);
+  rr_PlanOptions fix;
+  rr_SolverOption *fix_items = capped(opt, 0, &fix);
+  if (!fix_items) return RR_ERR_MEMORY;
+  rr_PlanResult third;
+  memset(&third, 0, sizeof third);
+  rr_Status st = solve(ctx, &warm, &fix, 0, &third);
+  free(fix_items);
+  *done = 0;
+  if (st == RR_OK && third.status == RR_PLAN_REACHED) {
+    *done = 1;
+    rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);
+    if (st == RR_OK && !(r->status == RR_PLAN_REACHED && r->objective <= third.objective))
+      return adopt(r, &third, k) ? RR_OK : RR_ERR_MEMORY;
+  }
+  int ok = absorb(r, &third, k);
+  rr_plan_result_free(&third);
+  return st == RR_OK && !ok ? RR_ERR_MEMORY : st;
+}
+
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r) {
@@ -246,9 +276,6 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
   free(items);
   /* a plan without an objective is done: the capped reach was all of it */
   if (st != RR_OK || r->status == RR_PLAN_FAILED || opt->objective == RR_OBJECTIVE_NONE) return st;
-  rr_PlanResult second, third;
-  memset(&second, 0, sizeof second);
-  memset(&third, 0, sizeof third);
   if (r->status == RR_PLAN_REACHED) {
     /* minimize from the feasible gait: a warm start of the same problem */
     rr_PlanProblem warm = warm_from(prob, r);
@@ -258,47 +285,18 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
     /* no Gauss-Newton correction first: the start is feasible already, and a
      * correction that lands at once would return it unminimized */
     polish.newton = 0;
+    rr_PlanResult second;
+    memset(&second, 0, sizeof second);
     st = solve(ctx, &warm, &polish, 0, &second);
     free(polish_items);
-    if (st == RR_OK && second.status == RR_PLAN_REACHED) {
-      /* both solves' history: the second's numbered on from the first's */
-      rr__history_as_polish(&second, k, r->iterations);
-      if (!rr__history_append(r, &second)) st = RR_ERR_MEMORY;
-      adopt(r, &second, k);
-      return st;
-    }
-    int ok = absorb(r, &second, k);
-    if (st == RR_OK && !ok) st = RR_ERR_MEMORY;
-    if (st == RR_OK && opt->newton && second.status == RR_PLAN_NOT_REACHED && second.nnodes > 0) {
-      /* the polish stopped (its iteration cap) before it was feasible again:
-       * its last gait corrected onto the constraints by Gauss-Newton, no
-       * Ipopt iteration after it, kept when it verifies at a lower objective
-       * than the reach's gait */
-      rr_PlanProblem warm2 = warm_from(prob, &second);
-      rr_PlanOptions fix;
-      rr_SolverOption *fix_items = capped(opt, 0, &fix);
-      if (!fix_items) st = RR_ERR_MEMORY;
-      if (st == RR_OK) st = solve(ctx, &warm2, &fix, 0, &third);
-      free(fix_items);
-      if (st == RR_OK && third.status == RR_PLAN_REACHED) {
-        rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);
-        if (st == RR_OK && !(r->status == RR_PLAN_REACHED && r->objective <= third.objective)) {
-          rr__history_as_polish(&third, k, r->iterations);
-          if (!rr__history_append(r, &third)) st = RR_ERR_MEMORY;
-          adopt(r, &third, k);
-          rr_plan_result_free(&second);
-          return st;
-        }
-        ok = absorb(r, &third, k);
-        rr_plan_result_free(&second);
-        rr_plan_result_free(&third);
-        return st == RR_OK && !ok ? RR_ERR_MEMORY : st;
-      }
-      if (!absorb(r, &third, k) && st == RR_OK) st = RR_ERR_MEMORY;
-      rr_plan_result_free(&third);
-    }
+    if (st == RR_OK && second.status == RR_PLAN_REACHED)
+      return adopt(r, &second, k) ? RR_OK : RR_ERR_MEMORY;
+    if (!absorb(r, &second, k) && st == RR_OK) st = RR_ERR_MEMORY;
+    int done = 0;
+    if (st == RR_OK && opt->newton && second.status == RR_PLAN_NOT_REACHED && second.nnodes > 0)
+      st = land_polish(solve, ctx, prob, opt, k, interrupt, &second, r, &done);
     rr_plan_result_free(&second);
-    if (st != RR_OK) return st;
+    if (st != RR_OK || done) return st;
   }
   /* the first solve's gait, its objective verified as the plan defines it */
   rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);

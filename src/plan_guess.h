@@ -81,8 +81,7 @@ void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
  * the plan with the given options: */
 typedef rr_Status (*rr__PlanSolveFn)(void *ctx, const rr_PlanProblem *prob,
                                      const rr_PlanOptions *opt, int k, rr_PlanResult *r);
-int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
-                                 const rr_PlanOptions *opt, int k);
+int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob, int k);
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r);

@@ -147,9 +147,8 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
    * length from the target: along a path of targets from where it ends
    * (plan_homotopy.c), and Ipopt from as far as that got; a nearer one gets
    * the plain correction below, which the path's first stage would repeat */
-  const int path = opt->newton && opt->objective == RR_OBJECTIVE_NONE && guesses &&
-                   guesses->used_map && k < guesses->n && !(k == 0 && prob->warm_params) &&
-                   guesses->gap[k] > guesses->length;
+  const int path = opt->newton && opt->objective == RR_OBJECTIVE_NONE &&
+                   rr__plan_reach_first_applies(guesses, prob, k) && guesses->gap[k] > guesses->length;
   if (path || (k == 0 && opt->newton && (prob->warm_params || opt->objective == RR_OBJECTIVE_NONE))) {
     int steps = path ? RR_PLAN_PATH_STEPS : prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
     const double rho = guesses ? guesses->length / sqrt(12.0) : 0;
@@ -274,7 +273,7 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
   SolveCtx sc = {c, cb, user};
   rr_PlanProblem aimed = *c->prob;
   rr__plan_guess_aim(c->guesses, k, &aimed);
-  if (rr__plan_reach_first_applies(c->guesses, &aimed, c->opt, k))
+  if (rr__plan_reach_first_applies(c->guesses, &aimed, k))
     return rr__plan_reach_first(solve_start, &sc, &aimed, c->opt, k, c->interrupt, r);
   return solve_start(&sc, &aimed, c->opt, k, r);
 }
