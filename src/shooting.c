@@ -44,6 +44,7 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   sh->K = rr__schedule_nodes(opt);
   sh->maxl = !sh->schedule || sh->single ? 4 * sh->K : 9;
   sh->time_free = opt->objective == RR_OBJECTIVE_TIME;
+  sh->quads = opt->objective == RR_OBJECTIVE_EFFORT || opt->objective == RR_OBJECTIVE_ENERGY;
   sh->compliant = rr_model_drive(sh->m) == RR_DRIVE_COMPLIANT;
   sh->ngp = !sh->schedule ? 4 : sh->single ? 4 * sh->K : 4 * (sh->S + 1) + sh->S;
   sh->iT = sh->time_free ? sh->ngp : -1;
@@ -128,6 +129,9 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
       return NULL;
     }
     rr_sim_set_energy_smoothing(th->sim, opt->energy_smoothing);
+    /* nothing else reads them: a reach or time plan's sensitivity runs would
+     * otherwise spend a third of their tangent directions on the quadratures' */
+    rr_sim_set_quadratures(th->sim, sh->quads);
     th->S0 = calloc(nd * nx + nd * ml, sizeof(double));
     if (!th->S0) goto oom;
     th->dp = th->S0 + nd * nx;

@@ -119,7 +119,7 @@ static void run_segment(rr_Shooting *sh, int i, int tid, int sens) {
   if (st == RR_OK) st = rr_sim_reset(th->sim, g->t0, g->ystart, &g->gait);
   if (st == RR_OK) st = rr_sim_advance(th->sim, g->t1, g->yend);
   if (st == RR_OK && sens) st = rr_sim_get_sensitivities(th->sim, g->S);
-  if (st == RR_OK) st = rr_sim_quadratures(th->sim, g->q, sens ? g->dq : NULL);
+  if (st == RR_OK && sh->quads) st = rr_sim_quadratures(th->sim, g->q, sens ? g->dq : NULL);
   if (st == RR_OK && sh->time_free) {
     st = rr_sim_rhs(th->sim, &g->gait, g->t1, g->yend, g->fend);
     if (st == RR_OK && i > 0) st = rr_sim_rhs(th->sim, &g->gait, g->t0, g->ystart, g->fstart);

@@ -41,6 +41,7 @@ struct rr_Shooting {
   rr_PlanOptions opt;
   int S, nx, n, nj;
   int schedule, time_free, compliant;
+  int quads;               /* the objective is a quadrature (effort, energy): integrate them */
   int single;              /* a schedule in one segment: K nodes, no phase variables */
   int K;                   /* schedule nodes (1 for a constant gait) */
   int maxl;                /* the most local gait parameters of any segment */

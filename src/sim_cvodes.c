@@ -219,6 +219,8 @@ void rr_sim_set_interrupt(rr_Sim *s, const volatile sig_atomic_t *flag) { s->int
 
 void rr_sim_set_quadrature_errcon(rr_Sim *s, int errcon) { s->quad_errcon = errcon; }
 
+void rr_sim_set_quadratures(rr_Sim *s, int on) { s->quad_off = !on; }
+
 rr_Status rr_sim_set_energy_smoothing(rr_Sim *s, double eps) {
   if (!(eps > 0) || !isfinite(eps)) {
     snprintf(s->err, sizeof s->err, "energy smoothing must be a finite power > 0 W");
@@ -226,6 +228,22 @@ rr_Status rr_sim_set_energy_smoothing(rr_Sim *s, double eps) {
   }
   s->energy_eps = eps;
   return RR_OK;
+}
+
+/* the quadratures from zero at the reset (CVODES flag returned, message on s) */
+static int init_quadratures(rr_Sim *s) {
+  int f;
+  N_VConst(0.0, s->q);
+  if (!s->quad_init) {
+    if ((f = CVodeQuadInit(s->cv, quad_rhs, s->q)) != CV_SUCCESS)
+      return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadInit", f), f;
+    s->quad_init = 1;
+  } else if ((f = CVodeQuadReInit(s->cv, s->q)) != CV_SUCCESS) {
+    return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadReInit", f), f;
+  }
+  CVodeSetQuadErrCon(s->cv, s->quad_errcon ? SUNTRUE : SUNFALSE);
+  if (s->quad_errcon) CVodeQuadSStolerances(s->cv, s->opt.rtol, s->opt.atol);
+  return CV_SUCCESS;
 }
 
 static rr_Status init_cvodes(rr_Sim *s, double t0) {
@@ -245,17 +263,15 @@ static rr_Status init_cvodes(rr_Sim *s, double t0) {
   CVodeSetMaxNumSteps(s->cv, s->opt.max_steps);
   CVodeSetMaxStep(s->cv, s->opt.max_step);
 
-  N_VConst(0.0, s->q);
-  if (!s->quad_init) {
-    if ((f = CVodeQuadInit(s->cv, quad_rhs, s->q)) != CV_SUCCESS)
-      return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadInit", f);
-    s->quad_init = 1;
-  } else if ((f = CVodeQuadReInit(s->cv, s->q)) != CV_SUCCESS) {
-    return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadReInit", f);
+  if (s->quad_off) {
+    /* CVODES keeps integrating quadratures once initialized: free them (and
+     * theirs); a later reset with them on initializes them afresh */
+    if (s->qsens_init) CVodeQuadSensFree(s->cv);
+    if (s->quad_init) CVodeQuadFree(s->cv);
+    s->quad_init = s->qsens_init = 0;
+  } else if ((f = init_quadratures(s)) != CV_SUCCESS) {
+    return RR_ERR_INPUT;
   }
-  CVodeSetQuadErrCon(s->cv, s->quad_errcon ? SUNTRUE : SUNFALSE);
-  if (s->quad_errcon) CVodeQuadSStolerances(s->cv, s->opt.rtol, s->opt.atol);
-
   if (s->ns == 0) {
     if (s->sens_init) CVodeSensToggleOff(s->cv);
     return RR_OK;
@@ -273,6 +289,7 @@ static rr_Status init_cvodes(rr_Sim *s, double t0) {
   }
   CVodeSensEEtolerances(s->cv);
   CVodeSetSensErrCon(s->cv, s->errcon ? SUNTRUE : SUNFALSE);
+  if (s->quad_off) return RR_OK;
   if (!s->qsens_init) {
     if ((f = CVodeQuadSensInit(s->cv, rr__sim_quad_sens_rhs, s->qS)) != CV_SUCCESS)
       return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadSensInit", f);
@@ -341,6 +358,9 @@ rr_Status rr_sim_advance(rr_Sim *s, double tout, double *y) {
 
 rr_Status rr_sim_quadratures(rr_Sim *s, double *q, double *dq) {
   realtype tret;
+  if (s->quad_off && !s->quad_init)
+    return rr__sim_fail(s, RR_ERR_INPUT,
+                        "rr_sim_quadratures: the quadratures are off (rr_sim_set_quadratures)", 0);
   int f = CVodeGetQuad(s->cv, &tret, s->q);
   if (f != CV_SUCCESS) return rr__sim_fail(s, RR_ERR_INTEGRATOR, "CVodeGetQuad", f);
   memcpy(q, N_VGetArrayPointer(s->q), RR_NQUAD * sizeof(double));

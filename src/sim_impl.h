@@ -36,6 +36,7 @@ struct rr_Sim {
 
   /* sensitivities: ns directions, np gait parameters */
   int ns, np, errcon, quad_errcon;
+  int quad_off;               /* no quadratures (nor theirs) from the next reset */
   double energy_eps;          /* smoothing of max(P, 0) (W) */
   int ns_cap;
   size_t dp_cap, dref_cap;    /* doubles allocated in dp, dref */

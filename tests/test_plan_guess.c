@@ -287,6 +287,47 @@ static void test_path_of_targets(void **state) {
   rr_model_destroy(m);
 }
 
+/* A transcription whose objective is no quadrature (reach, time) integrates
+ * none (rr_sim_set_quadratures): its constraints and their Jacobian are bit
+ * for bit an effort transcription's, for fewer RHS evaluations. */
+static void test_reach_runs_no_quadratures(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
+  rr_PlanProblem p = problem(m);
+  const double T = 2.0;
+  double *g[2], *jac[2];
+  long rhs[2];
+  for (int k = 0; k < 2; k++) {
+    rr_PlanOptions o = options(T);
+    o.objective = k == 0 ? RR_OBJECTIVE_EFFORT : RR_OBJECTIVE_NONE;
+    char err[256];
+    rr_Shooting *sh = rr_shooting_create(&p, &o, 1, err, sizeof err);
+    assert_non_null(sh);
+    const int n = rr_shooting_nvar(sh), mc = rr_shooting_ncon(sh), nnz = rr_shooting_nnz(sh);
+    double *z = malloc((size_t)n * sizeof(double));
+    g[k] = malloc((size_t)mc * sizeof(double));
+    jac[k] = malloc((size_t)nnz * sizeof(double));
+    assert_int_equal(rr_shooting_guess(sh, &p.gait, 1, T, z), RR_OK);
+    rr_ShootingWork w0, w1;
+    rr_shooting_work(sh, &w0);
+    assert_int_equal(rr_shooting_jacobian(sh, z, jac[k]), RR_OK);
+    assert_int_equal(rr_shooting_constraints(sh, z, g[k]), RR_OK);
+    rr_shooting_work(sh, &w1);
+    rhs[k] = w1.rhs_evaluations - w0.rhs_evaluations;
+    if (k == 1) {
+      assert_memory_equal(g[0], g[1], (size_t)mc * sizeof(double));
+      assert_memory_equal(jac[0], jac[1], (size_t)nnz * sizeof(double));
+    }
+    free(z);
+    rr_shooting_destroy(sh);
+  }
+  printf("    one sensitivity run: %ld RHS evaluations with quadratures, %ld without\n", rhs[0],
+         rhs[1]);
+  assert_true(rhs[1] < rhs[0]);
+  for (int k = 0; k < 2; k++) free(g[k]), free(jac[k]);
+  rr_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_map_reaches_where_problem_gait_does_not), cmocka_unit_test(test_reach_first_history),
@@ -295,6 +336,7 @@ int main(void) {
       cmocka_unit_test(test_single_and_multiple_shooting_agree),
       cmocka_unit_test(test_heading_modulo_two_pi),
       cmocka_unit_test(test_path_of_targets),
+      cmocka_unit_test(test_reach_runs_no_quadratures),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -364,6 +364,55 @@ static void test_sensitivities(void **state) {
   check_sensitivities(&s);
 }
 
+/* Quadratures off (rr_sim_set_quadratures): the state and its sensitivities
+ * are bit for bit those of a run with them, the run spends no tangent
+ * directions on their sensitivities (one per direction at the start and after
+ * every step), asking for
+ * them fails, and turned on again they start afresh. */
+static void test_quadratures_off(void **state) {
+  (void)state;
+  Setup s = paper();
+  s.N = 5;
+  s.D = 2.0;
+  s.rtol = 1e-8;
+  s.atol = 1e-10;
+  Run r;
+  run_open(&r, &s, head0, RR_RATES_ZERO);
+  const int nx = r.nx, np = RR_GAIT_NPARAMS, ns = np;
+  double y0[140], S0[4 * 140] = {0}, dp[16] = {0}, y[2][140], S[2][4 * 140], q[2][RR_NQUAD];
+  double dq[4 * RR_NQUAD];
+  memcpy(y0, r.y, sizeof(double) * (size_t)nx);
+  for (int k = 0; k < np; k++) dp[k * np + k] = 1.0;
+  assert_int_equal(rr_sim_set_sensitivities(r.sim, ns, S0, dp, np, 0), RR_OK);
+  rr_SimStats st[2];
+  for (int off = 0; off < 2; off++) {
+    rr_sim_set_quadratures(r.sim, !off);
+    memcpy(r.y, y0, sizeof(double) * (size_t)nx);
+    run_reset(&r);
+    run_to(&r, 1.0);
+    memcpy(y[off], r.y, sizeof(double) * (size_t)nx);
+    assert_int_equal(rr_sim_get_sensitivities(r.sim, S[off]), RR_OK);
+    rr_sim_stats(r.sim, &st[off]);
+  }
+  assert_memory_equal(y[0], y[1], sizeof(double) * (size_t)nx);
+  assert_memory_equal(S[0], S[1], sizeof(double) * (size_t)(ns * nx));
+  assert_int_equal(st[0].steps, st[1].steps);
+  assert_int_equal(st[0].tangent_evals - st[1].tangent_evals, ns * (st[0].steps + 1));
+  assert_int_equal(rr_sim_quadratures(r.sim, q[0], dq), RR_ERR_INPUT);
+  assert_non_null(strstr(rr_sim_error(r.sim), "quadratures are off"));
+  /* on again: the same quadratures as a first run with them */
+  for (int k = 0; k < 2; k++) {
+    rr_sim_set_quadratures(r.sim, 1);
+    memcpy(r.y, y0, sizeof(double) * (size_t)nx);
+    run_reset(&r);
+    run_to(&r, 1.0);
+    assert_int_equal(rr_sim_quadratures(r.sim, q[k], dq), RR_OK);
+    assert_true(q[k][RR_QUAD_EFFORT] > 0);
+  }
+  assert_memory_equal(q[0], q[1], sizeof q[0]);
+  run_close(&r);
+}
+
 static void test_singularity_mid_run(void **state) {
   (void)state;
   Setup s = paper();
@@ -472,6 +521,7 @@ int main(void) {
       cmocka_unit_test(test_energy_balance),
       cmocka_unit_test(test_compliant_converges_to_prescribed),
       cmocka_unit_test(test_sensitivities),
+      cmocka_unit_test(test_quadratures_off),
       cmocka_unit_test(test_singularity_mid_run),
       cmocka_unit_test(test_integrator_failure_message),
       cmocka_unit_test(test_error_buffers),

@@ -124,6 +124,11 @@ rr_Status rr_sim_get_sensitivities(rr_Sim *sim, double *S);
  * be NULL). */
 rr_Status rr_sim_quadratures(rr_Sim *sim, double *q, double *dq);
 
+/* Integrate the quadratures (and, with sensitivities, their derivatives):
+ * on (1, the default) or off (0), from the next reset. Off, a run spends
+ * nothing on them and rr_sim_quadratures fails with RR_ERR_INPUT. */
+void rr_sim_set_quadratures(rr_Sim *sim, int on);
+
 /* Include the quadratures in the local error test (default off; takes
  * effect at the next reset). */
 void rr_sim_set_quadrature_errcon(rr_Sim *sim, int errcon);

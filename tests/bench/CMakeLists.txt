@@ -36,3 +36,10 @@ add_executable(bench_plan bench_plan.c)
 target_compile_options(bench_plan PRIVATE ${ROOTLESS_WARNINGS})
 target_compile_definitions(bench_plan PRIVATE ROOTLESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_plan PRIVATE rootless m)
+
+# Where a sensitivity run's work goes (issue 14.2): CVODES' counters of one
+# plain and one sensitivity run of single shooting at a problem's gait.
+add_executable(bench_sens bench_sens.c)
+target_include_directories(bench_sens PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(bench_sens PRIVATE ${ROOTLESS_WARNINGS})
+target_link_libraries(bench_sens PRIVATE rootless SUNDIALS::cvodes_shared m)
