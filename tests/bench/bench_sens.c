@@ -5,7 +5,9 @@
  * Jacobian) at the planner's tolerances, each with CVODES' own counters
  * (steps, RHS evaluations, error-test and nonlinear convergence failures,
  * Jacobians and linear-solver setups, and the sensitivities' share of each),
- * and the median wall time of K repetitions. Not a test: it prints numbers.
+ * and the least processor time of K repetitions (the process's own time, the
+ * least of several: on a shared machine the rest is other programs' noise).
+ * Not a test: it prints numbers.
  *
  *   bench_sens [--reps K] PROBLEM.yaml [--set KEY=VALUE]... [PROBLEM.yaml ...] */
 #include <stdio.h>
@@ -25,7 +27,7 @@
 
 static double now(void) {
   struct timespec ts;
-  timespec_get(&ts, TIME_UTC);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -49,7 +51,7 @@ static void counters(const char *label, void *cv, int sens, long tangent, double
   CVodeGetLastStep(cv, &hlast);
   CVodeGetCurrentStep(cv, &hcur);
   printf("  %-5s steps %6ld  rhs %7ld  tangent %8ld  jac %5ld  setups %5ld  nni %6ld  ncfn %5ld  "
-         "netf %5ld  wall %.4f s\n",
+         "netf %5ld  cpu %.4f s\n",
          label, steps, nfe + nfeLS, tangent, nje, nsetups, nni, ncfn, netf, wall);
   if (!sens) return;
   long nfSe = 0, nfeS = 0, netfS = 0, nsetupsS = 0, nniS = 0, ncfnS = 0;
@@ -105,8 +107,8 @@ static int profile(const char *path, const char *const *sets, int nsets, int rep
   }
   qsort(tp, (size_t)reps, sizeof *tp, cmp);
   qsort(ts, (size_t)reps, sizeof *ts, cmp);
-  printf("  median of %d: plain %.4f s, sens %.4f s (%.2fx); g = (%.9f, %.9f, %.9f)\n", reps,
-         tp[reps / 2], ts[reps / 2], ts[reps / 2] / tp[reps / 2], g[0], nc > 1 ? g[1] : 0.0,
+  printf("  least of %d: plain %.4f s, sens %.4f s (%.2fx); g = (%.9f, %.9f, %.9f)\n", reps,
+         tp[0], ts[0], ts[0] / tp[0], g[0], nc > 1 ? g[1] : 0.0,
          nc > 2 ? g[2] : 0.0);
   rc = 0;
   goto done;
