@@ -39,7 +39,7 @@ target_link_libraries(bench_plan PRIVATE rootless m)
 
 # Where a sensitivity run's work goes (issue 14.2): CVODES' counters of one
 # plain and one sensitivity run of single shooting at a problem's gait.
-add_executable(bench_sens bench_sens.c)
+add_executable(bench_sens bench_sens.c bench_util.c)
 target_include_directories(bench_sens PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(bench_sens PRIVATE ${ROOTLESS_WARNINGS})
 target_compile_definitions(bench_sens PRIVATE _POSIX_C_SOURCE=200809L)

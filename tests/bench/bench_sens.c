@@ -13,10 +13,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <cvodes/cvodes.h>
 
+#include "bench_util.h"
 #include "rootless/problem.h"
 #include "shooting.h"
 #include "shooting_impl.h"
@@ -25,19 +25,8 @@
 #define MAX_SETS 16
 #define MAX_REPS 64
 
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 /* CVODES' counters of the last run of the transcription's (only) integrator */
-static void counters(const char *label, void *cv, int sens, long tangent, double wall) {
+static void counters(const char *label, void *cv, int sens, long tangent, double cpu) {
   long steps = 0, nfe = 0, nfeLS = 0, nje = 0, nsetups = 0, nni = 0, ncfn = 0, netf = 0;
   realtype hlast = 0, hcur = 0;
   CVodeGetNumSteps(cv, &steps);
@@ -52,7 +41,7 @@ static void counters(const char *label, void *cv, int sens, long tangent, double
   CVodeGetCurrentStep(cv, &hcur);
   printf("  %-5s steps %6ld  rhs %7ld  tangent %8ld  jac %5ld  setups %5ld  nni %6ld  ncfn %5ld  "
          "netf %5ld  cpu %.4f s\n",
-         label, steps, nfe + nfeLS, tangent, nje, nsetups, nni, ncfn, netf, wall);
+         label, steps, nfe + nfeLS, tangent, nje, nsetups, nni, ncfn, netf, cpu);
   if (!sens) return;
   long nfSe = 0, nfeS = 0, netfS = 0, nsetupsS = 0, nniS = 0, ncfnS = 0;
   CVodeGetSensNumRhsEvals(cv, &nfSe);
@@ -95,20 +84,18 @@ static int profile(const char *path, const char *const *sets, int nsets, int rep
   for (int r = 0; r < reps; r++) {
     /* a changed z each time, so that neither evaluation is served from the cache */
     z[0] += 1e-12;
-    double t0 = now();
+    double t0 = bu_cpu_now();
     if (rr_shooting_constraints(sh, z, g) != RR_OK) goto fail;
-    tp[r] = now() - t0;
+    tp[r] = bu_cpu_now() - t0;
     if (r == 0) counters("plain", sim->cv, 0, sim->ntangent, tp[0]);
     z[0] += 1e-12;
-    t0 = now();
+    t0 = bu_cpu_now();
     if (rr_shooting_jacobian(sh, z, jac) != RR_OK) goto fail;
-    ts[r] = now() - t0;
+    ts[r] = bu_cpu_now() - t0;
     if (r == 0) counters("sens", sim->cv, 1, sim->ntangent, ts[0]);
   }
-  qsort(tp, (size_t)reps, sizeof *tp, cmp);
-  qsort(ts, (size_t)reps, sizeof *ts, cmp);
   printf("  least of %d: plain %.4f s, sens %.4f s (%.2fx); g = (%.9f, %.9f, %.9f)\n", reps,
-         tp[0], ts[0], ts[0] / tp[0], g[0], nc > 1 ? g[1] : 0.0,
+         bu_min(tp, reps), bu_min(ts, reps), bu_min(ts, reps) / bu_min(tp, reps), g[0], nc > 1 ? g[1] : 0.0,
          nc > 2 ? g[2] : 0.0);
   rc = 0;
   goto done;
@@ -133,8 +120,7 @@ int main(int argc, char **argv) {
     const char *sets[MAX_SETS];
     int nsets = 0;
     const char *path = argv[i];
-    while (i + 2 < argc + 1 && i + 1 < argc && !strcmp(argv[i + 1], "--set") && i + 2 < argc &&
-           nsets < MAX_SETS) {
+    while (i + 2 < argc && !strcmp(argv[i + 1], "--set") && nsets < MAX_SETS) {
       sets[nsets++] = argv[i + 2];
       i += 2;
     }

@@ -5,6 +5,13 @@
 /* Monotonic wall clock (s). */
 double bu_now(void);
 
+/* This process's processor time (s): on a shared machine, less of other
+ * programs' noise than the wall clock. */
+double bu_cpu_now(void);
+
+/* Least of x (n). */
+double bu_min(const double *x, int n);
+
 /* Median of x (n), reordering x. */
 double bu_median(double *x, int n);
 
