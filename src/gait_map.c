@@ -369,6 +369,100 @@ rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *o
   return st;
 }
 
+/* --- the map from given motions (a motion library) ---------------------------- */
+
+/* m^f: the planar motion m (forward, lateral, turn) taken a fraction f of
+ * the way along its arc (a rotation by f turn about m's fixed point) */
+static void motion_power(const double m[3], double f, double out[3]) {
+  const double th = m[2];
+  if (fabs(th) < 1e-9) {
+    out[0] = f * m[0], out[1] = f * m[1], out[2] = f * th;
+    return;
+  }
+  /* the fixed point c of m: (I - R(th)) c = d */
+  const double a = 1.0 - cos(th), b = sin(th), det = 2.0 * a;
+  const double cx = (a * m[0] - b * m[1]) / det, cy = (b * m[0] + a * m[1]) / det;
+  const double ca = 1.0 - cos(f * th), sb = sin(f * th);
+  out[0] = ca * cx + sb * cy;
+  out[1] = -sb * cx + ca * cy;
+  out[2] = f * th;
+}
+
+/* gait p within plan.bounds and |A| + |gamma| <= q_max */
+static int in_bounds(const rr_PlanOptions *o, const rr_GaitParams *p) {
+  const double v[4] = {p->amplitude, p->frequency, p->phase_lag, p->offset};
+  for (int a = 0; a < 4; a++) {
+    const double lo = o->bounds[a][0], hi = o->bounds[a][1], tol = 1e-12 * fmax(1.0, fabs(hi));
+    if (!(v[a] >= lo - tol && v[a] <= hi + tol)) return 0;
+  }
+  return p->amplitude + fabs(p->offset) <= o->joint_limit + 1e-12;
+}
+
+/* The body frame and the target point of the robot at rest on gait g's
+ * reference at time t (no simulation: the shape, placed at the problem's
+ * initial head pose). */
+static rr_Status rest_pose(Ctx *c, const rr_Gait *g, double t, double frame[3], double point[3]) {
+  const rr_PlanProblem *prob = c->prob;
+  rr_Status st = rr_initial_state(prob->model, g, t, prob->head, prob->nominal_rates, c->y, NULL, 0);
+  return st == RR_OK ? observe(c, g, t, frame, point) : st;
+}
+
+/* The predicted end at T of a given motion m: the body frame F0 at t = 0
+ * composed with m^(T/P), then the target point in the body frame of the
+ * reference shape at T's gait phase. The motion during the first cycles
+ * is not what the library measured after its transient: it is taken as
+ * steady from t = 0 (the map's short runs see only their first 1.5 to 2.5
+ * cycles either), and the best few are simulated over the horizon. */
+static rr_Status predict_motion(Ctx *c, const rr_MapMotion *mm, double end[3]) {
+  const double T = c->opt->horizon, P = 2.0 * RR_PI / mm->gait.frequency;
+  rr_Gait g = rr_gait_constant(&mm->gait, c->prob->phase0);
+  double F[3], pt[3], BT[3], h[3], step[3];
+  rr_Status st = rest_pose(c, &g, 0.0, F, pt);
+  if (st == RR_OK) st = rest_pose(c, &g, T, BT, pt);
+  if (st != RR_OK) return st;
+  relative(BT, pt, h);
+  const int n = (int)floor(T / P);
+  for (int i = 0; i < n; i++) compose(F, mm->motion, F);
+  motion_power(mm->motion, T / P - n, step);
+  compose(F, step, F);
+  compose(F, h, end);
+  return RR_OK;
+}
+
+rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                    rr__GaitMap *map, char *err, int errlen) {
+  memset(map, 0, sizeof *map);
+  map->length = rr__gait_map_robot_length(prob->model);
+  map->rho = map->length / sqrt(12.0);
+  map->gaits = prob->nmap_motions > 0 ? calloc((size_t)prob->nmap_motions, sizeof *map->gaits) : NULL;
+  if (prob->nmap_motions > 0 && !map->gaits) return RR_ERR_MEMORY;
+  Ctx c;
+  rr_Status st = ctx_open(&c, prob, opt, opt->rtol, opt->atol, NULL, err, errlen);
+  if (st == RR_OK) st = start_point(&c);
+  for (int i = 0; i < prob->nmap_motions && st == RR_OK; i++) {
+    const rr_MapMotion *mm = &prob->map_motions[i];
+    if (!in_bounds(opt, &mm->gait) || !(mm->gait.frequency > 0)) continue;
+    rr__MapGait *out = &map->gaits[map->n];
+    /* a gait whose shape cannot be placed is left out, as a failed short run */
+    if (predict_motion(&c, mm, out->end) != RR_OK) continue;
+    out->gait = mm->gait;
+    out->gap = rr__gait_map_gap(&prob->target, out->end, map->rho);
+    out->reach = hypot(out->end[0] - c.start[0], out->end[1] - c.start[1]);
+    out->exact = 0;
+    map->best_reach = fmax(map->best_reach, out->reach);
+    map->best_speed = fmax(map->best_speed, hypot(mm->motion[0], mm->motion[1]) *
+                                                mm->gait.frequency / (2.0 * RR_PI));
+    map->n++;
+  }
+  if (c.sim) ctx_close(&c);
+  if (st != RR_OK) {
+    rr__gait_map_free(map);
+    return st;
+  }
+  qsort(map->gaits, (size_t)map->n, sizeof *map->gaits, by_gap);
+  return RR_OK;
+}
+
 rr_Status rr__gait_map_exact(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              const rr_GaitParams *p, double rho,
                              const volatile sig_atomic_t *interrupt, rr__MapGait *out,

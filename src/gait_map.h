@@ -63,6 +63,17 @@ rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *o
                              rr__GaitMap *map, char *err, int errlen);
 void rr__gait_map_free(rr__GaitMap *map);
 
+/* The map from prob->map_motions (a motion library's steady motions per
+ * cycle) instead of short runs: every given gait inside plan.bounds (and
+ * |A| + |gamma| <= q_max) a candidate, its end at the horizon predicted
+ * from the body frame at t = 0 composed with its motion for T / P cycles
+ * (as if steady from the start: the transient's own motion is not stored),
+ * nearest first. No simulation (map->simulations 0); map->n may be 0.
+ * map->screened is never set: a library's reach is its grid's, not the
+ * robot's. */
+rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                    rr__GaitMap *map, char *err, int errlen);
+
 /* Simulate constant gait *g over the whole horizon at plan.rtol from prob's
  * initial state: fills c (its end, gap, reach; exact = 1) and adds the work
  * to *sims and *rhs. */

@@ -44,6 +44,34 @@ static int by_gap(const void *a, const void *b) {
   return (x->gap > y->gap) - (x->gap < y->gap);
 }
 
+/* The map from prob->map_motions (gait_map.c), kept (g->map_library) when
+ * a gait of it is inside plan.bounds and it does not put the target beyond
+ * reach: a library's reach is its grid's, and the verdict is the simulated
+ * map's to give. Otherwise g->map_note says why, and the map is simulated. */
+static rr_Status library_map(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             rr__PlanGuesses *g, rr__GaitMap *map, char *err, int errlen) {
+  memset(map, 0, sizeof *map);
+  if (prob->nmap_motions <= 0) return RR_OK;
+  rr_Status st = rr__gait_map_from_motions(prob, opt, map, err, errlen);
+  if (st != RR_OK) return st;
+  const double reach = rr__gait_map_reach(map, opt->horizon);
+  if (map->n == 0)
+    snprintf(g->map_note, sizeof g->map_note,
+             "none of the library's %d gaits is inside plan.bounds (with |A| + |gamma| <= "
+             "plan.joint_limit): the gait-cycle map was simulated", prob->nmap_motions);
+  else if (g->distance > RR_MAP_REACH_FACTOR * reach + map->length)
+    snprintf(g->map_note, sizeof g->map_note,
+             "the library's %d gaits inside plan.bounds cover at most %.4g m in %.4g s, too "
+             "little to judge a target %.4g m away: the gait-cycle map was simulated",
+             map->n, reach, opt->horizon, g->distance);
+  else {
+    g->map_library = 1;
+    return RR_OK;
+  }
+  rr__gait_map_free(map);
+  return RR_OK;
+}
+
 rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                            const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
                            int errlen) {
@@ -69,11 +97,15 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
   }
 
   rr__GaitMap map;
-  st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
+  st = library_map(prob, opt, g, &map, err, errlen);
+  if (st == RR_OK && !g->map_library)
+    st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
   g->simulations += map.simulations;
+  g->map_simulations = map.simulations;
   g->rhs_evaluations += map.rhs_evaluations;
   if (st != RR_OK) return st;
   g->used_map = 1;
+  const char *from = g->map_library ? "library" : "map";
   g->best_reach = rr__gait_map_reach(&map, opt->horizon);
   g->best_speed = map.best_speed;
   if (map.screened) {
@@ -82,7 +114,7 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     g->n = 1;
     g->gait[0] = map.gaits[0].gait;
     g->gap[0] = map.gaits[0].gap;
-    snprintf(g->source[0], sizeof g->source[0], "map");
+    snprintf(g->source[0], sizeof g->source[0], "%s", from);
     rr__gait_map_free(&map);
     return RR_OK;
   }
@@ -99,8 +131,10 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
       continue;
     }
     char e[256] = "";
+    const double before = g->simulations;
     rr_Status s = rr__gait_map_exact(prob, opt, p, map.rho, interrupt, &c[n], &g->simulations,
                                      &g->rhs_evaluations, e, (int)sizeof e);
+    if (i < RR_GUESS_EXACT) g->map_simulations += g->simulations - before;
     if (s == RR_OK) c[n++].exact = i < RR_GUESS_EXACT ? 1 : 2; /* 2 marks the problem's gait */
     else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
   }
@@ -111,11 +145,25 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     g->gait[i] = c[i].gait;
     g->gap[i] = c[i].gap;
     g->heading[i] = c[i].end[2];
-    snprintf(g->source[i], sizeof g->source[i], "%s", c[i].exact == 2 ? "problem" : "map");
+    snprintf(g->source[i], sizeof g->source[i], "%s", c[i].exact == 2 ? "problem" : from);
   }
   g->n = n;
   g->beyond_reach = g->distance > RR_MAP_REACH_FACTOR * g->best_reach + g->length;
   return RR_OK;
+}
+
+void rr__plan_guess_report(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
+                           const rr_PlanOptions *opt, rr_PlanResult *r) {
+  snprintf(r->map, sizeof r->map, "%s", !g->used_map ? "" : g->map_library ? "library" : "grid");
+  r->map_simulations = g->map_simulations;
+  if (g->map_note[0] || prob->nmap_motions <= 0 || g->used_map)
+    snprintf(r->map_note, sizeof r->map_note, "%s", g->map_note);
+  else
+    snprintf(r->map_note, sizeof r->map_note,
+             "the plan needed no gait-cycle map (%s)",
+             opt->guess == RR_GUESS_PROBLEM ? "plan.guess: problem"
+             : prob->warm_params            ? "a warm start"
+                                            : "plan.guess auto: the target is near, or the problem's gait ends near it");
 }
 
 void rr__plan_guess_aim(const rr__PlanGuesses *g, int k, rr_PlanProblem *prob) {
@@ -154,6 +202,7 @@ rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions
   r->guess_gait = r->params[0];
   r->simulations = g->simulations;
   r->rhs_evaluations = g->rhs_evaluations;
+  rr__plan_guess_report(g, prob, opt, r);
   rr_Status st;
   if (!rr__plan_verified(prob, opt, r, interrupt, "nearest gait", NULL, NULL, 0, &st)) return st;
   (void)err, (void)errlen;

@@ -8,6 +8,10 @@
  * one body length from where its point starts and the problem's own gait,
  * simulated, ends more than RR_GUESS_NEAR body lengths from it; else the
  * problem's gait).
+ * Given prob->map_motions (a motion library of the robot), the map is made
+ * of those instead of short runs, unless none is inside plan.bounds or they
+ * put the target beyond reach (a library's reach is its grid's): then the
+ * map is simulated, and map_note says why.
  * The map also bounds how far the robot can go: a target beyond it ends
  * not_reached at once (rr__plan_beyond_reach). */
 #ifndef ROOTLESS_PLAN_GUESS_H
@@ -36,11 +40,15 @@
 typedef struct rr__PlanGuesses {
   int n;                              /* guesses, nearest end first; 0: as before the map */
   rr_GaitParams gait[RR_GUESS_MAX];   /* (n) */
-  char source[RR_GUESS_MAX][16];      /* (n) "map" or "problem" */
+  char source[RR_GUESS_MAX][16];      /* (n) "map", "library" or "problem" */
   double gap[RR_GUESS_MAX];           /* (n) end distance from the target (pose metric) */
   double heading[RR_GUESS_MAX];       /* (n) the simulated end heading phi_1, unwrapped (rad) */
   double own_heading;                 /* the problem's own gait's, when simulated; else NaN */
   int used_map;
+  int map_library;                    /* the map came from prob->map_motions */
+  double map_simulations;             /* horizon equivalents the map cost: its short runs
+                                         (none from a library) and its best gaits' runs */
+  char map_note[256];                 /* why prob->map_motions were not used, or "" */
   int beyond_reach;                   /* the map says no gait gets there in the horizon */
   int screened;                       /* ... and its screen alone said so */
   double distance;                    /* the target's distance from its point's start (m) */
@@ -54,6 +62,10 @@ typedef struct rr__PlanGuesses {
 rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                            const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
                            int errlen);
+
+/* The result's map, map_simulations and map_note from the guesses. */
+void rr__plan_guess_report(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
+                           const rr_PlanOptions *opt, rr_PlanResult *r);
 
 /* The target start k aims at: prob's, its heading (when imposed) moved by
  * the whole turns that bring it nearest the end heading of start k's guess

@@ -372,6 +372,7 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   out->jacobian_check = jc;
   out->starts = ran;
   out->simulations = sims + guesses.simulations;
+  rr__plan_guess_report(&guesses, prob, opt, out);
   out->rhs_evaluations = rhs + guesses.rhs_evaluations;
   out->wall_time = rr__plan_wall() - t0;
   return st;

@@ -165,6 +165,13 @@ char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial
     cJSON_AddStringToObject(gs, "source", r->guess);
     add_gait_params(gs, &r->guess_gait);
   }
+  /* the gait-cycle map the guesses came from, and why given motions were not used */
+  if (r->map[0] || r->map_note[0]) {
+    cJSON *mp = cJSON_AddObjectToObject(o, "map");
+    cJSON_AddStringToObject(mp, "source", r->map[0] ? r->map : "none");
+    add_number(mp, "simulations", round(r->map_simulations * 1e6) / 1e6);
+    if (r->map_note[0]) cJSON_AddStringToObject(mp, "note", r->map_note);
+  }
   if (r->segments > 0) add_number(o, "segments", r->segments);
   if (r->jacobian_check >= 0) add_number(o, "derivative_check", r->jacobian_check);
   if (r->peak_torque_joint > 0) {

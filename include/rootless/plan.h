@@ -220,11 +220,17 @@ typedef struct rr_PlanResult {
   double peak_torque_time;  /* when (s) */
   int peak_torque_joint;    /* and at which joint (1-based; 0 when there is none) */
   int segments;             /* the shooting segments used (plan.segments auto resolved) */
-  char guess[16];           /* where the winning start began: "map", "problem", "spread", "warm" */
+  char guess[16];           /* where the winning start began: "map", "library", "problem",
+                               "spread", "warm" */
   rr_GaitParams guess_gait; /* and its gait (the first node's for a warm schedule) */
   int nhistory;
   rr_PlanIterate *history;  /* (nhistory) every start's iterates that ran, start by start
                                in the order they ran, each in iteration order */
+  char map[16];             /* the gait-cycle map the guesses came from: "grid" (built
+                               on the fly), "library" (rr_PlanProblem.map_motions), or ""
+                               when none was needed */
+  double map_simulations;   /* horizon equivalents spent on it (in simulations too) */
+  char map_note[256];       /* why given map motions were not used, else "" */
 } rr_PlanResult;
 
 void rr_plan_result_free(rr_PlanResult *r); /* frees the arrays, not r */
@@ -238,6 +244,17 @@ typedef struct rr_PlanProgress {
   double elapsed;           /* s */
 } rr_PlanProgress;
 typedef int (*rr_PlanCallback)(const rr_PlanProgress *p, void *user);
+
+/* One constant gait's steady motion per gait cycle in the body frame
+ * (centre of mass, mean link angle), measured after `transient` cycles
+ * from rest: a motion library entry (rootless/library.h). Given to the
+ * planner (rr_PlanProblem.map_motions), these are the gait-cycle map's
+ * samples in place of the short runs it would simulate (docs/planning.md). */
+typedef struct rr_MapMotion {
+  rr_GaitParams gait;
+  double motion[3];         /* forward, lateral (m), turn (rad) per cycle */
+  double transient;         /* gait cycles run before it was measured */
+} rr_MapMotion;
 
 /* A planning problem: everything rr_plan needs besides the options. */
 typedef struct rr_PlanProblem {
@@ -256,6 +273,10 @@ typedef struct rr_PlanProblem {
                                output step are not used: plan.rtol / plan.atol while
                                iterating, plan.verify_* for the verification.
                                Not copied: it must outlive the call */
+  const rr_MapMotion *map_motions; /* (nmap_motions) the gait-cycle map from a motion
+                               library of this robot, or NULL: the map is simulated.
+                               Not copied: it must outlive the call */
+  int nmap_motions;
 } rr_PlanProblem;
 
 /* The settings of the verification run of a plan (rr_replay): the

@@ -75,6 +75,9 @@ typedef struct rr_PlanResult {
   rr_GaitParams guess_gait;
   int nhistory;
   rr_PlanIterate *history;
+  char map[16];
+  double map_simulations;
+  char map_note[256];
 } rr_PlanResult;
 void rr_plan_result_free(rr_PlanResult *r);
 typedef struct rr_PlanProgress {

@@ -54,11 +54,15 @@ int rr_cmd_analyze(int argc, char **argv);
 int rr_cmd_plan(int argc, char **argv);
 int rr_cmd_library(int argc, char **argv);
 
-/* `plan --library FILE.db` (cmd_library.c): the reached entry of a targets
- * library nearest to p's target (moved into the library's frame), checked to
- * be for p's robot. 0, or the exit code after printing why. */
+/* `plan --library FILE.db` (cmd_library.c), checked to be for p's robot: a
+ * targets library gives *warm, its reached entry nearest to p's target
+ * (moved into the library's frame); a motion library gives *motions
+ * (malloc'd, NULL when none; *nmotions), its entries that simulated, the
+ * gait-cycle map's samples; *is_motion says which. 0, or the exit code
+ * after printing why. */
 struct rr_LibraryEntry;
-int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct rr_LibraryEntry *out);
+int rr_cli_library_plan(const char *db, const rr_Problem *p, int quiet, struct rr_LibraryEntry *warm,
+                        rr_MapMotion **motions, int *nmotions, int *is_motion);
 int rr_cmd_bench(int argc, char **argv);
 
 /* --- shared option handling (args.c) ---------------------------------------- */

@@ -380,22 +380,11 @@ static int cmd_info(int argc, char **argv) {
 
 #define RR_CLI_WARM_NEIGHBOURS 4 /* reached entries a warm start is interpolated over */
 
-int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct rr_LibraryEntry *out) {
-  int code = 0;
-  rr_Library *lib = open_db("plan", db, &code);
-  if (!lib) return code;
-  char why[600];
+/* A targets library's warm start for p: 0, or the exit code after printing why. */
+static int warm_entry(rr_Library *lib, const char *db, const rr_Problem *p, int quiet,
+                      rr_LibraryEntry *out) {
   const rr_Problem *s = rr_library_spec(lib);
-  code = RR_EXIT_INPUT;
-  if (rr_library_kind(lib) != RR_LIBRARY_TARGETS) {
-    rr_cli_error("plan", "--library: %s is a %s library; warm starts come from a targets library", db,
-                 rr_library_kind_str(rr_library_kind(lib)));
-    goto done;
-  }
-  if (!rr_library_same_robot(lib, p, why, (int)sizeof why)) {
-    rr_cli_error("plan", "--library: %s is a library of another robot (%s)", db, why);
-    goto done;
-  }
+  int code = RR_EXIT_INPUT;
   /* the target relative to this problem's initial pose, placed at the
    * library's: the ground is the same everywhere, so only that matters */
   const double *h = p->head, *hl = s->head, *t = p->target.pose;
@@ -436,6 +425,65 @@ int rr_cli_library_warm(const char *db, const rr_Problem *p, int quiet, struct r
   }
   code = 0;
 done:
+  return code;
+}
+
+/* A motion library's entries that simulated (status ok), as the gait-cycle
+ * map's samples: *out malloc'd (NULL when there are none), *n of them.
+ * 0, or the exit code after printing why. */
+static int map_motions(rr_Library *lib, const char *db, int quiet, rr_MapMotion **out, int *n) {
+  const long size = rr_library_size(rr_library_spec(lib));
+  long stored = 0;
+  unsigned char *done = malloc((size_t)(size > 0 ? size : 1));
+  rr_MapMotion *m = NULL;
+  rr_Status st = done ? rr_library_count(lib, &stored, NULL) : RR_ERR_MEMORY;
+  if (st == RR_OK) st = rr_library_done(lib, done);
+  if (st == RR_OK && stored > 0 && !(m = malloc((size_t)stored * sizeof *m))) st = RR_ERR_MEMORY;
+  int k = 0;
+  for (long i = 0; i < size && st == RR_OK; i++) {
+    if (rr_cli_interrupted) st = RR_ERR_INTERRUPTED;
+    rr_LibraryEntry e;
+    if (st != RR_OK || !done[i] || (st = rr_library_get(lib, i, &e)) != RR_OK) continue;
+    if (e.status != RR_MOTION_OK || k >= stored) continue;
+    m[k++] = (rr_MapMotion){e.gait, {e.motion.forward, e.motion.lateral, e.motion.turn}, e.motion.transient};
+  }
+  free(done);
+  if (st != RR_OK) {
+    free(m);
+    if (st == RR_ERR_INTERRUPTED) rr_cli_error("plan", "interrupted");
+    else rr_cli_error("plan", "--library: %s: %s", db, st == RR_ERR_MEMORY ? "out of memory" : rr_library_error(lib));
+    return rr_cli_exit_code(st);
+  }
+  if (!quiet && k == 0)
+    fprintf(stderr, "rootless plan: %s holds no gait that simulated (status ok) of its %ld stored; "
+            "a gait-cycle map, if needed, is simulated\n", db, stored);
+  else if (!quiet)
+    fprintf(stderr, "rootless plan: the gait-cycle map from %s: %d gaits that simulated (of %ld stored)\n",
+            db, k, stored);
+  *out = k > 0 ? m : NULL;
+  *n = k;
+  if (k == 0) free(m);
+  return 0;
+}
+
+int rr_cli_library_plan(const char *db, const rr_Problem *p, int quiet, struct rr_LibraryEntry *warm,
+                        rr_MapMotion **motions, int *nmotions, int *is_motion) {
+  *motions = NULL;
+  *nmotions = 0;
+  *is_motion = 0;
+  int code = 0;
+  rr_Library *lib = open_db("plan", db, &code);
+  if (!lib) return code;
+  char why[600];
+  if (!rr_library_same_robot(lib, p, why, (int)sizeof why)) {
+    rr_cli_error("plan", "--library: %s is a library of another robot (%s)", db, why);
+    code = RR_EXIT_INPUT;
+  } else if (rr_library_kind(lib) == RR_LIBRARY_MOTION) {
+    *is_motion = 1;
+    code = map_motions(lib, db, quiet, motions, nmotions);
+  } else {
+    code = warm_entry(lib, db, p, quiet, warm);
+  }
   rr_library_close(lib);
   return code;
 }

@@ -30,8 +30,10 @@ static void usage(FILE *f) {
           "  --trajectory FILE.csv   the verified motion, in `rootless simulate`'s columns\n"
           "  --animate FILE.html     the verified motion as a self-contained animation\n"
           "  --warm-start FILE.json  start from a previous result's gait\n"
-          "  --library FILE.db       start from the gait of the nearest reached entry of a\n"
-          "                          targets library (rootless library) of this robot\n"
+          "  --library FILE.db       a library of this robot (rootless library): of kind\n"
+          "                          targets, start from the gait of its nearest reached\n"
+          "                          entry; of kind motion, its gaits inside plan.bounds are\n"
+          "                          the gait-cycle map (plan.guess), no short runs simulated\n"
           "  --solver S              ipopt (the default), or a derivative-free baseline on\n"
           "                          single shooting: nlopt:cobyla, nlopt:bobyqa,\n"
           "                          nlopt:neldermead, nlopt:sbplx, nlopt:direct, nlopt:crs2,\n"
@@ -286,6 +288,12 @@ static void summary(const rr_PlanResult *r, const rr_Problem *p) {
     fprintf(stderr, "  guess         %s: A = %.6g, omega = %.6g, beta = %.6g, gamma = %.6g (plan.guess)\n",
             r->guess, r->guess_gait.amplitude, r->guess_gait.frequency, r->guess_gait.phase_lag,
             r->guess_gait.offset);
+  if (r->map[0])
+    fprintf(stderr, "  map           %s, %.1f simulations (%s)\n",
+            !strcmp(r->map, "library") ? "from the motion library (--library)" : "simulated on a grid",
+            r->map_simulations, !strcmp(r->map, "library") ? "its best gaits over the horizon"
+                                                          : "short runs, then its best gaits over the horizon");
+  if (r->map_note[0]) fprintf(stderr, "  map note      %s\n", r->map_note);
   if (r->segments > 0)
     fprintf(stderr, "  segments      %d%s\n", r->segments,
             p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? " (plan.segments auto)" : "");
@@ -359,6 +367,8 @@ int rr_cmd_plan(int argc, char **argv) {
 
   char err[1024] = "";
   rr_PlanResult warm, r;
+  rr_MapMotion *motions = NULL; /* --library of kind motion: the gait-cycle map's gaits */
+  int lib_motion = 0;
   memset(&warm, 0, sizeof warm);
   memset(&r, 0, sizeof r);
   rr_Model *m = rr_model_create(&p->model, err, sizeof err);
@@ -381,14 +391,23 @@ int rr_cmd_plan(int argc, char **argv) {
     prob.warm_nnodes = warm.nnodes;
     prob.warm_horizon = warm.horizon;
   }
-  rr_LibraryEntry lib_entry; /* --library: the nearest reached entry of a targets library */
+  /* --library: the nearest reached entry of a targets library (a warm
+   * start), or a motion library's gaits (the gait-cycle map) */
+  rr_LibraryEntry lib_entry;
   if (pa.library) {
     if (pa.warm) rr_cli_error("plan", "--warm-start and --library: give one of them");
-    code = pa.warm ? RR_EXIT_INPUT : rr_cli_library_warm(pa.library, p, quiet, &lib_entry);
+    int nm = 0;
+    code = pa.warm ? RR_EXIT_INPUT
+                   : rr_cli_library_plan(pa.library, p, quiet, &lib_entry, &motions, &nm, &lib_motion);
     if (code != 0) goto done;
-    prob.warm_params = lib_entry.plan.params;
-    prob.warm_nnodes = lib_entry.plan.nnodes;
-    prob.warm_horizon = lib_entry.plan.horizon;
+    if (lib_motion) {
+      prob.map_motions = motions;
+      prob.nmap_motions = nm;
+    } else {
+      prob.warm_params = lib_entry.plan.params;
+      prob.warm_nnodes = lib_entry.plan.nnodes;
+      prob.warm_horizon = lib_entry.plan.horizon;
+    }
   }
   /* output paths are checked before the work: a run never ends unwritable */
   const char *paths[3] = {pa.out, pa.trajectory, pa.animate};
@@ -442,6 +461,7 @@ int rr_cmd_plan(int argc, char **argv) {
     else if (rc) code = code ? code : rc;
   }
 done:
+  free(motions);
   rr_plan_result_free(&r);
   rr_plan_result_free(&warm);
   rr_model_destroy(m);

@@ -29,7 +29,8 @@ int main(void) {
   F(rr_PlanResult, starts); F(rr_PlanResult, jacobian_check); F(rr_PlanResult, peak_torque);
   F(rr_PlanResult, peak_torque_time); F(rr_PlanResult, peak_torque_joint);
   F(rr_PlanResult, segments); F(rr_PlanResult, guess); F(rr_PlanResult, guess_gait);
-  F(rr_PlanResult, nhistory); F(rr_PlanResult, history);
+  F(rr_PlanResult, nhistory); F(rr_PlanResult, history); F(rr_PlanResult, map);
+  F(rr_PlanResult, map_simulations); F(rr_PlanResult, map_note);
   S(rr_PlanIterate); F(rr_PlanIterate, start); F(rr_PlanIterate, phase);
   F(rr_PlanIterate, iteration); F(rr_PlanIterate, objective); F(rr_PlanIterate, infeasibility);
   S(rr_PlanProgress); F(rr_PlanProgress, start); F(rr_PlanProgress, starts);
