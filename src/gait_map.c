@@ -407,26 +407,74 @@ static rr_Status rest_pose(Ctx *c, const rr_Gait *g, double t, double frame[3], 
   return st == RR_OK ? observe(c, g, t, frame, point) : st;
 }
 
-/* The predicted end at T of a given motion m: the body frame F0 at t = 0
- * composed with m^(T/P), then the target point in the body frame of the
- * reference shape at T's gait phase. The motion during the first cycles
- * is not what the library measured after its transient: it is taken as
- * steady from t = 0 (the map's short runs see only their first 1.5 to 2.5
- * cycles either), and the best few are simulated over the horizon. */
-static rr_Status predict_motion(Ctx *c, const rr_MapMotion *mm, double end[3]) {
-  const double T = c->opt->horizon, P = 2.0 * RR_PI / mm->gait.frequency;
-  rr_Gait g = rr_gait_constant(&mm->gait, c->prob->phase0);
+/* The predicted end at T of gait p moving by motion[3] a cycle: the body
+ * frame F0 at t = 0 composed with motion^(T/P), then the target point in
+ * the body frame of the reference shape at T's gait phase. The motion of
+ * the first cycles is not the one the library measured after its
+ * transient: it is taken as steady from t = 0 (the map's short runs see
+ * only their first 1.5 to 2.5 cycles either), and the best few are
+ * simulated over the horizon. */
+static rr_Status predict_motion(Ctx *c, const rr_GaitParams *p, const double motion[3],
+                                double end[3]) {
+  const double T = c->opt->horizon, P = 2.0 * RR_PI / p->frequency;
+  rr_Gait g = rr_gait_constant(p, c->prob->phase0);
   double F[3], pt[3], BT[3], h[3], step[3];
   rr_Status st = rest_pose(c, &g, 0.0, F, pt);
   if (st == RR_OK) st = rest_pose(c, &g, T, BT, pt);
   if (st != RR_OK) return st;
   relative(BT, pt, h);
   const int n = (int)floor(T / P);
-  for (int i = 0; i < n; i++) compose(F, mm->motion, F);
-  motion_power(mm->motion, T / P - n, step);
+  for (int i = 0; i < n; i++) compose(F, motion, F);
+  motion_power(motion, T / P - n, step);
   compose(F, step, F);
   compose(F, h, end);
   return RR_OK;
+}
+
+/* motions ordered by (A, omega, beta), then gamma: families of one offset axis */
+static int by_family(const void *a, const void *b) {
+  const rr_GaitParams *x = &((const rr_MapMotion *)a)->gait, *y = &((const rr_MapMotion *)b)->gait;
+  const double u[4] = {x->amplitude, x->frequency, x->phase_lag, x->offset};
+  const double v[4] = {y->amplitude, y->frequency, y->phase_lag, y->offset};
+  for (int i = 0; i < 4; i++)
+    if (u[i] != v[i]) return (u[i] > v[i]) - (u[i] < v[i]);
+  return 0;
+}
+
+static int same_family(const rr_GaitParams *x, const rr_GaitParams *y) {
+  return x->amplitude == y->amplitude && x->frequency == y->frequency && x->phase_lag == y->phase_lag;
+}
+
+/* One family (A, omega, beta) of ns motions at increasing offsets: scanned
+ * over RR_MAP_NG_FINE offsets between its first and last, its motion
+ * interpolated in gamma as the map's samples are (weights()); the nearest
+ * end is the family's candidate in *out (gap INFINITY when none). */
+static void scan_family(Ctx *c, const rr_MapMotion *fam, int ns, rr__GaitMap *map,
+                        rr__MapGait *out) {
+  double xs[RR_MAP_NG_FINE];
+  const int nx = ns < RR_MAP_NG_FINE ? ns : RR_MAP_NG_FINE;
+  for (int i = 0; i < nx; i++) xs[i] = fam[i].gait.offset;
+  out->gap = INFINITY;
+  const int nf = nx > 1 ? RR_MAP_NG_FINE : 1;
+  for (int k = 0; k < nf; k++) {
+    rr_GaitParams p = fam[0].gait;
+    if (nx > 1) p.offset = xs[0] + (xs[nx - 1] - xs[0]) * k / (RR_MAP_NG_FINE - 1.0);
+    if (p.amplitude + fabs(p.offset) > c->opt->joint_limit) continue;
+    int f;
+    double w[3], motion[3] = {0, 0, 0}, end[3];
+    const int m = weights(xs, nx, p.offset, &f, w);
+    for (int i = 0; i < m; i++)
+      for (int a = 0; a < 3; a++) motion[a] += w[i] * fam[f + i].motion[a];
+    /* a gait whose shape cannot be placed is left out, as a failed short run */
+    if (predict_motion(c, &p, motion, end) != RR_OK) continue;
+    const double gap = rr__gait_map_gap(&c->prob->target, end, map->rho);
+    const double reach = hypot(end[0] - c->start[0], end[1] - c->start[1]);
+    map->best_reach = fmax(map->best_reach, reach);
+    if (gap < out->gap) *out = (rr__MapGait){p, {end[0], end[1], end[2]}, gap, reach, 0};
+  }
+  for (int i = 0; i < ns; i++)
+    map->best_speed = fmax(map->best_speed, hypot(fam[i].motion[0], fam[i].motion[1]) *
+                                                fam[i].gait.frequency / (2.0 * RR_PI));
 }
 
 rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
@@ -434,27 +482,32 @@ rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOpt
   memset(map, 0, sizeof *map);
   map->length = rr__gait_map_robot_length(prob->model);
   map->rho = map->length / sqrt(12.0);
-  map->gaits = prob->nmap_motions > 0 ? calloc((size_t)prob->nmap_motions, sizeof *map->gaits) : NULL;
-  if (prob->nmap_motions > 0 && !map->gaits) return RR_ERR_MEMORY;
+  const int n = prob->nmap_motions > 0 ? prob->nmap_motions : 0;
+  /* the gaits inside the bounds, by family */
+  rr_MapMotion *mm = n > 0 ? malloc((size_t)n * sizeof *mm) : NULL;
+  map->gaits = n > 0 ? calloc((size_t)n, sizeof *map->gaits) : NULL;
+  if (n > 0 && (!mm || !map->gaits)) {
+    free(mm);
+    rr__gait_map_free(map);
+    return RR_ERR_MEMORY;
+  }
+  int k = 0;
+  for (int i = 0; i < n; i++)
+    if (in_bounds(opt, &prob->map_motions[i].gait)) mm[k++] = prob->map_motions[i];
+  qsort(mm, (size_t)k, sizeof *mm, by_family);
+  map->samples = k;
   Ctx c;
   rr_Status st = ctx_open(&c, prob, opt, opt->rtol, opt->atol, NULL, err, errlen);
   if (st == RR_OK) st = start_point(&c);
-  for (int i = 0; i < prob->nmap_motions && st == RR_OK; i++) {
-    const rr_MapMotion *mm = &prob->map_motions[i];
-    if (!in_bounds(opt, &mm->gait) || !(mm->gait.frequency > 0)) continue;
-    rr__MapGait *out = &map->gaits[map->n];
-    /* a gait whose shape cannot be placed is left out, as a failed short run */
-    if (predict_motion(&c, mm, out->end) != RR_OK) continue;
-    out->gait = mm->gait;
-    out->gap = rr__gait_map_gap(&prob->target, out->end, map->rho);
-    out->reach = hypot(out->end[0] - c.start[0], out->end[1] - c.start[1]);
-    out->exact = 0;
-    map->best_reach = fmax(map->best_reach, out->reach);
-    map->best_speed = fmax(map->best_speed, hypot(mm->motion[0], mm->motion[1]) *
-                                                mm->gait.frequency / (2.0 * RR_PI));
-    map->n++;
+  for (int i = 0; i < k && st == RR_OK;) {
+    int j = i + 1;
+    while (j < k && same_family(&mm[j].gait, &mm[i].gait)) j++;
+    scan_family(&c, mm + i, j - i, map, &map->gaits[map->n]);
+    if (isfinite(map->gaits[map->n].gap)) map->n++;
+    i = j;
   }
   if (c.sim) ctx_close(&c);
+  free(mm);
   if (st != RR_OK) {
     rr__gait_map_free(map);
     return st;

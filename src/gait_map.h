@@ -41,6 +41,7 @@ typedef struct rr__GaitMap {
                         /* (rr__gait_map_reach bounds the reach with it) */
   double best_speed;    /* the fastest steady centre-of-mass speed on the grid (m/s) */
   int screened;         /* the build stopped after the screen (beyond reach) */
+  int samples;          /* rr__gait_map_from_motions: the given gaits inside the bounds */
   double simulations;   /* horizon equivalents spent */
   long rhs_evaluations;
 } rr__GaitMap;

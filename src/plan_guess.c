@@ -63,7 +63,7 @@ static rr_Status library_map(const rr_PlanProblem *prob, const rr_PlanOptions *o
     snprintf(g->map_note, sizeof g->map_note,
              "the library's %d gaits inside plan.bounds cover at most %.4g m in %.4g s, too "
              "little to judge a target %.4g m away: the gait-cycle map was simulated",
-             map->n, reach, opt->horizon, g->distance);
+             map->samples, reach, opt->horizon, g->distance);
   else {
     g->map_library = 1;
     return RR_OK;

@@ -41,6 +41,7 @@ rr_add_cli_test(test_hostile_loader)
 rr_add_cli_test(test_library_cli)
 rr_add_cli_test(test_plan_cli)
 rr_add_cli_test(test_far_problems)
+rr_add_cli_test(test_plan_library_map)
 rr_add_cli_test(test_pool_cli)
 rr_add_cli_test(test_gallery_files)
 # hostile files: outputs that are inputs, modes, signals, tampered libraries

@@ -244,7 +244,10 @@ run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --set initial.head=[
   --set target.pose=[1,2.25,free] --out "$WORK/warm2.json"
 stderr_has "warm start from .*nearest entry [0-9]+, target \(0.25, 0, free\)"
 run 2 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --set robot.links=8; stderr_has "another robot"
-run 2 -- plan "$SRC/problems/forward.yaml" --library "$WORK/clean.db"; stderr_has "motion library"
+# a motion library is the gait-cycle map (test_plan_library_map.sh); this
+# target is near, so the plan needs no map and says so
+run 0 -- plan "$SRC/problems/forward.yaml" --library "$WORK/clean.db" --out "$WORK/motion.json"
+stderr_has "the gait-cycle map from .*clean.db: 135 gaits"; stderr_has "map note +the plan needed no gait-cycle map"
 run 2 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --warm-start "$WORK/warm.json"; stderr_has "give one"
 
 finish
