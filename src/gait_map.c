@@ -445,14 +445,14 @@ static int same_family(const rr_GaitParams *x, const rr_GaitParams *y) {
   return x->amplitude == y->amplitude && x->frequency == y->frequency && x->phase_lag == y->phase_lag;
 }
 
-/* One family (A, omega, beta) of ns motions at increasing offsets: scanned
+/* One family (A, omega, beta) of ns motions at increasing offsets (xs:
+ * (ns) scratch): scanned
  * over RR_MAP_NG_FINE offsets between its first and last, its motion
  * interpolated in gamma as the map's samples are (weights()); the nearest
  * end is the family's candidate in *out (gap INFINITY when none). */
-static void scan_family(Ctx *c, const rr_MapMotion *fam, int ns, rr__GaitMap *map,
+static void scan_family(Ctx *c, const rr_MapMotion *fam, int ns, double *xs, rr__GaitMap *map,
                         rr__MapGait *out) {
-  double xs[RR_MAP_NG_FINE];
-  const int nx = ns < RR_MAP_NG_FINE ? ns : RR_MAP_NG_FINE;
+  const int nx = ns; /* offsets sampled */
   for (int i = 0; i < nx; i++) xs[i] = fam[i].gait.offset;
   out->gap = INFINITY;
   const int nf = nx > 1 ? RR_MAP_NG_FINE : 1;
@@ -478,16 +478,19 @@ static void scan_family(Ctx *c, const rr_MapMotion *fam, int ns, rr__GaitMap *ma
 }
 
 rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                                    rr__GaitMap *map, char *err, int errlen) {
+                                    const volatile sig_atomic_t *interrupt, rr__GaitMap *map,
+                                    char *err, int errlen) {
   memset(map, 0, sizeof *map);
   map->length = rr__gait_map_robot_length(prob->model);
   map->rho = map->length / sqrt(12.0);
   const int n = prob->nmap_motions > 0 ? prob->nmap_motions : 0;
   /* the gaits inside the bounds, by family */
   rr_MapMotion *mm = n > 0 ? malloc((size_t)n * sizeof *mm) : NULL;
+  double *xs = n > 0 ? malloc((size_t)n * sizeof *xs) : NULL;
   map->gaits = n > 0 ? calloc((size_t)n, sizeof *map->gaits) : NULL;
-  if (n > 0 && (!mm || !map->gaits)) {
+  if (n > 0 && (!mm || !xs || !map->gaits)) {
     free(mm);
+    free(xs);
     rr__gait_map_free(map);
     return RR_ERR_MEMORY;
   }
@@ -497,22 +500,23 @@ rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOpt
   qsort(mm, (size_t)k, sizeof *mm, by_family);
   map->samples = k;
   Ctx c;
-  rr_Status st = ctx_open(&c, prob, opt, opt->rtol, opt->atol, NULL, err, errlen);
+  rr_Status st = ctx_open(&c, prob, opt, opt->rtol, opt->atol, interrupt, err, errlen);
   if (st == RR_OK) st = start_point(&c);
   for (int i = 0; i < k && st == RR_OK;) {
     int j = i + 1;
     while (j < k && same_family(&mm[j].gait, &mm[i].gait)) j++;
-    scan_family(&c, mm + i, j - i, map, &map->gaits[map->n]);
+    scan_family(&c, mm + i, j - i, xs, map, &map->gaits[map->n]);
     if (isfinite(map->gaits[map->n].gap)) map->n++;
     i = j;
   }
   if (c.sim) ctx_close(&c);
   free(mm);
+  free(xs);
   if (st != RR_OK) {
     rr__gait_map_free(map);
     return st;
   }
-  qsort(map->gaits, (size_t)map->n, sizeof *map->gaits, by_gap);
+  collect(map, map->n);
   return RR_OK;
 }
 

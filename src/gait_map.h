@@ -65,15 +65,19 @@ rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *o
 void rr__gait_map_free(rr__GaitMap *map);
 
 /* The map from prob->map_motions (a motion library's steady motions per
- * cycle) instead of short runs: every given gait inside plan.bounds (and
- * |A| + |gamma| <= q_max) a candidate, its end at the horizon predicted
- * from the body frame at t = 0 composed with its motion for T / P cycles
- * (as if steady from the start: the transient's own motion is not stored),
- * nearest first. No simulation (map->simulations 0); map->n may be 0.
- * map->screened is never set: a library's reach is its grid's, not the
- * robot's. */
+ * cycle) instead of the grid's short runs, with no simulation. Every given
+ * gait inside plan.bounds (and |A| + |gamma| <= q_max) is a sample; each
+ * family (A, omega, beta) is scanned over RR_MAP_NG_FINE offsets between its
+ * first and last, its motion interpolated in gamma as the grid's samples
+ * are, and its nearest end is a candidate. An end is predicted as the body
+ * frame at t = 0 composed with the motion for T / P cycles, as if steady
+ * from the start (the library does not store the transient's own motion),
+ * then the target point in the frame of the reference shape at T's phase.
+ * Sorted by gap; map->n may be 0. map->screened is never set: a library's
+ * reach is its grid's, not the robot's. */
 rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                                    rr__GaitMap *map, char *err, int errlen);
+                                    const volatile sig_atomic_t *interrupt, rr__GaitMap *map,
+                                    char *err, int errlen);
 
 /* Simulate constant gait *g over the whole horizon at plan.rtol from prob's
  * initial state: fills c (its end, gap, reach; exact = 1) and adds the work

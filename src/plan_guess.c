@@ -44,15 +44,48 @@ static int by_gap(const void *a, const void *b) {
   return (x->gap > y->gap) - (x->gap < y->gap);
 }
 
+/* what a guess candidate is (rr__MapGait.exact once simulated) */
+enum { GUESS_MAP = 1, GUESS_PROBLEM = 2, GUESS_LIBRARY = 3 };
+
+/* a map's work, and its reach in T and best speed, into g */
+static void account(rr__PlanGuesses *g, const rr__GaitMap *map, double T) {
+  g->simulations += map->simulations;
+  g->map_simulations += map->simulations;
+  g->rhs_evaluations += map->rhs_evaluations;
+  g->best_reach = fmax(g->best_reach, rr__gait_map_reach(map, T));
+  g->best_speed = fmax(g->best_speed, map->best_speed);
+}
+
+/* The best RR_GUESS_EXACT gaits of map simulated over the horizon onto
+ * c[*n...] marked kind; the map's work and its own into g; map freed. */
+static rr_Status from_map(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                          const volatile sig_atomic_t *interrupt, rr__GaitMap *map, int kind,
+                          rr__PlanGuesses *g, rr__MapGait *c, int *n) {
+  account(g, map, opt->horizon);
+  rr_Status st = RR_OK;
+  for (int i = 0; i < RR_GUESS_EXACT && i < map->n && st == RR_OK; i++) {
+    char e[256] = "";
+    const double before = g->simulations;
+    rr_Status s = rr__gait_map_exact(prob, opt, &map->gaits[i].gait, map->rho, interrupt, &c[*n],
+                                     &g->simulations, &g->rhs_evaluations, e, (int)sizeof e);
+    g->map_simulations += g->simulations - before;
+    if (s == RR_OK) c[(*n)++].exact = kind;
+    else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
+  }
+  rr__gait_map_free(map);
+  return st;
+}
+
 /* The map from prob->map_motions (gait_map.c), kept (g->map_library) when
  * a gait of it is inside plan.bounds and it does not put the target beyond
  * reach: a library's reach is its grid's, and the verdict is the simulated
  * map's to give. Otherwise g->map_note says why, and the map is simulated. */
 static rr_Status library_map(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             rr__PlanGuesses *g, rr__GaitMap *map, char *err, int errlen) {
+                             const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g,
+                             rr__GaitMap *map, char *err, int errlen) {
   memset(map, 0, sizeof *map);
   if (prob->nmap_motions <= 0) return RR_OK;
-  rr_Status st = rr__gait_map_from_motions(prob, opt, map, err, errlen);
+  rr_Status st = rr__gait_map_from_motions(prob, opt, interrupt, map, err, errlen);
   if (st != RR_OK) return st;
   const double reach = rr__gait_map_reach(map, opt->horizon);
   if (map->n == 0)
@@ -68,7 +101,7 @@ static rr_Status library_map(const rr_PlanProblem *prob, const rr_PlanOptions *o
     g->map_library = 1;
     return RR_OK;
   }
-  rr__gait_map_free(map);
+  rr__gait_map_free(map); /* it simulated nothing */
   return RR_OK;
 }
 
@@ -96,56 +129,51 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     /* any other failure of the own gait: the map below decides (st is reassigned) */
   }
 
+  /* the map's best few (a library's, when one is given and serves) and the
+   * problem's own gait, each simulated over the horizon: the predictions
+   * rank, the simulations decide */
   rr__GaitMap map;
-  st = library_map(prob, opt, g, &map, err, errlen);
-  if (st == RR_OK && !g->map_library)
-    st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
-  g->simulations += map.simulations;
-  g->map_simulations = map.simulations;
-  g->rhs_evaluations += map.rhs_evaluations;
-  if (st != RR_OK) return st;
-  g->used_map = 1;
-  const char *from = g->map_library ? "library" : "map";
-  g->best_reach = rr__gait_map_reach(&map, opt->horizon);
-  g->best_speed = map.best_speed;
-  if (map.screened) {
-    /* beyond reach: the nearest screened gait is what the result shows */
-    g->beyond_reach = g->screened = 1;
-    g->n = 1;
-    g->gait[0] = map.gaits[0].gait;
-    g->gap[0] = map.gaits[0].gap;
-    snprintf(g->source[0], sizeof g->source[0], "%s", from);
-    rr__gait_map_free(&map);
-    return RR_OK;
-  }
-  /* the map's best few and the problem's own gait, each simulated over the
-   * horizon: the predictions rank, the simulations decide */
   rr__MapGait c[RR_GUESS_MAX];
   int n = 0;
-  for (int i = 0; i <= RR_GUESS_EXACT && st == RR_OK; i++) {
-    const rr_GaitParams *p = i < RR_GUESS_EXACT ? (i < map.n ? &map.gaits[i].gait : NULL) : &prob->gait;
-    if (!p) continue;
-    if (i == RR_GUESS_EXACT && have_own) {
-      c[n] = own;
-      c[n++].exact = 2;
-      continue;
+  st = library_map(prob, opt, interrupt, g, &map, err, errlen);
+  if (st == RR_OK && g->map_library) {
+    st = from_map(prob, opt, interrupt, &map, GUESS_LIBRARY, g, c, &n);
+  } else if (st == RR_OK) {
+    st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
+    if (st == RR_OK && map.screened) {
+      /* beyond reach: the nearest screened gait is what the result shows */
+      account(g, &map, opt->horizon);
+      g->used_map = g->beyond_reach = g->screened = 1;
+      g->n = 1;
+      g->gait[0] = map.gaits[0].gait;
+      g->gap[0] = map.gaits[0].gap;
+      snprintf(g->source[0], sizeof g->source[0], "map");
+      rr__gait_map_free(&map);
+      return RR_OK;
     }
-    char e[256] = "";
-    const double before = g->simulations;
-    rr_Status s = rr__gait_map_exact(prob, opt, p, map.rho, interrupt, &c[n], &g->simulations,
-                                     &g->rhs_evaluations, e, (int)sizeof e);
-    if (i < RR_GUESS_EXACT) g->map_simulations += g->simulations - before;
-    if (s == RR_OK) c[n++].exact = i < RR_GUESS_EXACT ? 1 : 2; /* 2 marks the problem's gait */
-    else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
+    if (st == RR_OK) st = from_map(prob, opt, interrupt, &map, GUESS_MAP, g, c, &n);
+    else account(g, &map, opt->horizon);
   }
-  rr__gait_map_free(&map);
   if (st != RR_OK) return st;
+  g->used_map = 1;
+  /* the problem's own gait among them */
+  if (have_own) {
+    c[n] = own;
+    c[n++].exact = GUESS_PROBLEM;
+  } else {
+    char e[256] = "";
+    rr_Status s = rr__gait_map_exact(prob, opt, &prob->gait, g->length / sqrt(12.0), interrupt,
+                                     &c[n], &g->simulations, &g->rhs_evaluations, e, (int)sizeof e);
+    if (s == RR_OK) c[n++].exact = GUESS_PROBLEM;
+    else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) return s;
+  }
   qsort(c, (size_t)n, sizeof c[0], by_gap);
+  static const char *const names[] = {"", "map", "problem", "library"};
   for (int i = 0; i < n; i++) {
     g->gait[i] = c[i].gait;
     g->gap[i] = c[i].gap;
     g->heading[i] = c[i].end[2];
-    snprintf(g->source[i], sizeof g->source[i], "%s", c[i].exact == 2 ? "problem" : from);
+    snprintf(g->source[i], sizeof g->source[i], "%s", names[c[i].exact]);
   }
   g->n = n;
   g->beyond_reach = g->distance > RR_MAP_REACH_FACTOR * g->best_reach + g->length;

@@ -7,7 +7,7 @@
 # The robot, ground and drive of problems/far/heavy10-*.yaml. The grid spans
 # the default plan.bounds as the planner's own map does (amplitudes at 0.35 and
 # 0.7, phase lags at the centres of six equal cells of [-pi, pi]): 2 amplitudes
-# x 3 frequencies x 6 phase lags x 3 offsets = 108 gaits, each from rest until
+# x 4 frequencies x 6 phase lags x 3 offsets = 144 gaits, each from rest until
 # a cycle moves the body as the one before it did (to 1 mm, at least 2 and at
 # most 12 cycles), then 2 cycles measured. Build it (a few minutes on one core) with
 #   rootless library build problems/library/motion-heavy10.yaml --db motion-heavy10.db --jobs 1
@@ -28,6 +28,6 @@ library:
   cycles: 2
   grid:
     amplitude: {from: 0.35, to: 0.7, count: 2}
-    frequency: {from: 2.0, to: 10.0, count: 3}
+    frequency: {from: 3.0, to: 12.0, count: 4}
     phase_lag: {from: -2.6179938779914944, to: 2.6179938779914944, count: 6}
     offset: {from: -0.3, to: 0.3, count: 3}
