@@ -278,9 +278,10 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
   return solve_start(&sc, &aimed, c->opt, k, r);
 }
 
-rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
-                         void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
-                         char *err, size_t errlen) {
+static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                   rr_PlanCallback cb, void *user,
+                                   const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                                   char *err, size_t errlen) {
   double t0 = rr__plan_wall();
   rr_Status st = RR_OK;
   if (opt->torque_limit > 0 && rr_model_drive(prob->model) != RR_DRIVE_COMPLIANT) {
@@ -375,5 +376,71 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   rr__plan_guess_report(&guesses, prob, opt, out);
   out->rhs_evaluations = rhs + guesses.rhs_evaluations;
   out->wall_time = rr__plan_wall() - t0;
+  return st;
+}
+
+/* A plan from a motion library's map (out) that reached nothing, followed
+ * by the plan from the grid's map (the library's motion is steady motion,
+ * not what the first cycles do): the better of the two, with the work,
+ * starts and history of both, the second's starts numbered on. */
+static rr_Status grid_after_library(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                    rr_PlanCallback cb, void *user,
+                                    const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                                    char *err, size_t errlen) {
+  rr_PlanProblem grid = *prob;
+  grid.map_motions = NULL;
+  grid.nmap_motions = 0;
+  rr_PlanResult second;
+  memset(&second, 0, sizeof second);
+  second.jacobian_check = -1;
+  rr_Status st = plan_from_guesses(&grid, opt, cb, user, interrupt, &second, err, errlen);
+  if (st != RR_OK || !second.params) {
+    rr_plan_result_free(&second); /* the library's result stands */
+    return st;
+  }
+  const double sims = out->simulations + second.simulations;
+  const double map_sims = out->map_simulations + second.map_simulations;
+  const long rhs = out->rhs_evaluations + second.rhs_evaluations;
+  const double wall = out->wall_time + second.wall_time;
+  const double jc = fmax(out->jacobian_check, second.jacobian_check);
+  const int first = out->starts, starts = out->starts + second.starts;
+  for (int i = 0; i < second.nhistory; i++) second.history[i].start += out->starts;
+  second.start += out->starts;
+  if (!rr__history_append(out, &second)) {
+    rr_plan_result_free(&second);
+    snprintf(err, errlen, "out of memory");
+    return RR_ERR_MEMORY;
+  }
+  const int won = rr__plan_better(&second, out);
+  if (won) {
+    rr_PlanIterate *h = out->history;
+    const int nh = out->nhistory;
+    out->history = NULL;
+    out->nhistory = 0;
+    rr__plan_take(out, &second);
+    out->history = h;
+    out->nhistory = nh;
+  }
+  rr_plan_result_free(&second);
+  out->simulations = sims;
+  out->map_simulations = map_sims;
+  out->rhs_evaluations = rhs;
+  out->wall_time = wall;
+  out->jacobian_check = jc;
+  out->starts = starts;
+  snprintf(out->map, sizeof out->map, "%s", won ? "grid" : "library");
+  snprintf(out->map_note, sizeof out->map_note,
+           "no start from the motion library's map (starts 1 to %d) reached the target: the "
+           "gait-cycle map was simulated and its guesses tried after them (starts %d to %d)",
+           first, first + 1, starts);
+  return RR_OK;
+}
+
+rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
+                         void *user, const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
+                         char *err, size_t errlen) {
+  rr_Status st = plan_from_guesses(prob, opt, cb, user, interrupt, out, err, errlen);
+  if (st == RR_OK && out->status != RR_PLAN_REACHED && !strcmp(out->map, "library"))
+    st = grid_after_library(prob, opt, cb, user, interrupt, out, err, errlen);
   return st;
 }

@@ -6,7 +6,8 @@
 # runs (map.simulations and the total below the run without), the winning guess
 # is a library gait, and both reach. A library of another robot is refused
 # (exit 2, nothing written); libraries that cannot serve fall back to the map
-# built on the fly and say why.
+# built on the fly and say why; a library map none of whose starts reaches is
+# followed by the map built on the fly.
 . "$(dirname "$0")/lib.sh"
 
 DB="$WORK/rod12.db"
@@ -14,8 +15,8 @@ P="$SRC/problems/far/rod12-ahead-10s.yaml"
 run 0 -- library build "$SRC/problems/library/motion-rod12.yaml" --db "$DB" --jobs 1 --quiet
 
 # field FILE KEY...: a value of the result, by its path of keys
-field() { python3 -c 'import json, sys
-v = json.load(open(sys.argv[1]))
+field() { python3 -c 'import json, os, sys
+v = json.load(open(sys.argv[1])) if os.path.exists(sys.argv[1]) else {}
 for k in sys.argv[2:]: v = v.get(k, "") if isinstance(v, dict) else ""
 print(v)' "$@"; }
 # less A B: A < B as numbers
@@ -48,6 +49,14 @@ no_file "$WORK/other.json"
 run 2 -- plan "$P" --library "$DB" --set friction.cn=2 --out "$WORK/other.json"
 stderr_has "a library of another robot"
 no_file "$WORK/other.json"
+
+# --- no start from the library's map reaches (Ipopt given no iterations):
+# the map built on the fly is tried after it, and the note says so ---
+run 3 -- plan "$P" --library "$DB" --set plan.ipopt.max_iter=0 --set plan.newton=false --out "$WORK/both.json"
+field "$WORK/both.json" map note | grep -q "no start from the motion library's map (starts 1 to 3) reached the target: the gait-cycle map was simulated and its guesses tried after them (starts 4 to 6)" ||
+  fail "library, then grid: note '$(field "$WORK/both.json" map note)'"
+[ "$(field "$WORK/both.json" starts run)" = 6 ] || fail "library, then grid: $(field "$WORK/both.json" starts run) starts"
+less "$GM" "$(field "$WORK/both.json" map simulations)" || fail "library, then grid: the grid's map work is not counted"
 
 # --- libraries that cannot serve: the map built on the fly, and why ---
 # no library gait inside the bounds (its offsets are -0.3 .. 0.3)
