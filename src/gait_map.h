@@ -41,6 +41,7 @@ typedef struct rr__GaitMap {
                         /* (rr__gait_map_reach bounds the reach with it) */
   double best_speed;    /* the fastest steady centre-of-mass speed on the grid (m/s) */
   int screened;         /* the build stopped after the screen (beyond reach) */
+  int samples;          /* rr__gait_map_from_motions: the given gaits inside the bounds */
   double simulations;   /* horizon equivalents spent */
   long rhs_evaluations;
 } rr__GaitMap;
@@ -62,6 +63,21 @@ rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *o
                              double stop_distance, const volatile sig_atomic_t *interrupt,
                              rr__GaitMap *map, char *err, int errlen);
 void rr__gait_map_free(rr__GaitMap *map);
+
+/* The map from prob->map_motions (a motion library's steady motions per
+ * cycle) instead of the grid's short runs, with no simulation. Every given
+ * gait inside plan.bounds (and |A| + |gamma| <= q_max) is a sample; each
+ * family (A, omega, beta) is scanned over RR_MAP_NG_FINE offsets between its
+ * first and last, its motion interpolated in gamma as the grid's samples
+ * are, and its nearest end is a candidate. An end is predicted as the body
+ * frame at t = 0 composed with the motion for T / P cycles, as if steady
+ * from the start (the library does not store the transient's own motion),
+ * then the target point in the frame of the reference shape at T's phase.
+ * Sorted by gap; map->n may be 0. map->screened is never set: a library's
+ * reach is its grid's, not the robot's. */
+rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                                    const volatile sig_atomic_t *interrupt, rr__GaitMap *map,
+                                    char *err, int errlen);
 
 /* Simulate constant gait *g over the whole horizon at plan.rtol from prob's
  * initial state: fills c (its end, gap, reach; exact = 1) and adds the work

@@ -44,6 +44,67 @@ static int by_gap(const void *a, const void *b) {
   return (x->gap > y->gap) - (x->gap < y->gap);
 }
 
+/* what a guess candidate is (rr__MapGait.exact once simulated) */
+enum { GUESS_MAP = 1, GUESS_PROBLEM = 2, GUESS_LIBRARY = 3 };
+
+/* a map's work, and its reach in T and best speed, into g */
+static void account(rr__PlanGuesses *g, const rr__GaitMap *map, double T) {
+  g->simulations += map->simulations;
+  g->map_simulations += map->simulations;
+  g->rhs_evaluations += map->rhs_evaluations;
+  g->best_reach = fmax(g->best_reach, rr__gait_map_reach(map, T));
+  g->best_speed = fmax(g->best_speed, map->best_speed);
+}
+
+/* The best RR_GUESS_EXACT gaits of map simulated over the horizon onto
+ * c[*n...] marked kind; the map's work and its own into g; map freed. */
+static rr_Status from_map(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                          const volatile sig_atomic_t *interrupt, rr__GaitMap *map, int kind,
+                          rr__PlanGuesses *g, rr__MapGait *c, int *n) {
+  account(g, map, opt->horizon);
+  rr_Status st = RR_OK;
+  for (int i = 0; i < RR_GUESS_EXACT && i < map->n && st == RR_OK; i++) {
+    char e[256] = "";
+    const double before = g->simulations;
+    rr_Status s = rr__gait_map_exact(prob, opt, &map->gaits[i].gait, map->rho, interrupt, &c[*n],
+                                     &g->simulations, &g->rhs_evaluations, e, (int)sizeof e);
+    g->map_simulations += g->simulations - before;
+    if (s == RR_OK) c[(*n)++].exact = kind;
+    else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
+  }
+  rr__gait_map_free(map);
+  return st;
+}
+
+/* The map from prob->map_motions (gait_map.c), kept (g->map_library) when
+ * a gait of it is inside plan.bounds and it does not put the target beyond
+ * reach: a library's reach is its grid's, and the verdict is the simulated
+ * map's to give. Otherwise g->map_note says why, and the map is simulated. */
+static rr_Status library_map(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
+                             const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g,
+                             rr__GaitMap *map, char *err, int errlen) {
+  memset(map, 0, sizeof *map);
+  if (prob->nmap_motions <= 0) return RR_OK;
+  rr_Status st = rr__gait_map_from_motions(prob, opt, interrupt, map, err, errlen);
+  if (st != RR_OK) return st;
+  const double reach = rr__gait_map_reach(map, opt->horizon);
+  if (map->n == 0)
+    snprintf(g->map_note, sizeof g->map_note,
+             "none of the library's %d gaits is inside plan.bounds (with |A| + |gamma| <= "
+             "plan.joint_limit): the gait-cycle map was simulated", prob->nmap_motions);
+  else if (g->distance > RR_MAP_REACH_FACTOR * reach + map->length)
+    snprintf(g->map_note, sizeof g->map_note,
+             "the library's %d gaits inside plan.bounds cover at most %.4g m in %.4g s, too "
+             "little to judge a target %.4g m away: the gait-cycle map was simulated",
+             map->samples, reach, opt->horizon, g->distance);
+  else {
+    g->map_library = 1;
+    return RR_OK;
+  }
+  rr__gait_map_free(map); /* it simulated nothing */
+  return RR_OK;
+}
+
 rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                            const volatile sig_atomic_t *interrupt, rr__PlanGuesses *g, char *err,
                            int errlen) {
@@ -68,54 +129,69 @@ rr_Status rr__plan_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt
     /* any other failure of the own gait: the map below decides (st is reassigned) */
   }
 
+  /* the map's best few (a library's, when one is given and serves) and the
+   * problem's own gait, each simulated over the horizon: the predictions
+   * rank, the simulations decide */
   rr__GaitMap map;
-  st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
-  g->simulations += map.simulations;
-  g->rhs_evaluations += map.rhs_evaluations;
-  if (st != RR_OK) return st;
-  g->used_map = 1;
-  g->best_reach = rr__gait_map_reach(&map, opt->horizon);
-  g->best_speed = map.best_speed;
-  if (map.screened) {
-    /* beyond reach: the nearest screened gait is what the result shows */
-    g->beyond_reach = g->screened = 1;
-    g->n = 1;
-    g->gait[0] = map.gaits[0].gait;
-    g->gap[0] = map.gaits[0].gap;
-    snprintf(g->source[0], sizeof g->source[0], "map");
-    rr__gait_map_free(&map);
-    return RR_OK;
-  }
-  /* the map's best few and the problem's own gait, each simulated over the
-   * horizon: the predictions rank, the simulations decide */
   rr__MapGait c[RR_GUESS_MAX];
   int n = 0;
-  for (int i = 0; i <= RR_GUESS_EXACT && st == RR_OK; i++) {
-    const rr_GaitParams *p = i < RR_GUESS_EXACT ? (i < map.n ? &map.gaits[i].gait : NULL) : &prob->gait;
-    if (!p) continue;
-    if (i == RR_GUESS_EXACT && have_own) {
-      c[n] = own;
-      c[n++].exact = 2;
-      continue;
+  st = library_map(prob, opt, interrupt, g, &map, err, errlen);
+  if (st == RR_OK && g->map_library) {
+    st = from_map(prob, opt, interrupt, &map, GUESS_LIBRARY, g, c, &n);
+  } else if (st == RR_OK) {
+    st = rr__gait_map_build(prob, opt, g->distance, interrupt, &map, err, errlen);
+    if (st == RR_OK && map.screened) {
+      /* beyond reach: the nearest screened gait is what the result shows */
+      account(g, &map, opt->horizon);
+      g->used_map = g->beyond_reach = g->screened = 1;
+      g->n = 1;
+      g->gait[0] = map.gaits[0].gait;
+      g->gap[0] = map.gaits[0].gap;
+      snprintf(g->source[0], sizeof g->source[0], "map");
+      rr__gait_map_free(&map);
+      return RR_OK;
     }
-    char e[256] = "";
-    rr_Status s = rr__gait_map_exact(prob, opt, p, map.rho, interrupt, &c[n], &g->simulations,
-                                     &g->rhs_evaluations, e, (int)sizeof e);
-    if (s == RR_OK) c[n++].exact = i < RR_GUESS_EXACT ? 1 : 2; /* 2 marks the problem's gait */
-    else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) st = s;
+    if (st == RR_OK) st = from_map(prob, opt, interrupt, &map, GUESS_MAP, g, c, &n);
+    else account(g, &map, opt->horizon);
   }
-  rr__gait_map_free(&map);
   if (st != RR_OK) return st;
+  g->used_map = 1;
+  /* the problem's own gait among them */
+  if (have_own) {
+    c[n] = own;
+    c[n++].exact = GUESS_PROBLEM;
+  } else {
+    char e[256] = "";
+    rr_Status s = rr__gait_map_exact(prob, opt, &prob->gait, g->length / sqrt(12.0), interrupt,
+                                     &c[n], &g->simulations, &g->rhs_evaluations, e, (int)sizeof e);
+    if (s == RR_OK) c[n++].exact = GUESS_PROBLEM;
+    else if (s == RR_ERR_INTERRUPTED || s == RR_ERR_MEMORY) return s;
+  }
   qsort(c, (size_t)n, sizeof c[0], by_gap);
+  static const char *const names[] = {"", "map", "problem", "library"};
   for (int i = 0; i < n; i++) {
     g->gait[i] = c[i].gait;
     g->gap[i] = c[i].gap;
     g->heading[i] = c[i].end[2];
-    snprintf(g->source[i], sizeof g->source[i], "%s", c[i].exact == 2 ? "problem" : "map");
+    snprintf(g->source[i], sizeof g->source[i], "%s", names[c[i].exact]);
   }
   g->n = n;
   g->beyond_reach = g->distance > RR_MAP_REACH_FACTOR * g->best_reach + g->length;
   return RR_OK;
+}
+
+void rr__plan_guess_report(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
+                           const rr_PlanOptions *opt, rr_PlanResult *r) {
+  snprintf(r->map, sizeof r->map, "%s", !g->used_map ? "" : g->map_library ? "library" : "grid");
+  r->map_simulations = g->map_simulations;
+  if (g->map_note[0] || prob->nmap_motions <= 0 || g->used_map)
+    snprintf(r->map_note, sizeof r->map_note, "%s", g->map_note);
+  else
+    snprintf(r->map_note, sizeof r->map_note,
+             "the plan needed no gait-cycle map (%s)",
+             opt->guess == RR_GUESS_PROBLEM ? "plan.guess: problem"
+             : prob->warm_params            ? "a warm start"
+                                            : "plan.guess auto: the target is near, or the problem's gait ends near it");
 }
 
 void rr__plan_guess_aim(const rr__PlanGuesses *g, int k, rr_PlanProblem *prob) {
@@ -154,6 +230,7 @@ rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions
   r->guess_gait = r->params[0];
   r->simulations = g->simulations;
   r->rhs_evaluations = g->rhs_evaluations;
+  rr__plan_guess_report(g, prob, opt, r);
   rr_Status st;
   if (!rr__plan_verified(prob, opt, r, interrupt, "nearest gait", NULL, NULL, 0, &st)) return st;
   (void)err, (void)errlen;
