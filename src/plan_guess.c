@@ -276,6 +276,13 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
   free(items);
   /* a plan without an objective is done: the capped reach was all of it */
   if (st != RR_OK || r->status == RR_PLAN_FAILED || opt->objective == RR_OBJECTIVE_NONE) return st;
+  return rr__plan_polish(solve, ctx, prob, opt, k, interrupt, r);
+}
+
+rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                          const rr_PlanOptions *opt, int k, const volatile sig_atomic_t *interrupt,
+                          rr_PlanResult *r) {
+  rr_Status st = RR_OK;
   if (r->status == RR_PLAN_REACHED) {
     /* minimize from the feasible gait: a warm start of the same problem */
     rr_PlanProblem warm = warm_from(prob, r);

@@ -85,6 +85,12 @@ int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem 
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r);
+/* The second half of reach first: r is start k's reach (objective none);
+ * minimize from it when it reached, else verify its gait under opt's
+ * objective. */
+rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                          const rr_PlanOptions *opt, int k, const volatile sig_atomic_t *interrupt,
+                          rr_PlanResult *r);
 
 /* How many starts a plan may run: plan.starts, or with a map guess up to
  * RR_GUESS_TRIES, those past plan.starts only while no start has reached. */

@@ -92,8 +92,14 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
 
 /* --- one start with Ipopt ---------------------------------------------------------------------- */
 
+/* How a start from its own guess begins (the landing pass of rr__plan_ipopt):
+ * as usual; with its Gauss-Newton correction alone, no Ipopt after it when it
+ * does not land; or without the plain correction, which already failed. */
+enum { LAND_USUAL, LAND_ONLY, LAND_TRIED };
+
 static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             const rr__PlanGuesses *guesses, rr_Shooting *sh, int k, rr_PlanCallback cb, void *user,
+                             const rr__PlanGuesses *guesses, int land, rr_Shooting *sh, int k,
+                             rr_PlanCallback cb, void *user,
                              const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
                              char *err, size_t errlen) {
   const int n = rr_shooting_nvar(sh);
@@ -147,14 +153,25 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
    * length from the target: along a path of targets from where it ends
    * (plan_homotopy.c), and Ipopt from as far as that got; a nearer one gets
    * the plain correction below, which the path's first stage would repeat */
-  const int path = opt->newton && opt->objective == RR_OBJECTIVE_NONE &&
+  const int own = !(k == 0 && prob->warm_params);
+  if (!own) land = LAND_USUAL;
+  const int path = land != LAND_TRIED && opt->newton && opt->objective == RR_OBJECTIVE_NONE &&
                    rr__plan_reach_first_applies(guesses, prob, k) && guesses->gap[k] > guesses->length;
-  if (path || (k == 0 && opt->newton && (prob->warm_params || opt->objective == RR_OBJECTIVE_NONE))) {
+  const int plain = !path && (land == LAND_ONLY ||
+                              (k == 0 && opt->newton &&
+                               (!own || (opt->objective == RR_OBJECTIVE_NONE && land != LAND_TRIED))));
+  if (path || plain) {
     int steps = path ? RR_PLAN_PATH_STEPS : prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
     const double rho = guesses ? guesses->length / sqrt(12.0) : 0;
     int landed = rr__plan_newton_start(prob, opt, sh, z, path, steps, fmin(viol, 1e-4), path, rho,
                                        interrupt, r, &st, newton, sizeof newton);
-    if (landed || st != RR_OK) {
+    if (landed || st != RR_OK || land == LAND_ONLY) {
+      if (!landed && st == RR_OK) {
+        /* the landing pass: Ipopt comes later, if no other guess lands */
+        r->status = RR_PLAN_NOT_REACHED;
+        snprintf(r->message, sizeof r->message, "the Gauss-Newton correction did not land (%.300s)",
+                 newton);
+      }
       free(z);
       return st;
     }
@@ -232,6 +249,8 @@ typedef struct StartCtx {
   const volatile sig_atomic_t *interrupt;
   int threads;
   const rr__PlanGuesses *guesses; /* the global first guess (plan_guess.c) */
+  int land_only;                  /* the landing pass runs */
+  unsigned tried;                 /* bit k: guess k's plain correction failed in it */
 } StartCtx;
 
 /* one start's context with its progress callback (rr__PlanSolveFn's ctx) */
@@ -255,8 +274,9 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
     return RR_ERR_MEMORY;
   }
   rr_shooting_set_interrupt(sh, c->interrupt);
-  rr_Status st = ipopt_start(prob, opt, c->guesses, sh, k, sc->cb, sc->user, c->interrupt, r, err,
-                             sizeof err);
+  const int land = c->land_only ? LAND_ONLY : k < 32 && (c->tried >> k & 1u) ? LAND_TRIED : LAND_USUAL;
+  rr_Status st = ipopt_start(prob, opt, c->guesses, land, sh, k, sc->cb, sc->user, c->interrupt, r,
+                             err, sizeof err);
   if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
   rr_ShootingWork w;
   rr_shooting_work(sh, &w);
@@ -276,6 +296,53 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
   if (rr__plan_reach_first_applies(c->guesses, &aimed, k))
     return rr__plan_reach_first(solve_start, &sc, &aimed, c->opt, k, c->interrupt, r);
   return solve_start(&sc, &aimed, c->opt, k, r);
+}
+
+/* The landing pass, before Ipopt runs from any guess: each map guess ending
+ * within a body length of the target, in order, gets its plain Gauss-Newton
+ * correction alone (a few simulations where it stalls), and the first that
+ * lands is polished (rr__plan_polish) into *r, its index in *k. Ipopt's 20
+ * capped iterations from a guess that does not land cost tens of
+ * simulations: on r8-left-15s the first two guesses spent 290 there while
+ * the third landed in 8 Gauss-Newton steps (results/BENCHMARKS.md). The
+ * failed attempts' work goes to *sims and *rhs, and c->tried marks them so
+ * their later starts skip the plain correction. *k = -1 when none landed. */
+static rr_Status landing_pass(StartCtx *c, int most, rr_PlanCallback cb, void *user, int *k,
+                              rr_PlanResult *r, double *sims, long *rhs) {
+  SolveCtx sc = {c, cb, user};
+  rr_PlanOptions reach = *c->opt;
+  reach.objective = RR_OBJECTIVE_NONE;
+  const rr__PlanGuesses *g = c->guesses;
+  rr_Status st = RR_OK;
+  *k = -1;
+  c->land_only = 1;
+  for (int j = 0; j < most && j < 32 && *k < 0 && st == RR_OK; j++) {
+    if (!rr__plan_reach_first_applies(g, c->prob, j)) continue;
+    rr_PlanProblem aimed = *c->prob;
+    rr__plan_guess_aim(g, j, &aimed);
+    rr_PlanResult a;
+    memset(&a, 0, sizeof a);
+    a.jacobian_check = -1;
+    st = solve_start(&sc, &aimed, &reach, j, &a);
+    if (st == RR_OK && a.status == RR_PLAN_REACHED) {
+      *k = j;
+      *r = a;
+      c->land_only = 0;
+      if (c->opt->objective != RR_OBJECTIVE_NONE)
+        st = rr__plan_polish(solve_start, &sc, &aimed, c->opt, j, c->interrupt, r);
+      return st;
+    }
+    if (st != RR_OK) {
+      *r = a; /* its message says why */
+      break;
+    }
+    c->tried |= 1u << j;
+    *sims += a.simulations;
+    *rhs += a.rhs_evaluations;
+    rr_plan_result_free(&a);
+  }
+  c->land_only = 0;
+  return st;
 }
 
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,
@@ -302,7 +369,7 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     return st;
   }
   /* ---------------------------------------------------------------------------- */
-  StartCtx ctx = {prob, opt, interrupt, workers > 1 ? 1 : cores, &guesses};
+  StartCtx ctx = {prob, opt, interrupt, workers > 1 ? 1 : cores, &guesses, 0, 0};
   const int most = rr__plan_guess_fallbacks(&guesses, opt); /* plan_guess.c */
   rr_PlanResult *res = calloc((size_t)most, sizeof *res);
   rr_Status *sts = calloc((size_t)most, sizeof *sts);
@@ -311,8 +378,16 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
     free(sts);
     return RR_ERR_MEMORY;
   }
-  int ran = opt->starts;
-  if (workers > 1) {
+  int ran = opt->starts, first = -1;
+  double land_sims = 0;
+  long land_rhs = 0;
+  if (workers == 1 && opt->newton && guesses.used_map) {
+    sts[0] = landing_pass(&ctx, most, cb, user, &first, &res[0], &land_sims, &land_rhs);
+    if (sts[0] != RR_OK || first >= 0) ran = 1;
+  }
+  if (ran == 1 && (sts[0] != RR_OK || first >= 0)) {
+    /* landed (res[0] is guess first's plan), or stopped */
+  } else if (workers > 1) {
     st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, cb, user, interrupt, res,
                                   sts);
   } else {
@@ -328,7 +403,7 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   /* the map's further guesses, one at a time, while none has reached */
   int reached = 0;
   for (int k = 0; k < ran; k++) reached |= sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
-  for (int k = ran; k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
+  for (int k = ran; first < 0 && k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
     res[k].jacobian_check = -1;
     sts[k] = run_start(&ctx, k, cb, user, &res[k]);
     ran = k + 1;
@@ -370,9 +445,9 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   if (best < 0) return st != RR_OK ? st : RR_ERR_SOLVER;
   if (st == RR_ERR_INPUT) return st;
   out->jacobian_check = jc;
-  out->starts = ran;
-  out->simulations = sims + guesses.simulations;
-  out->rhs_evaluations = rhs + guesses.rhs_evaluations;
+  out->starts = first >= 0 ? first + 1 : ran;
+  out->simulations = sims + guesses.simulations + land_sims;
+  out->rhs_evaluations = rhs + guesses.rhs_evaluations + land_rhs;
   out->wall_time = rr__plan_wall() - t0;
   return st;
 }

@@ -4,7 +4,11 @@
 # unreachable one ends not_reached quickly, beyond reach, exit 3; and on
 # heavy10-back-12s the reach-first polish, stopped by its iteration cap
 # before it was feasible again, is corrected onto the constraints, so the
-# plan returns a gait of about a sixth of the reach's effort (112.7).
+# plan returns a gait of about a sixth of the reach's effort (112.7); and on
+# r8-left-15s the landing pass corrects every map guess by Gauss-Newton
+# before Ipopt runs from any: the third guess lands, so the reach costs
+# under 150 simulations (308.7 when Ipopt spent 20 iterations on each of the
+# first two).
 source "$(dirname "$0")/lib.sh"
 
 CHECKS=$((CHECKS + 1))
@@ -24,5 +28,11 @@ run 0 plan "$SRC/problems/far/heavy10-back-12s.yaml" --out "$WORK/back.json" --q
 effort=$(sed -n '/"objective"/,/}/s/^[[:space:]]*"value":[[:space:]]*\([0-9.e+-]*\),*$/\1/p' "$WORK/back.json" | head -1)
 awk -v e="$effort" 'BEGIN { exit !(e != "" && e + 0 < 50) }' ||
   fail "heavy10-back-12s: effort $effort (the polish's end corrected should give about 18)"
+
+run 0 plan "$SRC/problems/far/r8-left-15s.yaml" --set plan.objective=none --out "$WORK/left.json" --quiet
+sims=$(sed -n 's/^[[:space:]]*"simulations":[[:space:]]*\([0-9.e+-]*\),*$/\1/p' "$WORK/left.json" | head -1)
+awk -v s="$sims" 'BEGIN { exit !(s != "" && s + 0 < 150) }' ||
+  fail "r8-left-15s: $sims simulations to reach (the landing pass should need under 150)"
+grep -q '"Newton_Converged"' "$WORK/left.json" || fail "r8-left-15s: not landed by Gauss-Newton"
 
 finish
