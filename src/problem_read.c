@@ -402,7 +402,9 @@ static rr_Status read_key(Loader *L, const Key *k, struct fy_node *n, struct fy_
   switch (k->kind) {
     case K_SECTION: return RR_OK;
     case K_INT:
-      if (k->word && rr__scalar_text(n, text, sizeof text) && rr__is_plain(n) && !strcmp(text, k->word)) {
+      /* the word plain or quoted, as read_number takes it: a result's JSON
+       * writes its problem's plan.segments: auto as the string "auto" */
+      if (k->word && rr__scalar_text(n, text, sizeof text) && !strcmp(text, k->word)) {
         *(int *)dst = (int)k->word_value; /* plan.segments: auto */
         return RR_OK;
       }

@@ -70,6 +70,13 @@ stderr_has "robot of 9 links, this problem's has 5 \(robot.links\)"; no_file "$W
 run 2 -- plan "$P" --set drive.stiffness=5000 --warm-start "$R" --out "$WORK/w5.json"
 stderr_has "another robot"; no_file "$WORK/w5.json"
 
+# a result of a plan with plan.segments auto (the default) warm-starts a plan:
+# its problem, written in JSON, has segments "auto", a quoted string
+run 0 -- plan "$P" --set plan.segments=auto --out "$WORK/auto.json" --quiet
+grep -q '"segments":[[:space:]]*"auto"' "$WORK/auto.json" || fail "plan.segments auto not in the result's problem"
+run 0 -- plan "$P" --set plan.segments=auto --warm-start "$WORK/auto.json" --out "$WORK/auto2.json" --quiet
+[ "$(json "$WORK/auto2.json" status)" = reached ] || fail "warm start from an auto result: $(json "$WORK/auto2.json" status)"
+
 # the planner follows the problem's integrator settings (simulation.*): a step
 # bound no run can keep fails the plan, naming it
 run 3 -- plan "$P" --set simulation.max_steps=5 --out "$WORK/steps.json" --quiet
