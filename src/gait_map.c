@@ -375,7 +375,8 @@ rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *o
  * the way along its arc (a rotation by f turn about m's fixed point) */
 static void motion_power(const double m[3], double f, double out[3]) {
   const double th = m[2];
-  if (fabs(th) < 1e-9) {
+  /* no turn, or whole turns (no fixed point): the translation f times */
+  if (fabs(th) < 1e-9 || 1.0 - cos(th) < 1e-12) {
     out[0] = f * m[0], out[1] = f * m[1], out[2] = f * th;
     return;
   }
@@ -417,6 +418,11 @@ static rr_Status rest_pose(Ctx *c, const rr_Gait *g, double t, double frame[3], 
 static rr_Status predict_motion(Ctx *c, const rr_GaitParams *p, const double motion[3],
                                 double end[3]) {
   const double T = c->opt->horizon, P = 2.0 * RR_PI / p->frequency;
+  /* a motion the library could not have measured, or more cycles than a
+   * horizon of any robot holds: no prediction */
+  if (!(p->frequency > 0) || !(T / P < 1e6) || !isfinite(motion[0]) || !isfinite(motion[1]) ||
+      !isfinite(motion[2]))
+    return RR_ERR_INPUT;
   rr_Gait g = rr_gait_constant(p, c->prob->phase0);
   double F[3], pt[3], BT[3], h[3], step[3];
   rr_Status st = rest_pose(c, &g, 0.0, F, pt);
@@ -495,8 +501,12 @@ rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOpt
     return RR_ERR_MEMORY;
   }
   int k = 0;
-  for (int i = 0; i < n; i++)
-    if (in_bounds(opt, &prob->map_motions[i].gait)) mm[k++] = prob->map_motions[i];
+  for (int i = 0; i < n; i++) {
+    const double *v = prob->map_motions[i].motion;
+    if (in_bounds(opt, &prob->map_motions[i].gait) && isfinite(v[0]) && isfinite(v[1]) &&
+        isfinite(v[2]))
+      mm[k++] = prob->map_motions[i];
+  }
   qsort(mm, (size_t)k, sizeof *mm, by_family);
   map->samples = k;
   Ctx c;

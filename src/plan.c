@@ -142,6 +142,10 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
   err[0] = '\0';
   rr_Status st = rr_plan_options_check(opt, &prob->target, err, errlen);
   if (st != RR_OK) return st;
+  if (prob->nmap_motions < 0 || (prob->nmap_motions > 0 && !prob->map_motions)) {
+    snprintf(err, errlen, "map_motions: NULL with nmap_motions %d", prob->nmap_motions);
+    return RR_ERR_INPUT;
+  }
   /* plan.segments auto, resolved once: every layer below sees a count */
   rr_PlanOptions resolved = *opt;
   if (resolved.segments == RR_PLAN_SEGMENTS_AUTO) resolved.segments = rr_plan_auto_segments(opt);

@@ -88,10 +88,15 @@ static rr_Status library_map(const rr_PlanProblem *prob, const rr_PlanOptions *o
   rr_Status st = rr__gait_map_from_motions(prob, opt, interrupt, map, err, errlen);
   if (st != RR_OK) return st;
   const double reach = rr__gait_map_reach(map, opt->horizon);
-  if (map->n == 0)
+  if (map->samples == 0)
     snprintf(g->map_note, sizeof g->map_note,
              "none of the library's %d gaits is inside plan.bounds (with |A| + |gamma| <= "
-             "plan.joint_limit): the gait-cycle map was simulated", prob->nmap_motions);
+             "plan.joint_limit) with a finite motion: the gait-cycle map was simulated",
+             prob->nmap_motions);
+  else if (map->n == 0)
+    snprintf(g->map_note, sizeof g->map_note,
+             "none of the library's %d gaits inside plan.bounds gave a prediction (a shape the "
+             "initial state cannot take): the gait-cycle map was simulated", map->samples);
   else if (g->distance > RR_MAP_REACH_FACTOR * reach + map->length)
     snprintf(g->map_note, sizeof g->map_note,
              "the library's %d gaits inside plan.bounds cover at most %.4g m in %.4g s, too "

@@ -97,8 +97,12 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
  * does not land; or without the plain correction, which already failed. */
 enum { LAND_USUAL, LAND_ONLY, LAND_TRIED };
 
+/* land: LAND_*; under LAND_ONLY a failed path of targets leaves its last
+ * stage's gait in *keep (*kept = 1), and under LAND_TRIED Ipopt starts from
+ * from (that gait, or NULL for the guess itself) */
 static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             const rr__PlanGuesses *guesses, int land, rr_Shooting *sh, int k,
+                             const rr__PlanGuesses *guesses, int land, rr_GaitParams *keep,
+                             int *kept, const rr_GaitParams *from, rr_Shooting *sh, int k,
                              rr_PlanCallback cb, void *user,
                              const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
                              char *err, size_t errlen) {
@@ -123,6 +127,8 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   }
   snprintf(r->guess, sizeof r->guess, "%s", source);
   r->guess_gait = params[0];
+  /* the guess's path of targets failed in the landing pass: on from its last stage */
+  if (from && land == LAND_TRIED && !(k == 0 && prob->warm_params)) guess = *from;
   rr_Status st = rr_shooting_guess(sh, params, nnodes, T, z);
   r->start = k;
   if (st != RR_OK) {
@@ -131,7 +137,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     free(z);
     return st == RR_ERR_INTERRUPTED ? st : RR_OK;
   }
-  if (opt->derivative_check && k == 0) {
+  if (opt->derivative_check && k == 0 && land != LAND_ONLY) {
     /* differences of adaptive integrations carry their global error over 2h:
      * at rtol 1e-12 (errors ~1e-11) and h = 1e-5 that noise is ~1e-6, while
      * the truncation error (h^2/6 times the third derivative) stays ~1e-10 */
@@ -167,7 +173,17 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
                                        interrupt, r, &st, newton, sizeof newton);
     if (landed || st != RR_OK || land == LAND_ONLY) {
       if (!landed && st == RR_OK) {
-        /* the landing pass: Ipopt comes later, if no other guess lands */
+        /* the landing pass: Ipopt comes later, if no other guess lands, from
+         * as far as the path got (z holds its best stage) */
+        if (path && keep) {
+          int nn;
+          double Tz;
+          rr_shooting_decode(sh, z, r->params, r->times, r->phases, &nn, &Tz);
+          if (nn == 1) {
+            *keep = r->params[0];
+            *kept = 1;
+          }
+        }
         r->status = RR_PLAN_NOT_REACHED;
         snprintf(r->message, sizeof r->message, "the Gauss-Newton correction did not land (%.300s)",
                  newton);
@@ -250,12 +266,14 @@ typedef struct StartCtx {
   int threads;
   const rr__PlanGuesses *guesses; /* the global first guess (plan_guess.c) */
   int land_only;                  /* the landing pass runs */
-  unsigned tried;                 /* bit k: guess k's plain correction failed in it */
+  unsigned tried;                 /* bit k: guess k's correction failed in it */
+  unsigned kept;                  /* bit k: and its path of targets got to from[k] */
+  rr_GaitParams from[RR_GUESS_MAX];
 } StartCtx;
 
 /* one start's context with its progress callback (rr__PlanSolveFn's ctx) */
 typedef struct SolveCtx {
-  const StartCtx *c;
+  StartCtx *c;
   rr_PlanCallback cb;
   void *user;
 } SolveCtx;
@@ -265,7 +283,7 @@ typedef struct SolveCtx {
 static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              int k, rr_PlanResult *r) {
   const SolveCtx *sc = vctx;
-  const StartCtx *c = sc->c;
+  StartCtx *c = sc->c;
   char err[512] = "";
   r->jacobian_check = -1;
   rr_Shooting *sh = rr_shooting_create(prob, opt, c->threads, err, sizeof err);
@@ -274,9 +292,17 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
     return RR_ERR_MEMORY;
   }
   rr_shooting_set_interrupt(sh, c->interrupt);
-  const int land = c->land_only ? LAND_ONLY : k < 32 && (c->tried >> k & 1u) ? LAND_TRIED : LAND_USUAL;
-  rr_Status st = ipopt_start(prob, opt, c->guesses, land, sh, k, sc->cb, sc->user, c->interrupt, r,
-                             err, sizeof err);
+  const int mine = k < RR_GUESS_MAX;
+  const int land = c->land_only ? LAND_ONLY : mine && (c->tried >> k & 1u) ? LAND_TRIED : LAND_USUAL;
+  int kept = 0;
+  rr_GaitParams keep;
+  const rr_GaitParams *from = land == LAND_TRIED && (c->kept >> k & 1u) ? &c->from[k] : NULL;
+  rr_Status st = ipopt_start(prob, opt, c->guesses, land, &keep, &kept, from, sh, k, sc->cb,
+                             sc->user, c->interrupt, r, err, sizeof err);
+  if (kept && c->land_only && mine) {
+    c->from[k] = keep;
+    c->kept |= 1u << k;
+  }
   if (st != RR_OK && err[0]) snprintf(r->message, sizeof r->message, "%s", err);
   rr_ShootingWork w;
   rr_shooting_work(sh, &w);
@@ -289,7 +315,7 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
 /* one start: the unit a worker process runs; from a map guess, reach
  * first, then minimize (plan_guess.c) */
 static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr_PlanResult *r) {
-  const StartCtx *c = vctx;
+  StartCtx *c = vctx;
   SolveCtx sc = {c, cb, user};
   rr_PlanProblem aimed = *c->prob;
   rr__plan_guess_aim(c->guesses, k, &aimed);
@@ -307,7 +333,8 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
  * simulations: on r8-left-15s the first two guesses spent 290 there while
  * the third landed in 8 Gauss-Newton steps (results/BENCHMARKS.md). The
  * failed attempts' work goes to *sims and *rhs, and c->tried marks them so
- * their later starts skip the correction. *k = -1 when none landed. */
+ * their later starts skip the correction, from the last stage of a failed
+ * path (c->from) as before the pass. *k = -1 when none landed. */
 static rr_Status landing_pass(StartCtx *c, int most, rr_PlanCallback cb, void *user, int *k,
                               rr_PlanResult *r, double *sims, long *rhs) {
   SolveCtx sc = {c, cb, user};
@@ -317,7 +344,7 @@ static rr_Status landing_pass(StartCtx *c, int most, rr_PlanCallback cb, void *u
   rr_Status st = RR_OK;
   *k = -1;
   c->land_only = 1;
-  for (int j = 0; j < most && j < 32 && *k < 0 && st == RR_OK; j++) {
+  for (int j = 0; j < most && j < RR_GUESS_MAX && *k < 0 && st == RR_OK; j++) {
     if (!rr__plan_reach_first_applies(g, c->prob, j)) continue;
     rr_PlanProblem aimed = *c->prob;
     rr__plan_guess_aim(g, j, &aimed);
@@ -371,7 +398,13 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
     return st;
   }
   /* ---------------------------------------------------------------------------- */
-  StartCtx ctx = {prob, opt, interrupt, workers > 1 ? 1 : cores, &guesses, 0, 0};
+  StartCtx ctx;
+  memset(&ctx, 0, sizeof ctx);
+  ctx.prob = prob;
+  ctx.opt = opt;
+  ctx.interrupt = interrupt;
+  ctx.threads = workers > 1 ? 1 : cores;
+  ctx.guesses = &guesses;
   const int most = rr__plan_guess_fallbacks(&guesses, opt); /* plan_guess.c */
   rr_PlanResult *res = calloc((size_t)most, sizeof *res);
   rr_Status *sts = calloc((size_t)most, sizeof *sts);
@@ -383,7 +416,8 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   int ran = opt->starts, first = -1;
   double land_sims = 0;
   long land_rhs = 0;
-  if (workers == 1 && opt->newton && guesses.used_map) {
+  /* with plan.starts 1 only: more starts are all run, wherever they run */
+  if (opt->starts == 1 && opt->newton && guesses.used_map) {
     sts[0] = landing_pass(&ctx, most, cb, user, &first, &res[0], &land_sims, &land_rhs);
     if (sts[0] != RR_OK || first >= 0) ran = 1;
   }
@@ -470,8 +504,22 @@ static rr_Status grid_after_library(const rr_PlanProblem *prob, const rr_PlanOpt
   memset(&second, 0, sizeof second);
   second.jacobian_check = -1;
   rr_Status st = plan_from_guesses(&grid, opt, cb, user, interrupt, &second, err, errlen);
-  if (st != RR_OK || !second.params) {
+  if (!second.params) {
     rr_plan_result_free(&second); /* the library's result stands */
+    return st;
+  }
+  if (second.starts == 0) {
+    /* the simulated map's verdict: beyond reach (no start ran); the
+     * library's result stands, with the work of both and the verdict */
+    out->simulations += second.simulations;
+    out->map_simulations += second.map_simulations;
+    out->rhs_evaluations += second.rhs_evaluations;
+    out->wall_time += second.wall_time;
+    snprintf(out->map_note, sizeof out->map_note,
+             "no start from the motion library's map (starts 1 to %d) reached the target, and "
+             "the gait-cycle map simulated after them puts it beyond reach",
+             out->starts);
+    rr_plan_result_free(&second);
     return st;
   }
   const double sims = out->simulations + second.simulations;
@@ -509,7 +557,7 @@ static rr_Status grid_after_library(const rr_PlanProblem *prob, const rr_PlanOpt
            "no start from the motion library's map (starts 1 to %d) reached the target: the "
            "gait-cycle map was simulated and its guesses tried after them (starts %d to %d)",
            first, first + 1, starts);
-  return RR_OK;
+  return st; /* an interrupt stops the fallback: what it had done is kept */
 }
 
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,

@@ -328,6 +328,44 @@ static void test_reach_runs_no_quadratures(void **state) {
   rr_model_destroy(m);
 }
 
+/* A motion library's map (rr_PlanProblem.map_motions) from hostile data:
+ * motions NULL with a count, refused; only non-finite motions, the map
+ * simulated instead, the note saying why; a whole turn per cycle (no fixed
+ * point of the cycle's motion), predicted as a translation, not 0 / 0. */
+static void test_library_motions_hostile(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
+  rr_PlanProblem p = problem(m);
+  const double T = 8.0;
+  double pose[3];
+  forward_target(&p, T, pose);
+  rr_PlanOptions o = options(T);
+  rr_PlanResult r;
+  char err[512];
+  p.nmap_motions = 2;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_ERR_INPUT);
+  assert_non_null(strstr(err, "map_motions"));
+  rr_plan_result_free(&r);
+
+  const rr_GaitParams fwd = {0.6, 10.0, -1.2, 0.05};
+  rr_MapMotion bad[2] = {{fwd, {INFINITY, 0, 0}, 2}, {fwd, {NAN, 0.1, 0}, 2}};
+  bad[1].gait.offset = -0.05;
+  p.map_motions = bad;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  assert_string_equal(r.map, "grid");
+  if (!strstr(r.map_note, "finite motion")) fail_msg("map note: %s", r.map_note);
+  rr_plan_result_free(&r);
+
+  rr_MapMotion turn[1] = {{fwd, {0.2, 0.0, 2.0 * RR_PI_TEST}, 2}};
+  p.map_motions = turn;
+  p.nmap_motions = 1;
+  assert_int_equal(rr_plan(&p, &o, NULL, NULL, NULL, &r, err, sizeof err), RR_OK);
+  if (strcmp(r.map, "library") != 0) fail_msg("map %s: %s", r.map, r.map_note);
+  assert_true(isfinite(r.err_position));
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_map_reaches_where_problem_gait_does_not), cmocka_unit_test(test_reach_first_history),
@@ -337,6 +375,7 @@ int main(void) {
       cmocka_unit_test(test_heading_modulo_two_pi),
       cmocka_unit_test(test_path_of_targets),
       cmocka_unit_test(test_reach_runs_no_quadratures),
+      cmocka_unit_test(test_library_motions_hostile),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -8,7 +8,8 @@
 # r8-left-15s the landing pass corrects every map guess by Gauss-Newton
 # before Ipopt runs from any: the third guess lands, so the reach costs
 # under 150 simulations (308.7 when Ipopt spent 20 iterations on each of the
-# first two).
+# first two); with plan.starts 2 there is no landing pass, on any number of
+# cores: both starts run.
 source "$(dirname "$0")/lib.sh"
 
 CHECKS=$((CHECKS + 1))
@@ -34,5 +35,10 @@ sims=$(sed -n 's/^[[:space:]]*"simulations":[[:space:]]*\([0-9.e+-]*\),*$/\1/p' 
 awk -v s="$sims" 'BEGIN { exit !(s != "" && s + 0 < 150) }' ||
   fail "r8-left-15s: $sims simulations to reach (the landing pass should need under 150)"
 grep -q '"Newton_Converged"' "$WORK/left.json" || fail "r8-left-15s: not landed by Gauss-Newton"
+
+run 0 plan "$SRC/problems/far/rod12-ahead-12s.yaml" --set plan.objective=none --set plan.starts=2 \
+  --set plan.threads=1 --out "$WORK/two.json" --quiet
+grep -A1 '"starts"' "$WORK/two.json" | grep -q '"run":[[:space:]]*2' ||
+  fail "rod12-ahead-12s, plan.starts 2 on one thread: not both starts ran ($(grep -A1 '"starts"' "$WORK/two.json" | tr -d '\n'))"
 
 finish
