@@ -400,7 +400,12 @@ int rr_cmd_plan(int argc, char **argv) {
     code = pa.warm ? RR_EXIT_INPUT
                    : rr_cli_library_plan(pa.library, p, quiet, &lib_entry, &motions, &nm, &lib_motion);
     if (code != 0) goto done;
-    if (lib_motion) {
+    if (lib_motion && strcmp(p->plan.solver, "ipopt") != 0) {
+      /* the baselines start from the problem's gait: no map to build */
+      fprintf(stderr, "rootless plan: warning: --library %s: %s starts from the problem's gait "
+              "and builds no gait-cycle map, so the motion library is not used\n",
+              pa.library, p->plan.solver);
+    } else if (lib_motion) {
       prob.map_motions = motions;
       prob.nmap_motions = nm;
     } else {

@@ -71,4 +71,7 @@ run 3 -- plan "$FAR" --library "$DB" --out "$WORK/far.json"
 [ "$(field "$WORK/far.json" map source)" = grid ] || fail "too far: map.source $(field "$WORK/far.json" map source)"
 field "$WORK/far.json" message | grep -q "beyond reach" || fail "too far: $(field "$WORK/far.json" message)"
 field "$WORK/far.json" map note | grep -q "too little to judge" || fail "too far: note '$(field "$WORK/far.json" map note)'"
+# an NLopt baseline builds no map: the library is said to be unused
+run 3 -- plan "$FAR" --library "$DB" --solver nlopt:cobyla --set plan.nlopt.maxeval=5 --out "$WORK/nl.json"
+stderr_has "nlopt:cobyla starts from the problem's gait and builds no gait-cycle map, so the motion library is not used"
 finish
