@@ -51,6 +51,7 @@ static rr_Status ctx_open(Ctx *c, const rr_PlanProblem *prob, const rr_PlanOptio
   if (!c->sim || !c->d || !c->y) {
     if (err && errlen > 0 && c->sim) snprintf(err, (size_t)errlen, "out of memory");
     ctx_close(c);
+    memset(c, 0, sizeof *c); /* closed: nothing for the caller to close again */
     return RR_ERR_MEMORY;
   }
   c->theta = c->y + nx;
@@ -311,7 +312,7 @@ static void collect(rr__GaitMap *map, int cells) {
   for (int i = 0; i < cells; i++)
     if (isfinite(map->gaits[i].gap)) map->gaits[n++] = map->gaits[i];
   map->n = n;
-  qsort(map->gaits, (size_t)n, sizeof *map->gaits, by_gap);
+  if (n > 1) qsort(map->gaits, (size_t)n, sizeof *map->gaits, by_gap);
 }
 
 rr_Status rr__gait_map_build(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
@@ -490,6 +491,7 @@ rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOpt
   map->length = rr__gait_map_robot_length(prob->model);
   map->rho = map->length / sqrt(12.0);
   const int n = prob->nmap_motions > 0 ? prob->nmap_motions : 0;
+  if (n == 0 || !prob->map_motions) return RR_OK; /* no motions: an empty map */
   /* the gaits inside the bounds, by family */
   rr_MapMotion *mm = n > 0 ? malloc((size_t)n * sizeof *mm) : NULL;
   double *xs = n > 0 ? malloc((size_t)n * sizeof *xs) : NULL;
@@ -507,7 +509,7 @@ rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOpt
         isfinite(v[2]))
       mm[k++] = prob->map_motions[i];
   }
-  qsort(mm, (size_t)k, sizeof *mm, by_family);
+  if (k > 1) qsort(mm, (size_t)k, sizeof *mm, by_family);
   map->samples = k;
   Ctx c;
   rr_Status st = ctx_open(&c, prob, opt, opt->rtol, opt->atol, interrupt, err, errlen);

@@ -269,7 +269,7 @@ static rr_Status init_cvodes(rr_Sim *s, double t0) {
     if (s->qsens_init) CVodeQuadSensFree(s->cv);
     if (s->quad_init) CVodeQuadFree(s->cv);
     s->quad_init = s->qsens_init = 0;
-  } else if ((f = init_quadratures(s)) != CV_SUCCESS) {
+  } else if (init_quadratures(s) != CV_SUCCESS) {
     return RR_ERR_INPUT;
   }
   if (s->ns == 0) {
