@@ -200,6 +200,21 @@ typedef struct Grid {
   unsigned char ok[RR_MAP_NA][RR_MAP_NW][RR_MAP_NB][RR_MAP_NG];
 } Grid;
 
+/* the steady centre-of-mass speed of a motion per cycle at frequency w (m/s) */
+static double steady_speed(const double motion[2], double w) {
+  return hypot(motion[0], motion[1]) * w / (2.0 * RR_PI);
+}
+
+/* gait p's predicted end offered as the candidate *best (kept when nearer
+ * the target), and its reach to the map's */
+static void offer(const Ctx *c, rr__GaitMap *map, const rr_GaitParams *p, const double end[3],
+                  rr__MapGait *best) {
+  const double gap = rr__gait_map_gap(&c->prob->target, end, map->rho);
+  const double reach = hypot(end[0] - c->start[0], end[1] - c->start[1]);
+  map->best_reach = fmax(map->best_reach, reach);
+  if (gap < best->gap) *best = (rr__MapGait){*p, {end[0], end[1], end[2]}, gap, reach, 0};
+}
+
 static rr_Status sample_at(Ctx *c, rr__GaitMap *map, Grid *G, int ia, int iw, int ib, int ig) {
   rr_GaitParams p = {G->x[0][ia], G->x[1][iw], G->x[2][ib], G->x[3][ig]};
   double cost = 0;
@@ -212,8 +227,7 @@ static rr_Status sample_at(Ctx *c, rr__GaitMap *map, Grid *G, int ia, int iw, in
   /* a gait whose short run fails is left out of the map, not the plan */
   G->ok[ia][iw][ib][ig] = st == RR_OK;
   if (st == RR_OK && cycles_after(p.frequency, c->opt->horizon) > 0)
-    map->best_speed = fmax(map->best_speed, hypot(G->s[ia][iw][ib][ig].v[3], G->s[ia][iw][ib][ig].v[4]) *
-                                                p.frequency / (2.0 * RR_PI));
+    map->best_speed = fmax(map->best_speed, steady_speed(G->s[ia][iw][ib][ig].v + 3, p.frequency));
   return RR_OK;
 }
 
@@ -256,18 +270,8 @@ static void scan(const Grid *G, const Ctx *c, int g0, int ng, rr__GaitMap *map) 
           if (ng > 1) p.offset = o->bounds[3][0] + (o->bounds[3][1] - o->bounds[3][0]) * ig / (RR_MAP_NG_FINE - 1.0);
           if (p.amplitude + fabs(p.offset) > o->joint_limit) continue;
           double end[3];
-          if (!surrogate(G, iw, g0, ng, &p, n, end)) continue;
-          double gap = rr__gait_map_gap(&c->prob->target, end, map->rho);
-          double reach = hypot(end[0] - c->start[0], end[1] - c->start[1]);
-          if (reach > map->best_reach) map->best_reach = reach;
-          rr__MapGait *best = &map->gaits[(ia * G->n[1] + iw) * G->n[2] + ib];
-          if (gap < best->gap) {
-            best->gait = p;
-            memcpy(best->end, end, sizeof end);
-            best->gap = gap;
-            best->reach = reach;
-            best->exact = 0;
-          }
+          if (surrogate(G, iw, g0, ng, &p, n, end))
+            offer(c, map, &p, end, &map->gaits[(ia * G->n[1] + iw) * G->n[2] + ib]);
         }
   }
 }
@@ -473,15 +477,10 @@ static void scan_family(Ctx *c, const rr_MapMotion *fam, int ns, double *xs, rr_
     for (int i = 0; i < m; i++)
       for (int a = 0; a < 3; a++) motion[a] += w[i] * fam[f + i].motion[a];
     /* a gait whose shape cannot be placed is left out, as a failed short run */
-    if (predict_motion(c, &p, motion, end) != RR_OK) continue;
-    const double gap = rr__gait_map_gap(&c->prob->target, end, map->rho);
-    const double reach = hypot(end[0] - c->start[0], end[1] - c->start[1]);
-    map->best_reach = fmax(map->best_reach, reach);
-    if (gap < out->gap) *out = (rr__MapGait){p, {end[0], end[1], end[2]}, gap, reach, 0};
+    if (predict_motion(c, &p, motion, end) == RR_OK) offer(c, map, &p, end, out);
   }
   for (int i = 0; i < ns; i++)
-    map->best_speed = fmax(map->best_speed, hypot(fam[i].motion[0], fam[i].motion[1]) *
-                                                fam[i].gait.frequency / (2.0 * RR_PI));
+    map->best_speed = fmax(map->best_speed, steady_speed(fam[i].motion, fam[i].gait.frequency));
 }
 
 rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
@@ -493,10 +492,10 @@ rr_Status rr__gait_map_from_motions(const rr_PlanProblem *prob, const rr_PlanOpt
   const int n = prob->nmap_motions > 0 ? prob->nmap_motions : 0;
   if (n == 0 || !prob->map_motions) return RR_OK; /* no motions: an empty map */
   /* the gaits inside the bounds, by family */
-  rr_MapMotion *mm = n > 0 ? malloc((size_t)n * sizeof *mm) : NULL;
-  double *xs = n > 0 ? malloc((size_t)n * sizeof *xs) : NULL;
-  map->gaits = n > 0 ? calloc((size_t)n, sizeof *map->gaits) : NULL;
-  if (n > 0 && (!mm || !xs || !map->gaits)) {
+  rr_MapMotion *mm = malloc((size_t)n * sizeof *mm);
+  double *xs = malloc((size_t)n * sizeof *xs);
+  map->gaits = calloc((size_t)n, sizeof *map->gaits);
+  if (!mm || !xs || !map->gaits) {
     free(mm);
     free(xs);
     rr__gait_map_free(map);
