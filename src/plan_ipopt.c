@@ -127,8 +127,10 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   }
   snprintf(r->guess, sizeof r->guess, "%s", source);
   r->guess_gait = params[0];
+  const int own = !(k == 0 && prob->warm_params); /* the start's own guess, not a warm one */
+  if (!own) land = LAND_USUAL;
   /* the guess's path of targets failed in the landing pass: on from its last stage */
-  if (from && land == LAND_TRIED && !(k == 0 && prob->warm_params)) guess = *from;
+  if (from && land == LAND_TRIED) guess = *from;
   rr_Status st = rr_shooting_guess(sh, params, nnodes, T, z);
   r->start = k;
   if (st != RR_OK) {
@@ -159,8 +161,6 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
    * length from the target: along a path of targets from where it ends
    * (plan_homotopy.c), and Ipopt from as far as that got; a nearer one gets
    * the plain correction below, which the path's first stage would repeat */
-  const int own = !(k == 0 && prob->warm_params);
-  if (!own) land = LAND_USUAL;
   const int path = land != LAND_TRIED && opt->newton && opt->objective == RR_OBJECTIVE_NONE &&
                    rr__plan_reach_first_applies(guesses, prob, k) && guesses->gap[k] > guesses->length;
   const int plain = !path && (land == LAND_ONLY ||
@@ -413,16 +413,16 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
     free(sts);
     return RR_ERR_MEMORY;
   }
-  int ran = opt->starts, first = -1;
+  int ran = opt->starts, first = -1, settled = 0;
   double land_sims = 0;
   long land_rhs = 0;
   /* with plan.starts 1 only: more starts are all run, wherever they run */
   if (opt->starts == 1 && opt->newton && guesses.used_map) {
     sts[0] = landing_pass(&ctx, most, cb, user, &first, &res[0], &land_sims, &land_rhs);
-    if (sts[0] != RR_OK || first >= 0) ran = 1;
+    settled = sts[0] != RR_OK || first >= 0; /* landed (res[0] is guess first's plan), or stopped */
   }
-  if (ran == 1 && (sts[0] != RR_OK || first >= 0)) {
-    /* landed (res[0] is guess first's plan), or stopped */
+  if (settled) {
+    ran = 1;
   } else if (workers > 1) {
     st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, cb, user, interrupt, res,
                                   sts);
@@ -439,7 +439,7 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   /* the map's further guesses, one at a time, while none has reached */
   int reached = 0;
   for (int k = 0; k < ran; k++) reached |= sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
-  for (int k = ran; first < 0 && k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
+  for (int k = ran; !settled && k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
     res[k].jacobian_check = -1;
     sts[k] = run_start(&ctx, k, cb, user, &res[k]);
     ran = k + 1;
@@ -508,13 +508,18 @@ static rr_Status grid_after_library(const rr_PlanProblem *prob, const rr_PlanOpt
     rr_plan_result_free(&second); /* the library's result stands */
     return st;
   }
+  /* the work of both, whichever result stands */
+  const double sims = out->simulations + second.simulations;
+  const double map_sims = out->map_simulations + second.map_simulations;
+  const long rhs = out->rhs_evaluations + second.rhs_evaluations;
+  const double wall = out->wall_time + second.wall_time;
   if (second.starts == 0) {
     /* the simulated map's verdict: beyond reach (no start ran); the
-     * library's result stands, with the work of both and the verdict */
-    out->simulations += second.simulations;
-    out->map_simulations += second.map_simulations;
-    out->rhs_evaluations += second.rhs_evaluations;
-    out->wall_time += second.wall_time;
+     * library's result stands, with the verdict */
+    out->simulations = sims;
+    out->map_simulations = map_sims;
+    out->rhs_evaluations = rhs;
+    out->wall_time = wall;
     snprintf(out->map_note, sizeof out->map_note,
              "no start from the motion library's map (starts 1 to %d) reached the target, and "
              "the gait-cycle map simulated after them puts it beyond reach",
@@ -522,10 +527,6 @@ static rr_Status grid_after_library(const rr_PlanProblem *prob, const rr_PlanOpt
     rr_plan_result_free(&second);
     return st;
   }
-  const double sims = out->simulations + second.simulations;
-  const double map_sims = out->map_simulations + second.map_simulations;
-  const long rhs = out->rhs_evaluations + second.rhs_evaluations;
-  const double wall = out->wall_time + second.wall_time;
   const double jc = fmax(out->jacobian_check, second.jacobian_check);
   const int first = out->starts, starts = out->starts + second.starts;
   for (int i = 0; i < second.nhistory; i++) second.history[i].start += out->starts;
