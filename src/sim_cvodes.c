@@ -230,20 +230,20 @@ rr_Status rr_sim_set_energy_smoothing(rr_Sim *s, double eps) {
   return RR_OK;
 }
 
-/* the quadratures from zero at the reset (CVODES flag returned, message on s) */
-static int init_quadratures(rr_Sim *s) {
+/* the quadratures from zero at the reset */
+static rr_Status init_quadratures(rr_Sim *s) {
   int f;
   N_VConst(0.0, s->q);
   if (!s->quad_init) {
     if ((f = CVodeQuadInit(s->cv, quad_rhs, s->q)) != CV_SUCCESS)
-      return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadInit", f), f;
+      return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadInit", f);
     s->quad_init = 1;
   } else if ((f = CVodeQuadReInit(s->cv, s->q)) != CV_SUCCESS) {
-    return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadReInit", f), f;
+    return rr__sim_fail(s, RR_ERR_INPUT, "CVodeQuadReInit", f);
   }
   CVodeSetQuadErrCon(s->cv, s->quad_errcon ? SUNTRUE : SUNFALSE);
   if (s->quad_errcon) CVodeQuadSStolerances(s->cv, s->opt.rtol, s->opt.atol);
-  return CV_SUCCESS;
+  return RR_OK;
 }
 
 static rr_Status init_cvodes(rr_Sim *s, double t0) {
@@ -269,8 +269,9 @@ static rr_Status init_cvodes(rr_Sim *s, double t0) {
     if (s->qsens_init) CVodeQuadSensFree(s->cv);
     if (s->quad_init) CVodeQuadFree(s->cv);
     s->quad_init = s->qsens_init = 0;
-  } else if (init_quadratures(s) != CV_SUCCESS) {
-    return RR_ERR_INPUT;
+  } else {
+    rr_Status st = init_quadratures(s);
+    if (st != RR_OK) return st;
   }
   if (s->ns == 0) {
     if (s->sens_init) CVodeSensToggleOff(s->cv);
