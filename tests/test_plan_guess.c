@@ -38,6 +38,15 @@ static void forward_target(rr_PlanProblem *p, double T, double pose[3]) {
   p->target.pose[1] = pose[1];
 }
 
+/* the rod (*m, to destroy) and problem() aimed at forward_target's end at T */
+static rr_PlanProblem forward_case(rr_Model **m, double T) {
+  *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
+  rr_PlanProblem p = problem(*m);
+  double pose[3];
+  forward_target(&p, T, pose);
+  return p;
+}
+
 static rr_PlanOptions options(double T) {
   rr_PlanOptions o = rr_default_plan_options();
   o.horizon = T;
@@ -55,11 +64,10 @@ static rr_PlanOptions options(double T) {
  * iterations; the map's guess does, and the result says it won. */
 static void test_map_reaches_where_problem_gait_does_not(void **state) {
   (void)state;
-  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
-  rr_PlanProblem p = problem(m);
   const double T = 8.0;
-  double pose[3];
-  forward_target(&p, T, pose);
+  rr_Model *m;
+  rr_PlanProblem p = forward_case(&m, T);
+  const double *pose = p.target.pose;
   assert_true(hypot(pose[0], pose[1]) > 1.5); /* three body lengths */
   double own[3];
   tu_end_pose(&p, &p.gait, T, own);
@@ -92,11 +100,9 @@ static void test_map_reaches_where_problem_gait_does_not(void **state) {
  * Ipopt's iterations from the feasible gait). */
 static void test_reach_first_history(void **state) {
   (void)state;
-  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
-  rr_PlanProblem p = problem(m);
   const double T = 8.0;
-  double pose[3];
-  forward_target(&p, T, pose);
+  rr_Model *m;
+  rr_PlanProblem p = forward_case(&m, T);
   char err[512];
   rr_PlanResult r;
   rr_PlanOptions o = options(T);
@@ -334,11 +340,9 @@ static void test_reach_runs_no_quadratures(void **state) {
  * point of the cycle's motion), predicted as a translation, not 0 / 0. */
 static void test_library_motions_hostile(void **state) {
   (void)state;
-  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
-  rr_PlanProblem p = problem(m);
   const double T = 8.0;
-  double pose[3];
-  forward_target(&p, T, pose);
+  rr_Model *m;
+  rr_PlanProblem p = forward_case(&m, T);
   rr_PlanOptions o = options(T);
   rr_PlanResult r;
   char err[512];
