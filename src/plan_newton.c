@@ -18,7 +18,9 @@
  * with J the rows of the equalities and of the inequalities the iterate
  * violates (r their distance to the bound), and mu a tiny Levenberg term
  * (1e-12 of the mean diagonal) that only keeps the factorization defined.
- * A step is clipped to the variable bounds and halved (at most
+ * A variable on a bound whose step would leave it is held there and the
+ * step computed again without it; what is left is clipped to the variable
+ * bounds, and the step halved (at most
  * MAX_HALVINGS times) until the violation decreases. The objective is not
  * minimized: the correction keeps the gait as close to the warm start as
  * the constraints allow, so a warm start interpolated between optimal
@@ -42,6 +44,7 @@
 #include "plan_newton.h"
 
 #define MAX_HALVINGS 2
+#define MAX_HELD_PASSES 4 /* steps recomputed with variables held on their bounds */
 #define SLOW 0.9 /* a step that leaves more than this of the violation: stalling, give up */
 
 /* the worst violation of the rows at g, and which rows enter the step
@@ -69,7 +72,7 @@ static double violation(int m, const double *g, const double *gl, const double *
 
 typedef struct Work {
   int n, m, nnz;
-  double *zl, *zu, *gl, *gu, *g, *D2;
+  double *zl, *zu, *gl, *gu, *g, *D2, *D2h;
   int *row, *col, *rows, *map;
   double *vals, *resid, *Jr, *A, *L, *dz, *ztry, *y;
 } Work;
@@ -86,7 +89,7 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   w->nnz = rr_shooting_nnz(sh);
   const size_t n = (size_t)w->n, m = (size_t)w->m, nnz = (size_t)w->nnz;
   /* one block of doubles, one of ints */
-  w->zl = malloc((2 * n + 3 * m + n + nnz + m + m * n + 2 * m * m + 2 * n + m) * sizeof(double));
+  w->zl = malloc((2 * n + 3 * m + 2 * n + nnz + m + m * n + 2 * m * m + 2 * n + m) * sizeof(double));
   w->row = malloc((2 * nnz + 2 * m + 1) * sizeof(int));
   if (!w->zl || !w->row) {
     work_free(w);
@@ -97,7 +100,8 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   w->gu = w->gl + m;
   w->g = w->gu + m;
   w->D2 = w->g + m;
-  w->vals = w->D2 + n;
+  w->D2h = w->D2 + n;
+  w->vals = w->D2h + n;
   w->resid = w->vals + nnz;
   w->Jr = w->resid + m;      /* (nr x n) the step's rows of J */
   w->A = w->Jr + m * n;      /* (nr x nr) */
@@ -117,20 +121,16 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   return 0;
 }
 
-/* the minimum-norm step dz for the nr rows at z (J evaluated there); 0, or
- * -1 when J D^2 J^T cannot be factored */
-static int step(Work *w, int nr) {
+/* the minimum-norm step dz for the nr rows with the scaling D2h (J
+ * evaluated at the iterate); 0, or -1 when J D^2 J^T cannot be factored */
+static int step_scaled(Work *w, int nr) {
   const int n = w->n;
-  for (int i = 0; i < w->m; i++) w->map[i] = -1;
-  for (int k = 0; k < nr; k++) w->map[w->rows[k]] = k;
-  memset(w->Jr, 0, (size_t)nr * (size_t)n * sizeof(double));
-  for (int k = 0; k < w->nnz; k++)
-    if (w->map[w->row[k]] >= 0) w->Jr[(size_t)w->map[w->row[k]] * n + w->col[k]] += w->vals[k];
+  const double *D2 = w->D2h;
   double trace = 0;
   for (int a = 0; a < nr; a++)
     for (int b = 0; b <= a; b++) {
       double s = 0;
-      for (int j = 0; j < n; j++) s += w->Jr[(size_t)a * n + j] * w->D2[j] * w->Jr[(size_t)b * n + j];
+      for (int j = 0; j < n; j++) s += w->Jr[(size_t)a * n + j] * D2[j] * w->Jr[(size_t)b * n + j];
       w->A[a * nr + b] = w->A[b * nr + a] = s;
       if (a == b) trace += s;
     }
@@ -143,7 +143,35 @@ static int step(Work *w, int nr) {
   for (int j = 0; j < n; j++) {
     double s = 0;
     for (int a = 0; a < nr; a++) s += w->Jr[(size_t)a * n + j] * y[a];
-    w->dz[j] = -w->D2[j] * s;
+    w->dz[j] = -D2[j] * s;
+  }
+  return 0;
+}
+
+/* The minimum-norm step dz at z for the nr rows (J evaluated there) over
+ * the variables free to move: a variable on a bound whose step would leave
+ * it is held there (its scale zeroed) and the step computed again, until
+ * none would (clipping such a step to the bound instead would keep only
+ * part of a step that no longer meets the linearized rows: a warm start
+ * whose neighbour's gait is at omega's lower bound did not land). 0, or -1
+ * when J D^2 J^T cannot be factored. */
+static int step(Work *w, int nr, const double *z) {
+  const int n = w->n;
+  for (int i = 0; i < w->m; i++) w->map[i] = -1;
+  for (int k = 0; k < nr; k++) w->map[w->rows[k]] = k;
+  memset(w->Jr, 0, (size_t)nr * (size_t)n * sizeof(double));
+  for (int k = 0; k < w->nnz; k++)
+    if (w->map[w->row[k]] >= 0) w->Jr[(size_t)w->map[w->row[k]] * n + w->col[k]] += w->vals[k];
+  memcpy(w->D2h, w->D2, (size_t)n * sizeof(double));
+  for (int pass = 0; pass <= MAX_HELD_PASSES; pass++) {
+    if (step_scaled(w, nr) != 0) return -1;
+    int held = 0;
+    for (int j = 0; j < n && pass < MAX_HELD_PASSES; j++)
+      if (w->D2h[j] > 0 && ((z[j] <= w->zl[j] && w->dz[j] < 0) || (z[j] >= w->zu[j] && w->dz[j] > 0))) {
+        w->D2h[j] = 0;
+        held = 1;
+      }
+    if (!held) break;
   }
   return 0;
 }
@@ -196,7 +224,7 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       snprintf(out->why, sizeof out->why, "%d steps left a violation of %.3g (wanted %.3g)", maxit, v, tol);
       break;
     }
-    if (nr == 0 || step(&w, nr) != 0) {
+    if (nr == 0 || step(&w, nr, z) != 0) {
       snprintf(out->why, sizeof out->why, "the constraint Jacobian is rank-deficient");
       break;
     }

@@ -239,6 +239,18 @@ run 0 -- plan "$SRC/problems/forward.yaml" --warm-start "$WORK/inside.json" --ta
 grep -q '"status":	"Newton_Converged"' "$WORK/near.json" || fail "--warm-start: not landed by Newton"
 NEAR=$(grep -m1 '"simulations":' "$WORK/near.json" | tr -dc '0-9.')
 awk -v n="$NEAR" 'BEGIN { exit !(n <= 6) }' || fail "--warm-start nearby: $NEAR simulations"
+# ... and from a gait on a bound: the shipped library's entry (0.3, -0.05) has
+# omega 0.506 near its lower bound 0.5, and (0.29, -0.03) needs omega on it; a
+# correction step that leaves the bound must hold omega there, not clip (the
+# clipped steps did not land: 52 simulations through the full solve)
+run 0 -- plan "$SRC/problems/forward.yaml" --set gait.amplitude=0.8928649521090471 \
+  --set gait.frequency=0.506221389613827 --set gait.phase_lag=0.6981952307720966 \
+  --set gait.offset=0.30710721649307304 --target 0.3,-0.05,free --out "$WORK/on-bound.json"
+run 0 -- plan "$SRC/problems/forward.yaml" --warm-start "$WORK/on-bound.json" --target 0.29,-0.03,free \
+  --out "$WORK/held.json"
+grep -q '"status":	"Newton_Converged"' "$WORK/held.json" || fail "warm start at omega's bound: not landed by Newton"
+HELD=$(grep -m1 '"simulations":' "$WORK/held.json" | tr -dc '0-9.')
+awk -v n="$HELD" 'BEGIN { exit !(n <= 6) }' || fail "warm start at omega's bound: $HELD simulations"
 # the library frame: the same target seen from another start is the same entry
 run 0 -- plan "$SRC/problems/forward.yaml" --library "$DBT" --set initial.head=[1,2,1.5707963267948966] \
   --set target.pose=[1,2.25,free] --out "$WORK/warm2.json"
