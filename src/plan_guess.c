@@ -63,6 +63,13 @@ static rr_Status from_map(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr__PlanGuesses *g, rr__MapGait *c, int *n) {
   account(g, map, opt->horizon);
   rr_Status st = RR_OK;
+  if (getenv("RR_ALLEXACT"))
+    for (int i = 0; i < map->n; i++) {
+      rr__MapGait e;
+      double s0 = 0; long r0 = 0; char ee[256];
+      if (rr__gait_map_exact(prob, opt, &map->gaits[i].gait, map->rho, interrupt, &e, &s0, &r0, ee, 256) == RR_OK)
+        fprintf(stderr, "cell %2d (%.3f %.3f %.3f %.3f) pred %.3f exact %.3f\n", i, e.gait.amplitude, e.gait.frequency, e.gait.phase_lag, e.gait.offset, map->gaits[i].gap, e.gap);
+    }
   for (int i = 0; i < RR_GUESS_EXACT && i < map->n && st == RR_OK; i++) {
     char e[256] = "";
     const double before = g->simulations;

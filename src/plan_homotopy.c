@@ -21,7 +21,9 @@
  * is a path, not a result), the last one to tol.
  *
  * The walk fails when a stage shrinks below MIN_FRACTION of the whole
- * distance (a fold of the end-pose map, or a bound the path runs into) or
+ * distance (a fold of the end-pose map, or a bound the path runs into),
+ * before any stage has converged below first_fraction of it (when that is
+ * larger: a caller that wants the path only where it starts well), or when
  * the budget of Gauss-Newton steps is spent; z is then the last accepted
  * stage's gait, nearer the target than the guess, for Ipopt to go on from. */
 #include <math.h>
@@ -45,7 +47,7 @@ static double distance(const double *a, const double *b, const int *comp, int nt
 }
 
 rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
-                            double *z, rr__NewtonOutcome *out) {
+                            double first_fraction, double *z, rr__NewtonOutcome *out) {
   memset(out, 0, sizeof *out);
   out->violation = HUGE_VAL;
   int first, comp[3];
@@ -53,16 +55,20 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
   const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh);
   double *g = malloc((size_t)m * sizeof(double)), *zc = malloc((size_t)n * sizeof(double));
   double *gl = malloc((size_t)(2 * m + 2 * n) * sizeof(double));
-  if (!g || !zc || !gl) {
-    free(g), free(zc), free(gl);
+  double *jac = malloc((size_t)rr_shooting_nnz(sh) * sizeof(double) + 1);
+  if (!g || !zc || !gl || !jac) {
+    free(g), free(zc), free(gl), free(jac);
     return RR_ERR_MEMORY;
   }
   double *gu = gl + m, *zl = gu + m, *zu = zl + n;
   rr_shooting_bounds(sh, zl, zu, gl, gu);
   double p0[3] = {0, 0, 0}, p1[3] = {0, 0, 0}, pt[3];
   for (int a = 0; a < nt; a++) p1[comp[a]] = gl[first + a];
-  /* where the start ends: the path's origin */
-  rr_Status st = rr_shooting_constraints(sh, z, g);
+  /* where the start ends: the path's origin, from a sensitivity run (the
+   * first stage's first Gauss-Newton step needs it at z, and the
+   * transcription keeps it: no run of its own) */
+  rr_Status st = rr_shooting_jacobian(sh, z, jac);
+  if (st == RR_OK) st = rr_shooting_constraints(sh, z, g);
   if (st != RR_OK) {
     snprintf(out->why, sizeof out->why, "the start's run failed: %.200s", rr_shooting_error(sh));
     goto done;
@@ -100,8 +106,10 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
       }
       dl = fmin(2.0 * dl, 1.0);
     } else {
-      dl *= 0.5;
-      if (dl < MIN_FRACTION) {
+      /* half the stage that failed (not of dl: after a success doubled it
+       * past the target, lambda + dl / 2 could be the same target again) */
+      dl = 0.5 * (lt - lambda);
+      if (dl < (lambda > 0 ? MIN_FRACTION : fmax(first_fraction, MIN_FRACTION))) {
         snprintf(out->why, sizeof out->why,
                  "the path of targets stalled %.0f%% of the way (%.3g m): %.180s", 100 * lambda,
                  whole, o.why);
@@ -113,6 +121,6 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
   out->lambda = lambda;
 done:
   rr_shooting_set_target(sh, p1);
-  free(g), free(zc), free(gl);
+  free(g), free(zc), free(gl), free(jac);
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
 }

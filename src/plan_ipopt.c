@@ -160,16 +160,26 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   /* a simulated guess of the map in the reach phase, ending more than a body
    * length from the target: along a path of targets from where it ends
    * (plan_homotopy.c), and Ipopt from as far as that got; a nearer one gets
-   * the plain correction below, which the path's first stage would repeat */
+   * the plain correction below, which the path's first stage would repeat.
+   * The problem's own guess in a plan without an objective and without the
+   * map (a near target) goes along the path as well: its first stage is the
+   * plain correction, so where that lands nothing changes */
+  const int map_path = rr__plan_reach_first_applies(guesses, prob, k) && guesses->gap[k] > guesses->length;
+  const int own_path = k == 0 && own && !(guesses && guesses->used_map);
   const int path = land != LAND_TRIED && opt->newton && opt->objective == RR_OBJECTIVE_NONE &&
-                   rr__plan_reach_first_applies(guesses, prob, k) && guesses->gap[k] > guesses->length;
+                   (map_path || own_path);
   const int plain = !path && (land == LAND_ONLY ||
                               (k == 0 && opt->newton &&
                                (!own || (opt->objective == RR_OBJECTIVE_NONE && land != LAND_TRIED))));
   if (path || plain) {
     int steps = path ? RR_PLAN_PATH_STEPS : prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
     const double rho = guesses ? guesses->length / sqrt(12.0) : 0;
-    int landed = rr__plan_newton_start(prob, opt, sh, z, path, steps, fmin(viol, 1e-4), path, rho,
+    /* Ipopt goes on from as far as a map guess's path got; from the problem's
+     * own guess's path only when it got at least half the way (measured on
+     * problems/bench: from 12% of the way the undamped turn ended infeasible,
+     * from its guess it reaches) */
+    const int keep_z = !path ? RR_PLAN_KEEP_START : map_path ? RR_PLAN_KEEP_BEST : RR_PLAN_KEEP_HALFWAY;
+    int landed = rr__plan_newton_start(prob, opt, sh, z, keep_z, steps, fmin(viol, 1e-4), path, rho,
                                        interrupt, r, &st, newton, sizeof newton);
     if (landed || st != RR_OK || land == LAND_ONLY) {
       if (!landed && st == RR_OK) {

@@ -249,9 +249,12 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   if (!z) return 0;
   memcpy(z, z0, (size_t)n * sizeof(double));
   rr__NewtonOutcome nw;
-  *st = path ? rr__plan_homotopy(sh, rho, tol, maxit, z, &nw)
+  /* a path kept only from half the way on is given up as soon as it starts badly */
+  *st = path ? rr__plan_homotopy(sh, rho, tol, maxit,
+                                 keep == RR_PLAN_KEEP_HALFWAY ? RR_PLAN_HALFWAY : 0.0, z, &nw)
                       : rr__plan_newton(sh, tol, maxit, z, &nw);
-  if (*st == RR_OK && !nw.converged && keep && nw.iterations > 0)
+  if (*st == RR_OK && !nw.converged && nw.iterations > 0 &&
+      (keep == RR_PLAN_KEEP_BEST || (keep == RR_PLAN_KEEP_HALFWAY && path && nw.lambda >= RR_PLAN_HALFWAY)))
     memcpy(z0, z, (size_t)n * sizeof(double)); /* the full solve from the best iterate */
   if (*st != RR_OK || !nw.converged) {
     snprintf(why, whylen, "%s", *st != RR_OK ? rr_status_str(*st) : nw.why);

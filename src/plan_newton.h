@@ -24,11 +24,20 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
  * converged point, else the last stage reached), the target walked from
  * where z's gait ends to sh's target in stages (the first the whole way,
  * halved while they fail; the pose metric, heading weighted by rho (m/rad)), each corrected by
- * rr__plan_newton; the last to tol, at most budget steps in all. sh's
+ * rr__plan_newton; the last to tol, at most budget steps in all; it gives up
+ * when no stage of at least first_fraction of the way converges first (0:
+ * the path's own floor). sh's
  * target is restored before it returns. RR_OK whether or not it converged
  * (out says); RR_ERR_INTERRUPTED or RR_ERR_MEMORY otherwise. */
 rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
-                            double *z, rr__NewtonOutcome *out);
+                            double first_fraction, double *z, rr__NewtonOutcome *out);
+
+/* what rr__plan_newton_start leaves in z0 when it does not land: the start,
+ * the best iterate, or (a path) its last stage when it got RR_PLAN_HALFWAY
+ * of the way; a path kept that way gives up when its first stages fail
+ * below RR_PLAN_HALFWAY */
+enum { RR_PLAN_KEEP_START = 0, RR_PLAN_KEEP_BEST = 1, RR_PLAN_KEEP_HALFWAY = 2 };
+#define RR_PLAN_HALFWAY 0.5
 
 /* Gauss-Newton steps the path from a map guess may take in all. */
 #define RR_PLAN_PATH_STEPS 15
@@ -43,7 +52,9 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
  * weighted by rho), and verified: 1 when r then holds a reached plan (status, gait,
  * message; the work is counted by the caller from sh and by the
  * verification into r); 0 with why, for the full solve to take over from
- * z0, which with keep is replaced by the best iterate. *st: RR_OK, or
+ * z0, which with keep RR_PLAN_KEEP_BEST is replaced by the best iterate (with
+ * RR_PLAN_KEEP_HALFWAY: by the path's last stage when it got at least
+ * RR_PLAN_HALFWAY of the way, else z0 stays). *st: RR_OK, or
  * RR_ERR_INTERRUPTED / RR_ERR_MEMORY to stop. */
 int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
                          double *z0, int keep, int maxit, double tol, int path, double rho,

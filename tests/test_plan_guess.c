@@ -277,7 +277,7 @@ static void test_path_of_targets(void **state) {
   assert_false(out.converged);
   memcpy(z, z0, (size_t)n * sizeof(double));
   const double L = 0.5;
-  assert_int_equal(rr__plan_homotopy(sh, L / sqrt(12.0), 1e-4, RR_PLAN_PATH_STEPS, z, &out), RR_OK);
+  assert_int_equal(rr__plan_homotopy(sh, L / sqrt(12.0), 1e-4, RR_PLAN_PATH_STEPS, 0.0, z, &out), RR_OK);
   assert_true(out.converged);
   assert_true(out.stages > 1);
   assert_true(out.lambda == 1.0);

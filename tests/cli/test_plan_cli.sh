@@ -87,6 +87,16 @@ run 0 -- plan "$SRC/problems/bench/sidestep-paper-schedule.yaml" --out "$WORK/sc
 stderr_has "a schedule of [0-9]+ nodes over"
 stderr_has "^    t = +0\.0000 s  A = [0-9.]+ rad, omega = [0-9.]+ rad/s, beta = -?[0-9.]+ rad, gamma = -?[0-9.]+ rad, psi"
 
+# a near target (no map) in the reach race whose own gait's Gauss-Newton
+# correction does not land the whole way: the correction walks a path of
+# targets, and Ipopt goes on from the last stage (more than half the way):
+# 40 simulations; 534 before, Ipopt from the guess
+run 0 -- plan "$SRC/problems/bench/turn-left-45-paper.yaml" --set plan.objective=none --out "$WORK/own-path.json"
+[ "$(json "$WORK/own-path.json" status)" = reached ] || fail "own path: $(json "$WORK/own-path.json" status)"
+grep -q "walked the target" "$WORK/own-path.json" || fail "own path: $(json "$WORK/own-path.json" message)"
+OWN=$(grep -m1 '"simulations":' "$WORK/own-path.json" | tr -dc '0-9.')
+awk -v n="$OWN" 'BEGIN { exit !(n <= 100) }' || fail "own path: $OWN simulations, wanted at most 100"
+
 # a warm start from that result reaches it again, in fewer iterations
 run 0 -- plan "$P" --warm-start "$R" --out "$WORK/warm.json"
 [ "$(json "$WORK/warm.json" status)" = reached ] || fail "warm start: $(json "$WORK/warm.json" status)"
