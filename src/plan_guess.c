@@ -398,3 +398,29 @@ rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem
   rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);
   return st;
 }
+
+rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                                  const rr_PlanOptions *opt, int k,
+                                  const volatile sig_atomic_t *interrupt, rr_PlanResult *r) {
+  rr_PlanOptions reach = *opt;
+  reach.objective = RR_OBJECTIVE_NONE;
+  rr_PlanResult second;
+  memset(&second, 0, sizeof second);
+  second.jacobian_check = -1;
+  rr_Status st = solve(ctx, prob, &reach, k, &second);
+  if (st == RR_OK && second.status == RR_PLAN_REACHED)
+    st = rr__plan_polish(solve, ctx, prob, opt, k, interrupt, &second);
+  if (st == RR_OK && second.status == RR_PLAN_REACHED) {
+    char was[96];
+    snprintf(was, sizeof was, "%s", r->status == RR_PLAN_INFEASIBLE ? "infeasible" : "not reached");
+    const size_t used = strlen(second.message);
+    snprintf(second.message + used, sizeof second.message - used,
+             "; the start's solve with the objective ended %s, so it reached the target first "
+             "(objective none) and minimized from there",
+             was);
+    return adopt(r, &second, k) ? RR_OK : RR_ERR_MEMORY;
+  }
+  int ok = absorb(r, &second, k);
+  rr_plan_result_free(&second);
+  return st == RR_OK && !ok ? RR_ERR_MEMORY : st;
+}

@@ -104,6 +104,19 @@ rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem
                           const rr_PlanOptions *opt, int k, const volatile sig_atomic_t *interrupt,
                           rr_PlanResult *r);
 
+/* Reach, then minimize, after a minimizing solve r of start k from its own
+ * guess (not a map guess, which reaches first anyway) ended infeasible or
+ * not reached: the objective's pull can end Ipopt at a point where the
+ * target rows lose rank (the effort drives the amplitude to 0, where no gait
+ * parameter moves the robot). A solve for the target alone (objective none,
+ * plan.ipopt.max_iter) from the same guess, then the polish of
+ * rr__plan_polish. r becomes that plan when it is verified reached (the
+ * failed solve's work and history kept in it, and its message says so);
+ * otherwise r stays, with the work added. */
+rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                                  const rr_PlanOptions *opt, int k,
+                                  const volatile sig_atomic_t *interrupt, rr_PlanResult *r);
+
 /* How many starts a plan may run: plan.starts, or with a map guess up to
  * RR_GUESS_TRIES, those past plan.starts only while no start has reached. */
 int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt);

@@ -97,6 +97,17 @@ grep -q "walked the target" "$WORK/own-path.json" || fail "own path: $(json "$WO
 OWN=$(grep -m1 '"simulations":' "$WORK/own-path.json" | tr -dc '0-9.')
 awk -v n="$OWN" 'BEGIN { exit !(n <= 100) }' || fail "own path: $OWN simulations, wanted at most 100"
 
+# the effort objective's solve from the problem's own gait that ends infeasible
+# (soft joints: the effort drives the amplitude to 0, where the target rows
+# lose rank) is followed by a solve for the target alone, then the polish;
+# before, the plan ended infeasible (exit 3) although the reach reaches
+run 0 -- plan "$SRC/problems/bench/turn-right-45-soft-k1e2.yaml" --set plan.objective=effort \
+  --out "$WORK/fallback.json"
+[ "$(json "$WORK/fallback.json" status)" = reached ] || fail "reach fallback: $(json "$WORK/fallback.json" status)"
+grep -q "ended infeasible, so it reached the target first" "$WORK/fallback.json" \
+  || fail "reach fallback: $(json "$WORK/fallback.json" message)"
+grep -A2 '"objective":' "$WORK/fallback.json" | grep -q '"kind":	"effort"' || fail "reach fallback: not the effort's plan"
+
 # a warm start from that result reaches it again, in fewer iterations
 run 0 -- plan "$P" --warm-start "$R" --out "$WORK/warm.json"
 [ "$(json "$WORK/warm.json" status)" = reached ] || fail "warm start: $(json "$WORK/warm.json" status)"
