@@ -12,9 +12,13 @@
 #include "rr_math.h"
 
 /* the map's integrator tolerances: a guess, not a plan (the chosen gaits
- * are simulated again at plan.rtol, and Ipopt and the verification follow) */
-#define MAP_RTOL 1e-6
-#define MAP_ATOL 1e-8
+ * are simulated again at plan.rtol, and Ipopt and the verification follow).
+ * 1e-4 against 1e-6 (results/BENCHMARKS.md, fourth round): every plan of
+ * problems/far and problems/bench the same, the map's short runs 1.3 to 4
+ * times cheaper (ahead-long-rod9's reach race 1.29e6 RHS evaluations to
+ * 0.73e6) */
+#define MAP_RTOL 1e-4
+#define MAP_ATOL 1e-6
 
 typedef struct Ctx {
   const rr_PlanProblem *prob;
