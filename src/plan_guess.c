@@ -411,13 +411,10 @@ rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_Pla
   if (st == RR_OK && second.status == RR_PLAN_REACHED)
     st = rr__plan_polish(solve, ctx, prob, opt, k, interrupt, &second);
   if (st == RR_OK && second.status == RR_PLAN_REACHED) {
-    char was[96];
-    snprintf(was, sizeof was, "%s", r->status == RR_PLAN_INFEASIBLE ? "infeasible" : "not reached");
     const size_t used = strlen(second.message);
     snprintf(second.message + used, sizeof second.message - used,
-             "; the start's solve with the objective ended %s, so it reached the target first "
-             "(objective none) and minimized from there",
-             was);
+             "; the start's solve with the objective ended infeasible, so it reached the target "
+             "first (objective none) and minimized from there");
     return adopt(r, &second, k) ? RR_OK : RR_ERR_MEMORY;
   }
   int ok = absorb(r, &second, k);

@@ -105,8 +105,8 @@ rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem
                           rr_PlanResult *r);
 
 /* Reach, then minimize, after a minimizing solve r of start k from its own
- * guess (not a map guess, which reaches first anyway) ended infeasible or
- * not reached: the objective's pull can end Ipopt at a point where the
+ * guess (not a map guess, which reaches first anyway) ended in a point of
+ * local infeasibility (RR_PLAN_INFEASIBLE): the objective's pull can end Ipopt at a point where the
  * target rows lose rank (the effort drives the amplitude to 0, where no gait
  * parameter moves the robot). A solve for the target alone (objective none,
  * plan.ipopt.max_iter) from the same guess, then the polish of

@@ -332,10 +332,12 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
   if (rr__plan_reach_first_applies(c->guesses, &aimed, k))
     return rr__plan_reach_first(solve_start, &sc, &aimed, c->opt, k, c->interrupt, r);
   rr_Status st = solve_start(&sc, &aimed, c->opt, k, r);
-  /* a minimizing solve from the start's own guess that missed: reach, then
-   * minimize (plan_guess.c); not for a warm start, whose fallback is this solve */
+  /* a minimizing solve from the start's own guess that ended in a point of
+   * local infeasibility: reach, then minimize (plan_guess.c); not after an
+   * iteration limit or a stop, and not for a warm start, whose fallback is
+   * this solve */
   if (st == RR_OK && c->opt->objective != RR_OBJECTIVE_NONE && !(k == 0 && aimed.warm_params) &&
-      (r->status == RR_PLAN_INFEASIBLE || r->status == RR_PLAN_NOT_REACHED))
+      r->status == RR_PLAN_INFEASIBLE)
     st = rr__plan_reach_fallback(solve_start, &sc, &aimed, c->opt, k, c->interrupt, r);
   return st;
 }
