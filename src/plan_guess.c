@@ -63,13 +63,6 @@ static rr_Status from_map(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                           rr__PlanGuesses *g, rr__MapGait *c, int *n) {
   account(g, map, opt->horizon);
   rr_Status st = RR_OK;
-  if (getenv("RR_ALLEXACT"))
-    for (int i = 0; i < map->n; i++) {
-      rr__MapGait e;
-      double s0 = 0; long r0 = 0; char ee[256];
-      if (rr__gait_map_exact(prob, opt, &map->gaits[i].gait, map->rho, interrupt, &e, &s0, &r0, ee, 256) == RR_OK)
-        fprintf(stderr, "cell %2d (%.3f %.3f %.3f %.3f) pred %.3f exact %.3f\n", i, e.gait.amplitude, e.gait.frequency, e.gait.phase_lag, e.gait.offset, map->gaits[i].gap, e.gap);
-    }
   for (int i = 0; i < RR_GUESS_EXACT && i < map->n && st == RR_OK; i++) {
     char e[256] = "";
     const double before = g->simulations;
@@ -333,7 +326,7 @@ static rr_PlanProblem warm_from(const rr_PlanProblem *prob, const rr_PlanResult 
 static rr_Status land_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                              const rr_PlanOptions *opt, int k,
                              const volatile sig_atomic_t *interrupt, const rr_PlanResult *second,
-                             rr_PlanResult *r, int *done) {
+                             rr_PlanResult *r, int *done, int *minimized) {
   rr_PlanProblem warm = warm_from(prob, second);
   rr_PlanOptions fix;
   rr_SolverOption *fix_items = capped(opt, 0, &fix);
@@ -346,8 +339,10 @@ static rr_Status land_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProb
   if (st == RR_OK && third.status == RR_PLAN_REACHED) {
     *done = 1;
     rr__plan_verified(prob, opt, r, interrupt, "returned gait", NULL, NULL, 0, &st);
-    if (st == RR_OK && !(r->status == RR_PLAN_REACHED && r->objective <= third.objective))
+    if (st == RR_OK && !(r->status == RR_PLAN_REACHED && r->objective <= third.objective)) {
+      if (minimized) *minimized = 1;
       return adopt(r, &third, k) ? RR_OK : RR_ERR_MEMORY;
+    }
   }
   int ok = absorb(r, &third, k);
   rr_plan_result_free(&third);
@@ -368,10 +363,13 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
   return rr__plan_polish(solve, ctx, prob, opt, k, interrupt, r);
 }
 
-rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
-                          const rr_PlanOptions *opt, int k, const volatile sig_atomic_t *interrupt,
-                          rr_PlanResult *r) {
+/* rr__plan_polish; *minimized (when not NULL): r became a minimizing solve's
+ * plan (the polish, or its correction onto the constraints) */
+static rr_Status polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                        const rr_PlanOptions *opt, int k, const volatile sig_atomic_t *interrupt,
+                        rr_PlanResult *r, int *minimized) {
   rr_Status st = RR_OK;
+  if (minimized) *minimized = 0;
   if (r->status == RR_PLAN_REACHED) {
     /* minimize from the feasible gait: a warm start of the same problem */
     rr_PlanProblem warm = warm_from(prob, r);
@@ -385,12 +383,14 @@ rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem
     memset(&second, 0, sizeof second);
     st = solve(ctx, &warm, &polish, 0, &second);
     free(polish_items);
-    if (st == RR_OK && second.status == RR_PLAN_REACHED)
+    if (st == RR_OK && second.status == RR_PLAN_REACHED) {
+      if (minimized) *minimized = 1;
       return adopt(r, &second, k) ? RR_OK : RR_ERR_MEMORY;
+    }
     if (!absorb(r, &second, k) && st == RR_OK) st = RR_ERR_MEMORY;
     int done = 0;
     if (st == RR_OK && opt->newton && second.status == RR_PLAN_NOT_REACHED && second.nnodes > 0)
-      st = land_polish(solve, ctx, prob, opt, k, interrupt, &second, r, &done);
+      st = land_polish(solve, ctx, prob, opt, k, interrupt, &second, r, &done, minimized);
     rr_plan_result_free(&second);
     if (st != RR_OK || done) return st;
   }
@@ -399,24 +399,38 @@ rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem
   return st;
 }
 
+rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
+                          const rr_PlanOptions *opt, int k, const volatile sig_atomic_t *interrupt,
+                          rr_PlanResult *r) {
+  return polish(solve, ctx, prob, opt, k, interrupt, r, NULL);
+}
+
 rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                   const rr_PlanOptions *opt, int k,
                                   const volatile sig_atomic_t *interrupt, rr_PlanResult *r) {
-  rr_PlanOptions reach = *opt;
+  if (interrupt && *interrupt) return RR_OK; /* stopped: the first result stands */
+  rr_PlanOptions reach = *opt, again = *opt;
   reach.objective = RR_OBJECTIVE_NONE;
+  reach.derivative_check = again.derivative_check = 0; /* the first solve checked */
   rr_PlanResult second;
   memset(&second, 0, sizeof second);
   second.jacobian_check = -1;
   rr_Status st = solve(ctx, prob, &reach, k, &second);
+  int minimized = 0;
   if (st == RR_OK && second.status == RR_PLAN_REACHED)
-    st = rr__plan_polish(solve, ctx, prob, opt, k, interrupt, &second);
+    st = polish(solve, ctx, prob, &again, k, interrupt, &second, &minimized);
   if (st == RR_OK && second.status == RR_PLAN_REACHED) {
     const size_t used = strlen(second.message);
     snprintf(second.message + used, sizeof second.message - used,
              "; the start's solve with the objective ended infeasible, so it reached the target "
-             "first (objective none) and minimized from there");
+             "first (objective none)%s",
+             minimized ? " and minimized from there"
+                       : "; minimizing from there found no better verified gait, so this is the "
+                         "reach's gait, its objective verified");
     return adopt(r, &second, k) ? RR_OK : RR_ERR_MEMORY;
   }
+  /* a failure of the second attempt is reported with its own message */
+  if (st != RR_OK) snprintf(r->message, sizeof r->message, "%s", second.message);
   int ok = absorb(r, &second, k);
   rr_plan_result_free(&second);
   return st == RR_OK && !ok ? RR_ERR_MEMORY : st;

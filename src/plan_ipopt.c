@@ -264,7 +264,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   size_t at = strlen(r->message);
   if (newton[0] && at < sizeof r->message)
     snprintf(r->message + at, sizeof r->message - at, "; the %s's Gauss-Newton correction "
-             "did not land (%.200s), so Ipopt solved from it",
+             "did not land (%.200s), so Ipopt took over",
              prob->warm_params ? "warm start" : "initial guess", newton);
   return RR_OK;
 }

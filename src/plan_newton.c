@@ -30,9 +30,14 @@
  * iteration stalls: the start is too far) ends the attempt early.
  *
  * The same correction is the first try of a plan with objective none (the
- * reach race): from the problem's own guess, at most RR_PLAN_REACH_STEPS
- * steps; a feasibility problem needs nothing else, and where the guess is
- * too far Ipopt starts from the guess as before. */
+ * reach race): from the problem's own guess, as the first stage of the path
+ * of targets (plan_homotopy.c, at most RR_PLAN_PATH_STEPS steps in all) when
+ * the gait-cycle map is not used, else plainly (at most RR_PLAN_REACH_STEPS);
+ * a feasibility problem needs nothing else, and where the guess is too far
+ * Ipopt takes over (from the path's last stage when that got at least
+ * RR_PLAN_HALFWAY of the way, else from the guess). A variable on a bound
+ * whose step would leave it is held there (at most MAX_HELD_PASSES times the
+ * step is computed again). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -253,11 +258,20 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   *st = path ? rr__plan_homotopy(sh, rho, tol, maxit,
                                  keep == RR_PLAN_KEEP_HALFWAY ? RR_PLAN_HALFWAY : 0.0, z, &nw)
                       : rr__plan_newton(sh, tol, maxit, z, &nw);
+  int moved = 0;
   if (*st == RR_OK && !nw.converged && nw.iterations > 0 &&
-      (keep == RR_PLAN_KEEP_BEST || (keep == RR_PLAN_KEEP_HALFWAY && path && nw.lambda >= RR_PLAN_HALFWAY)))
+      (keep == RR_PLAN_KEEP_BEST || (keep == RR_PLAN_KEEP_HALFWAY && path && nw.lambda >= RR_PLAN_HALFWAY))) {
     memcpy(z0, z, (size_t)n * sizeof(double)); /* the full solve from the best iterate */
+    moved = 1;
+  }
   if (*st != RR_OK || !nw.converged) {
-    snprintf(why, whylen, "%s", *st != RR_OK ? rr_status_str(*st) : nw.why);
+    if (*st != RR_OK) snprintf(why, whylen, "%s", rr_status_str(*st));
+    else if (moved && path)
+      snprintf(why, whylen, "%.200s; from its last stage, %.0f%% of the way", nw.why, 100 * nw.lambda);
+    else if (moved)
+      snprintf(why, whylen, "%.200s; from its best iterate", nw.why);
+    else
+      snprintf(why, whylen, "%s", nw.why);
     free(z);
     return 0;
   }
