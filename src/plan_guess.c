@@ -310,6 +310,14 @@ static int absorb(rr_PlanResult *r, rr_PlanResult *lost, int k) {
   return ok;
 }
 
+/* a later solve that lost: its work and history onto r, then freed; st, or
+ * RR_ERR_MEMORY when the history could not grow */
+static rr_Status absorb_lost(rr_PlanResult *r, rr_PlanResult *lost, int k, rr_Status st) {
+  int ok = absorb(r, lost, k);
+  rr_plan_result_free(lost);
+  return st == RR_OK && !ok ? RR_ERR_MEMORY : st;
+}
+
 /* prob warm-started from res's gait */
 static rr_PlanProblem warm_from(const rr_PlanProblem *prob, const rr_PlanResult *res) {
   rr_PlanProblem warm = *prob;
@@ -344,9 +352,7 @@ static rr_Status land_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProb
       return adopt(r, &third, k) ? RR_OK : RR_ERR_MEMORY;
     }
   }
-  int ok = absorb(r, &third, k);
-  rr_plan_result_free(&third);
-  return st == RR_OK && !ok ? RR_ERR_MEMORY : st;
+  return absorb_lost(r, &third, k, st);
 }
 
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
@@ -431,7 +437,5 @@ rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_Pla
   }
   /* a failure of the second attempt is reported with its own message */
   if (st != RR_OK) snprintf(r->message, sizeof r->message, "%s", second.message);
-  int ok = absorb(r, &second, k);
-  rr_plan_result_free(&second);
-  return st == RR_OK && !ok ? RR_ERR_MEMORY : st;
+  return absorb_lost(r, &second, k, st);
 }

@@ -55,7 +55,8 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
   const int n = rr_shooting_nvar(sh), m = rr_shooting_ncon(sh);
   double *g = malloc((size_t)m * sizeof(double)), *zc = malloc((size_t)n * sizeof(double));
   double *gl = malloc((size_t)(2 * m + 2 * n) * sizeof(double));
-  double *jac = malloc((size_t)rr_shooting_nnz(sh) * sizeof(double) + 1);
+  const int nnz = rr_shooting_nnz(sh);
+  double *jac = malloc((size_t)(nnz > 0 ? nnz : 1) * sizeof(double));
   if (!g || !zc || !gl || !jac) {
     free(g), free(zc), free(gl), free(jac);
     return RR_ERR_MEMORY;
