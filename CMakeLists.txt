@@ -96,6 +96,7 @@ add_library(rootless
   src/shooting.c
   src/shooting_lift.c
   src/shooting_abs.c
+  src/shooting_condense.c
   src/solve_ipopt.c
   src/solve_nlopt.c
   src/gait_map.c

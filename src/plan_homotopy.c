@@ -67,8 +67,9 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
   for (int a = 0; a < nt; a++) p1[comp[a]] = gl[first + a];
   /* where the start ends: the path's origin, from a sensitivity run (the
    * first stage's first Gauss-Newton step needs it at z, and the
-   * transcription keeps it: no run of its own) */
-  rr_Status st = rr_shooting_jacobian(sh, z, jac);
+   * transcription keeps it: no run of its own); condensed steps use no
+   * sparse Jacobian, so there the values alone */
+  rr_Status st = rr_shooting_condensable(sh) ? RR_OK : rr_shooting_jacobian(sh, z, jac);
   if (st == RR_OK) st = rr_shooting_constraints(sh, z, g);
   if (st != RR_OK) {
     snprintf(out->why, sizeof out->why, "the start's run failed: %.200s", rr_shooting_error(sh));

@@ -37,7 +37,22 @@
  * Ipopt takes over (from the path's last stage when that got at least
  * RR_PLAN_HALFWAY of the way, else from the guess). A variable on a bound
  * whose step would leave it is held there (at most MAX_HELD_PASSES times the
- * step is computed again). */
+ * step is computed again).
+ *
+ * With multiple shooting the steps are condensed where that pays
+ * (rr_shooting_condensed, shooting.h): the node states move with the
+ * linearized continuity rows, d s_i = a_i + M_i d gait, and the step is the
+ * minimum-norm one in the gait variables alone for the other rows'
+ * condensed linearization, gc + Jc d gait. A step costs ngait + 1
+ * directional sensitivities per segment instead of nx + the local gait's,
+ * and the node states are not simulated but stepped (lifted Newton: the
+ * shipped forward and turn plans land in single shooting's 3 to 4 steps at
+ * every segment count). A step is then judged by the condensed rows (the
+ * pose the linearization predicts once the continuity residuals are carried
+ * to the end), not by the raw continuity residuals: those mix joint rates
+ * with metres, and rejected the turn's first full step at every segment
+ * count, a step after which it converges. Convergence still needs every
+ * row, continuity too, within tol. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,9 +92,13 @@ static double violation(int m, const double *g, const double *gl, const double *
 
 typedef struct Work {
   int n, m, nnz;
+  int nc;        /* the step's columns: n, or the gait's when condensed */
+  int cond;      /* condensed multiple shooting (shooting.h) */
+  int ncont;     /* continuity rows (first in g): eliminated when condensed */
   double *zl, *zu, *gl, *gu, *g, *D2, *D2h;
   int *row, *col, *rows, *map;
   double *vals, *resid, *Jr, *A, *L, *dz, *ztry, *y;
+  double *gc, *Jc, *za, *dza; /* condensed: the linearization, the step in absolute z */
 } Work;
 
 static void work_free(Work *w) {
@@ -92,9 +111,16 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   w->n = rr_shooting_nvar(sh);
   w->m = rr_shooting_ncon(sh);
   w->nnz = rr_shooting_nnz(sh);
-  const size_t n = (size_t)w->n, m = (size_t)w->m, nnz = (size_t)w->nnz;
+  w->cond = rr_shooting_condensable(sh);
+  w->nc = w->cond ? rr_shooting_ngait(sh) : w->n;
+  int first, comp[3];
+  rr_shooting_terminal(sh, &first, comp);
+  w->ncont = first;
+  const size_t n = (size_t)w->n, m = (size_t)w->m, nnz = (size_t)w->nnz, nc = (size_t)w->nc;
+  const size_t ncond = w->cond ? m + m * nc + 2 * n : 0;
   /* one block of doubles, one of ints */
-  w->zl = malloc((2 * n + 3 * m + 2 * n + nnz + m + m * n + 2 * m * m + 2 * n + m) * sizeof(double));
+  w->zl = malloc((2 * n + 3 * m + 2 * n + nnz + m + m * n + 2 * m * m + 2 * n + m + ncond) *
+                 sizeof(double));
   w->row = malloc((2 * nnz + 2 * m + 1) * sizeof(int));
   if (!w->zl || !w->row) {
     work_free(w);
@@ -108,12 +134,18 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   w->D2h = w->D2 + n;
   w->vals = w->D2h + n;
   w->resid = w->vals + nnz;
-  w->Jr = w->resid + m;      /* (nr x n) the step's rows of J */
+  w->Jr = w->resid + m;      /* (nr x nc) the step's rows of J */
   w->A = w->Jr + m * n;      /* (nr x nr) */
   w->L = w->A + m * m;
   w->dz = w->L + m * m;
   w->ztry = w->dz + n;
   w->y = w->ztry + n;
+  if (w->cond) {
+    w->gc = w->y + m;
+    w->Jc = w->gc + m;
+    w->za = w->Jc + m * nc;
+    w->dza = w->za + n;
+  }
   w->col = w->row + nnz;
   w->rows = w->col + nnz;
   w->map = w->rows + m; /* row of g -> row of the step, -1 when out */
@@ -129,7 +161,7 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
 /* the minimum-norm step dz for the nr rows with the scaling D2h (J
  * evaluated at the iterate); 0, or -1 when J D^2 J^T cannot be factored */
 static int step_scaled(Work *w, int nr) {
-  const int n = w->n;
+  const int n = w->nc;
   const double *D2 = w->D2h;
   double trace = 0;
   for (int a = 0; a < nr; a++)
@@ -159,14 +191,20 @@ static int step_scaled(Work *w, int nr) {
  * none would (clipping such a step to the bound instead would keep only
  * part of a step that no longer meets the linearized rows: a warm start
  * whose neighbour's gait is at omega's lower bound did not land). 0, or -1
- * when J D^2 J^T cannot be factored. */
+ * when J D^2 J^T cannot be factored. Condensed, the columns are the gait
+ * variables and the rows their condensed linearization. */
 static int step(Work *w, int nr, const double *z) {
-  const int n = w->n;
-  for (int i = 0; i < w->m; i++) w->map[i] = -1;
-  for (int k = 0; k < nr; k++) w->map[w->rows[k]] = k;
+  const int n = w->nc;
   memset(w->Jr, 0, (size_t)nr * (size_t)n * sizeof(double));
-  for (int k = 0; k < w->nnz; k++)
-    if (w->map[w->row[k]] >= 0) w->Jr[(size_t)w->map[w->row[k]] * n + w->col[k]] += w->vals[k];
+  if (w->cond) {
+    for (int k = 0; k < nr; k++)
+      memcpy(w->Jr + (size_t)k * n, w->Jc + (size_t)w->rows[k] * n, (size_t)n * sizeof(double));
+  } else {
+    for (int i = 0; i < w->m; i++) w->map[i] = -1;
+    for (int k = 0; k < nr; k++) w->map[w->rows[k]] = k;
+    for (int k = 0; k < w->nnz; k++)
+      if (w->map[w->row[k]] >= 0) w->Jr[(size_t)w->map[w->row[k]] * n + w->col[k]] += w->vals[k];
+  }
   memcpy(w->D2h, w->D2, (size_t)n * sizeof(double));
   for (int pass = 0; pass <= MAX_HELD_PASSES; pass++) {
     if (step_scaled(w, nr) != 0) return -1;
@@ -181,6 +219,19 @@ static int step(Work *w, int nr, const double *z) {
   return 0;
 }
 
+/* z = the step's start ztry + f dz, the variables clipped to their bounds;
+ * condensed, in absolute variables along dza (the node states moved by the
+ * linearized continuity rows), the gait clipped */
+static void take_step(Work *w, rr_Shooting *sh, double f, double *z) {
+  if (!w->cond) {
+    for (int j = 0; j < w->n; j++) z[j] = fmin(fmax(w->ztry[j] + f * w->dz[j], w->zl[j]), w->zu[j]);
+    return;
+  }
+  for (int j = 0; j < w->n; j++) z[j] = w->za[j] + f * w->dza[j];
+  for (int j = 0; j < w->nc; j++) z[j] = fmin(fmax(z[j], w->zl[j]), w->zu[j]);
+  rr_shooting_from_abs(sh, z, z);
+}
+
 rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out) {
   memset(out, 0, sizeof *out);
   out->violation = HUGE_VAL;
@@ -191,16 +242,27 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
   double before = HUGE_VAL, f = 1.0;
   for (;;) {
     /* the Jacobian first: the values at z come with the sensitivity run */
-    st = rr_shooting_jacobian(sh, z, w.vals);
-    if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
+    if (w.cond) {
+      st = rr_shooting_condensed(sh, z, w.g, w.gc, w.Jc);
+    } else {
+      st = rr_shooting_jacobian(sh, z, w.vals);
+      if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
+    }
     double v = st == RR_OK ? violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr) : HUGE_VAL;
+    double merit = v;
+    if (st == RR_OK && w.cond) {
+      /* the step's rows: the condensed ones, continuity eliminated */
+      merit = violation(w.m - w.ncont, w.gc + w.ncont, w.gl + w.ncont, w.gu + w.ncont, w.rows,
+                        w.resid, &nr);
+      for (int k = 0; k < nr; k++) w.rows[k] += w.ncont;
+    }
     if (st == RR_ERR_INTERRUPTED) break;
     if (v <= tol) {
       out->violation = v;
       out->converged = 1;
       break;
     }
-    if (out->iterations > 0 && !(v < before)) {
+    if (out->iterations > 0 && !(merit < before)) {
       /* the last step did not lower the violation: back along it */
       if (halvings == MAX_HALVINGS) {
         memcpy(z, w.ztry, (size_t)w.n * sizeof(double)); /* back to the best iterate */
@@ -211,20 +273,21 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       }
       halvings++;
       f *= 0.5;
-      for (int j = 0; j < w.n; j++) z[j] = fmin(fmax(w.ztry[j] + f * w.dz[j], w.zl[j]), w.zu[j]);
+      take_step(&w, sh, f, z);
       continue;
     }
     if (st != RR_OK) {
       snprintf(out->why, sizeof out->why, "a sensitivity run failed: %.200s", rr_shooting_error(sh));
       break;
     }
-    if (out->iterations >= 2 && v > SLOW * before) {
+    if (out->iterations >= 2 && merit > SLOW * before) {
       out->violation = v;
       snprintf(out->why, sizeof out->why, "converging slowly: step %d left %.3g of the violation %.3g",
-               out->iterations, v / before, before);
+               out->iterations, merit / before, before);
       break;
     }
-    out->violation = before = v;
+    out->violation = v;
+    before = merit;
     if (out->iterations == maxit) {
       snprintf(out->why, sizeof out->why, "%d steps left a violation of %.3g (wanted %.3g)", maxit, v, tol);
       break;
@@ -238,7 +301,11 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
     halvings = 0;
     f = 1.0;
     memcpy(w.ztry, z, (size_t)w.n * sizeof(double)); /* the point the step starts from */
-    for (int j = 0; j < w.n; j++) z[j] = fmin(fmax(w.ztry[j] + w.dz[j], w.zl[j]), w.zu[j]);
+    if (w.cond) {
+      rr_shooting_to_abs(sh, z, w.za);
+      rr_shooting_condensed_step(sh, w.dz, w.dza);
+    }
+    take_step(&w, sh, 1.0, z);
   }
   work_free(&w);
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;

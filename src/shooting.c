@@ -138,6 +138,16 @@ rr_Shooting *rr_shooting_create(const rr_PlanProblem *prob, const rr_PlanOptions
   }
   sh->nnz0 = sh->nnz = rr__shooting_nnz_abs(sh);
   if (sh->lift && !rr__shooting_lift_create(sh)) goto oom;
+  sh->condense = rr__shooting_condense_choice(sh);
+  if (sh->condense) {
+    const size_t q = (size_t)sh->is0 + 1;
+    sh->cW = malloc(((size_t)(sh->S + 1) * q * nx + q * ml + 2 * q * nx) * sizeof(double));
+    sh->cact = malloc(q * sizeof(int));
+    if (!sh->cW || !sh->cact) goto oom;
+    sh->cdp = sh->cW + (size_t)(sh->S + 1) * q * nx;
+    sh->cS0 = sh->cdp + q * ml;
+    sh->cSo = sh->cS0 + q * nx;
+  }
   if (sh->differences) { /* the baseline's scratch: the structure, two constraint vectors */
     sh->drow = malloc(2 * (size_t)(sh->nnz > 0 ? sh->nnz : 1) * sizeof(int));
     sh->gd = malloc(2 * (size_t)(sh->ncon > 0 ? sh->ncon : 1) * sizeof(double));
@@ -180,6 +190,8 @@ void rr_shooting_destroy(rr_Shooting *sh) {
   free(sh->prod_src);
   free(sh->wk);
   free(sh->gpw);
+  free(sh->cW);
+  free(sh->cact);
   free(sh);
 }
 

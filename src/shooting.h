@@ -83,6 +83,35 @@ int rr_shooting_terminal(const rr_Shooting *sh, int *first, int comp[3]);
  * ignored): the terminal rows' bounds from now on. */
 void rr_shooting_set_target(rr_Shooting *sh, const double pose[3]);
 
+/* Condensing (shooting_condense.c), for a Newton method on the constraints
+ * that keeps the node states as variables without paying their
+ * sensitivities: the continuity rows' linearization, solved forward from
+ * node to node, gives every node state's step as an affine function of the
+ * gait variables' step,
+ *   d s_i = a_i + M_i d gait,  a_{i+1} = c_i + A_i a_i,  M_{i+1} = A_i M_i + B_i
+ * (c_i the continuity residual, A_i and B_i segment i's end sensitivities to
+ * its start state and to the gait; M_0 = d x0 / d gait, a_0 = 0), which
+ * ngait + 1 directional sensitivities per segment carry (single shooting
+ * takes ngait, the sparse Jacobian nx + the local gait's); every other row is
+ * then linear in d gait alone. 1 with multiple shooting, a fixed horizon and
+ * sensitivities, where that is fewer directions than the sparse Jacobian's
+ * (a constant gait; not a schedule of many segments, whose later segments
+ * carry every earlier node's); 0 otherwise. */
+int rr_shooting_condensable(const rr_Shooting *sh);
+/* At z: the constraints g (ncon), and every row's condensed linearization,
+ * row r at the step of d gait ~ gc[r] + Jc[r] . d gait (Jc: ncon x ngait,
+ * row-major; the continuity rows, eliminated, hold 0). One pass over the
+ * segments in turn. RR_OK or the integration failure (rr_shooting_error). */
+rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, double *gc,
+                                double *Jc);
+/* The step in absolute variables (nvar: the gait's, then each node state's
+ * a_i + M_i d gait) for d gait (ngait), from the last rr_shooting_condensed. */
+void rr_shooting_condensed_step(const rr_Shooting *sh, const double *dgait, double *dza);
+/* z in absolute variables (the node joints not lifted), and back (za and z
+ * may be the same array). */
+void rr_shooting_to_abs(rr_Shooting *sh, const double *z, double *za);
+void rr_shooting_from_abs(rr_Shooting *sh, const double *za, double *z);
+
 void rr_shooting_work(const rr_Shooting *sh, rr_ShootingWork *w);
 const char *rr_shooting_error(const rr_Shooting *sh);
 

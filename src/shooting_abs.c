@@ -47,8 +47,8 @@ void rr__shooting_seg_gait(rr_Shooting *sh, int i, const double *z) {
 
 /* --- the initial state and its gait derivatives -------------------------------- */
 
-static rr_Status initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, double *dydp,
-                               int npl) {
+rr_Status rr__shooting_initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, double *dydp,
+                                     int npl) {
   char err[256];
   const int nx = sh->nx, n = sh->n, nj = sh->nj;
   rr_Status st = rr_initial_state_data(sh->m, sh->d, g, 0.0, sh->prob.head,
@@ -96,30 +96,21 @@ static rr_Status initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, dou
 
 /* --- segment integration -------------------------------------------------------- */
 
-static void run_segment(rr_Shooting *sh, int i, int tid, int sens) {
+/* Segment i from its ystart under its gait on thread tid, with ns
+ * sensitivity directions seeded by S0 (ns x nx) and dp (ns x npl), their
+ * end values into Sout (and the quadratures' into dq, may be NULL). */
+void rr__shooting_integrate(rr_Shooting *sh, int i, int tid, int ns, const double *S0,
+                            const double *dp, double *Sout, double *dq) {
   Segment *g = &sh->seg[i];
   Thread *th = &sh->th[tid];
-  const int nx = sh->nx, npl = g->npl;
   rr_SimStats st0;
-  int ns = 0;
   g->status = RR_OK;
   g->err[0] = '\0';
-  if (sens) {
-    ns = i == 0 ? npl : nx + npl;
-    memset(th->S0, 0, (size_t)(ns * nx) * sizeof(double));
-    memset(th->dp, 0, (size_t)(ns * npl) * sizeof(double));
-    if (i == 0) {
-      memcpy(th->S0, sh->x0dp, (size_t)(npl * nx) * sizeof(double));
-    } else {
-      for (int k = 0; k < nx; k++) th->S0[k * nx + k] = 1.0;
-    }
-    for (int l = 0; l < npl; l++) th->dp[(ns - npl + l) * npl + l] = 1.0;
-  }
-  rr_Status st = rr_sim_set_sensitivities(th->sim, ns, th->S0, th->dp, npl, sh->opt.sens_errcon);
+  rr_Status st = rr_sim_set_sensitivities(th->sim, ns, S0, dp, g->npl, sh->opt.sens_errcon);
   if (st == RR_OK) st = rr_sim_reset(th->sim, g->t0, g->ystart, &g->gait);
   if (st == RR_OK) st = rr_sim_advance(th->sim, g->t1, g->yend);
-  if (st == RR_OK && sens) st = rr_sim_get_sensitivities(th->sim, g->S);
-  if (st == RR_OK && sh->quads) st = rr_sim_quadratures(th->sim, g->q, sens ? g->dq : NULL);
+  if (st == RR_OK && ns > 0) st = rr_sim_get_sensitivities(th->sim, Sout);
+  if (st == RR_OK && sh->quads) st = rr_sim_quadratures(th->sim, g->q, ns > 0 ? dq : NULL);
   if (st == RR_OK && sh->time_free) {
     st = rr_sim_rhs(th->sim, &g->gait, g->t1, g->yend, g->fend);
     if (st == RR_OK && i > 0) st = rr_sim_rhs(th->sim, &g->gait, g->t0, g->ystart, g->fstart);
@@ -133,6 +124,27 @@ static void run_segment(rr_Shooting *sh, int i, int tid, int sens) {
   g->rhs = st0.rhs_evals + st0.tangent_evals;
 }
 
+/* segment i with the transcription's own directions: its start state's
+ * (none for the first, whose start is x0(gait)) and its local parameters' */
+static void run_segment(rr_Shooting *sh, int i, int tid, int sens) {
+  Segment *g = &sh->seg[i];
+  Thread *th = &sh->th[tid];
+  const int nx = sh->nx, npl = g->npl;
+  int ns = 0;
+  if (sens) {
+    ns = i == 0 ? npl : nx + npl;
+    memset(th->S0, 0, (size_t)(ns * nx) * sizeof(double));
+    memset(th->dp, 0, (size_t)(ns * npl) * sizeof(double));
+    if (i == 0) {
+      memcpy(th->S0, sh->x0dp, (size_t)(npl * nx) * sizeof(double));
+    } else {
+      for (int k = 0; k < nx; k++) th->S0[k * nx + k] = 1.0;
+    }
+    for (int l = 0; l < npl; l++) th->dp[(ns - npl + l) * npl + l] = 1.0;
+  }
+  rr__shooting_integrate(sh, i, tid, ns, th->S0, th->dp, g->S, g->dq);
+}
+
 static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
   if (sh->level >= level && memcmp(sh->zc, z, (size_t)sh->nvar * sizeof(double)) == 0)
     return sh->status;
@@ -140,7 +152,7 @@ static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
     rr__shooting_seg_gait(sh, i, z);
     if (i > 0) memcpy(sh->seg[i].ystart, z + state_var(sh, i), (size_t)sh->nx * sizeof(double));
   }
-  sh->status = initial_state(sh, &sh->seg[0].gait, sh->seg[0].ystart,
+  sh->status = rr__shooting_initial_state(sh, &sh->seg[0].gait, sh->seg[0].ystart,
                              level >= 2 ? sh->x0dp : NULL, sh->seg[0].npl);
   if (sh->status == RR_OK) {
     int sens = level >= 2;
@@ -176,8 +188,8 @@ static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
 /* The target point's pose at the end state sS (under the last segment's gait)
  * and, when J is not NULL, its derivatives with respect to sS (3 x nx) and
  * to the last segment's local parameters Jp (3 x npl; prescribed drive). */
-static rr_Status terminal_pose(rr_Shooting *sh, const double *z, const double *sS, double out[3],
-                               double *J, double *Jp) {
+rr_Status rr__shooting_terminal_pose(rr_Shooting *sh, const double *z, const double *sS,
+                                     double out[3], double *J, double *Jp) {
   const rr_Model *m = sh->m;
   const int nx = sh->nx, n = sh->n, nj = sh->nj;
   const Segment *last = &sh->seg[sh->S - 1];
@@ -360,7 +372,7 @@ rr_Status rr__shooting_constraints_abs(rr_Shooting *sh, const double *z, double 
   }
   const double *yend = sh->seg[S - 1].yend;
   double pose[3];
-  if ((st = terminal_pose(sh, z, yend, pose, NULL, NULL)) != RR_OK) return st;
+  if ((st = rr__shooting_terminal_pose(sh, z, yend, pose, NULL, NULL)) != RR_OK) return st;
   for (int a = 0; a < sh->nterm; a++) g[sh->r_term + a] = pose[sh->term[a]];
   double h = horizon(sh, z) / S;
   for (int i = 0; sh->schedule && !sh->single && i < S; i++) {
@@ -389,9 +401,16 @@ typedef struct Emit {
   int *row, *col;
   double *val;
   int k;
+  const rr_Condense *cond; /* condensing (rr__shooting_condense_rows), or NULL */
 } Emit;
 
+static void condense(const rr_Shooting *sh, const rr_Condense *cd, int r, int c, double v);
+
 static void emit(Emit *e, int r, int c, double v) {
+  if (e->cond) {
+    condense(e->cond->sh, e->cond, r, c, v);
+    return;
+  }
   if (e->row) {
     e->row[e->k] = r;
     e->col[e->k] = c;
@@ -417,6 +436,12 @@ static void emit_end_row(rr_Shooting *sh, Emit *e, int r, const double *c, const
   const int nx = sh->nx, S = sh->S;
   const Segment *g = &sh->seg[S - 1];
   const int nsx = S == 1 ? 0 : nx, values = e->val != NULL;
+  if (e->cond) { /* on the end state itself, and the gait directly */
+    for (int k = 0; k < nx; k++) emit(e, r, sh->nvar + k, c[k]);
+    for (int l = 0; cp && l < g->npl; l++)
+      if (g->map[l] >= 0) emit(e, r, g->map[l], cp[l]);
+    return;
+  }
   for (int l = 0; l < g->npl; l++) {
     if (g->map[l] < 0) continue;
     double v = cp ? cp[l] : 0;
@@ -437,7 +462,7 @@ static void emit_end_row(rr_Shooting *sh, Emit *e, int r, const double *c, const
 
 static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   const int nx = sh->nx, S = sh->S, n = sh->n, nj = sh->nj;
-  const int values = e->val != NULL;
+  const int values = e->val != NULL || e->cond != NULL;
   rr_Status st = RR_OK;
   double T = values && z ? horizon(sh, z) : sh->opt.horizon;
   const Segment *last = &sh->seg[S - 1];
@@ -448,8 +473,9 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   double *ref = dref + 2 * nj * ml;
   (void)n;
 
-  /* continuity: d y_end / d (gait, s_i), -I on s_{i+1}, d / dT */
-  for (int i = 0; i + 1 < S; i++) {
+  /* continuity: d y_end / d (gait, s_i), -I on s_{i+1}, d / dT (condensing
+   * eliminates these rows) */
+  for (int i = 0; i + 1 < S && !e->cond; i++) {
     const Segment *g = &sh->seg[i];
     int r0 = i * nx, nsx = i == 0 ? 0 : nx;
     for (int l = 0; l < g->npl; l++) {
@@ -466,7 +492,7 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   double pose[3];
   memset(J, 0, (size_t)(3 * nx) * sizeof(double));
   memset(Jp, 0, (size_t)(3 * ml) * sizeof(double));
-  if (values) st = terminal_pose(sh, z, last->yend, pose, J, Jp);
+  if (values) st = rr__shooting_terminal_pose(sh, z, last->yend, pose, J, Jp);
   int prescribed_com = !sh->compliant && sh->prob.target.point == RR_TARGET_COM;
   for (int a = 0; a < sh->nterm; a++)
     emit_end_row(sh, e, sh->r_term + a, J + sh->term[a] * nx,
@@ -527,21 +553,44 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   return st;
 }
 
+/* One row entry v = d g_r / d (column c) condensed: a column of z (a
+ * gait variable, or node state s_i's component), or nvar + k for the end
+ * state's component k. */
+static void condense(const rr_Shooting *sh, const rr_Condense *cd, int r, int c, double v) {
+  const int nx = sh->nx, ng = cd->ngait, q = ng + 1;
+  double *Jr = cd->Jc + (size_t)r * ng;
+  if (c < ng) {
+    Jr[c] += v;
+    return;
+  }
+  int node, k;
+  if (c >= sh->nvar) node = sh->S, k = c - sh->nvar;
+  else node = (c - sh->is0) / nx + 1, k = (c - sh->is0) % nx;
+  const double *W = cd->W + (size_t)node * q * nx;
+  for (int l = 0; l < ng; l++) Jr[l] += v * W[l * nx + k];
+  cd->gc[r] += v * W[ng * nx + k];
+}
+
+rr_Status rr__shooting_condense_rows(rr_Shooting *sh, const double *z, const rr_Condense *cd) {
+  Emit e = {NULL, NULL, NULL, 0, cd};
+  return jacobian_walk(sh, z, &e);
+}
+
 int rr__shooting_nnz_abs(rr_Shooting *sh) {
-  Emit e = {NULL, NULL, NULL, 0};
+  Emit e = {NULL, NULL, NULL, 0, NULL};
   jacobian_walk(sh, NULL, &e);
   return e.k;
 }
 
 void rr__shooting_structure_abs(rr_Shooting *sh, int *row, int *col) {
-  Emit e = {row, col, NULL, 0};
+  Emit e = {row, col, NULL, 0, NULL};
   jacobian_walk(sh, NULL, &e);
 }
 
 rr_Status rr__shooting_jacobian_abs(rr_Shooting *sh, const double *z, double *values) {
   rr_Status st = evaluate(sh, z, 2);
   if (st != RR_OK) return st;
-  Emit e = {NULL, NULL, values, 0};
+  Emit e = {NULL, NULL, values, 0, NULL};
   return jacobian_walk(sh, z, &e);
 }
 
@@ -578,7 +627,7 @@ rr_Status rr__shooting_guess_abs(rr_Shooting *sh, const rr_GaitParams *params, i
   /* node states from one simulation of the guess */
   double *y = malloc((size_t)nx * sizeof(double));
   rr_Sim *sim = sh->th[0].sim;
-  rr_Status st = y ? initial_state(sh, &g, y, NULL, 0) : RR_ERR_MEMORY;
+  rr_Status st = y ? rr__shooting_initial_state(sh, &g, y, NULL, 0) : RR_ERR_MEMORY;
   if (st == RR_OK) st = rr_sim_set_sensitivities(sim, 0, NULL, NULL, 0, 0);
   if (st == RR_OK) st = rr_sim_reset(sim, 0.0, y, &g);
   for (int i = 1; i < S && st == RR_OK; i++) {

@@ -83,7 +83,22 @@ struct rr_Shooting {
   double *wk, *wk_walk, *wk_pose;
   double *lw;              /* (2 nj + 2 nj maxl) the lift's reference scratch, in that block */
   rr_GaitParams *gpw;      /* (max(K, 2)) perturbed gait nodes of the initial state */
+  /* condensing (shooting_condense.c): q = ngait + 1 directions per node */
+  int condense;            /* rr__shooting_condense_choice, at creation */
+  double *cW;              /* ((S + 1) x q x nx) node i's d s_i / d gait and a_i; the end's */
+  double *cdp;             /* (q x maxl) a segment's parameter seeds */
+  double *cS0, *cSo;       /* (q x nx each) its packed state seeds and results */
+  int *cact;               /* (q) the directions packed */
 };
+
+/* The rows of a condensed linearization (shooting_condense.c): W the node
+ * directions (as cW), Jc (ncon x ngait) and gc (ncon) accumulated into. */
+typedef struct rr_Condense {
+  const rr_Shooting *sh;
+  const double *W;
+  int ngait;
+  double *Jc, *gc;
+} rr_Condense;
 
 /* the layout of z (shooting.h) */
 
@@ -115,6 +130,26 @@ void rr__shooting_structure_abs(rr_Shooting *sh, int *row, int *col);
 rr_Status rr__shooting_jacobian_abs(rr_Shooting *sh, const double *z, double *values);
 rr_Status rr__shooting_guess_abs(rr_Shooting *sh, const rr_GaitParams *params, int nnodes,
                                  double T, double *z);
+
+/* Segment i from its ystart on thread tid with ns sensitivity directions
+ * seeded by S0 (ns x nx) and dp (ns x npl); their end values into Sout, the
+ * quadratures' into dq (may be NULL); failures in the segment's status. */
+void rr__shooting_integrate(rr_Shooting *sh, int i, int tid, int ns, const double *S0,
+                            const double *dp, double *Sout, double *dq);
+/* The initial state x0 of gait g into y, and with dydp its derivatives by
+ * the npl local parameters (npl x nx). */
+rr_Status rr__shooting_initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, double *dydp,
+                                     int npl);
+/* The target point's pose at the end state sS, with J (3 x nx) and Jp
+ * (3 x npl of the last segment) its derivatives when not NULL. */
+rr_Status rr__shooting_terminal_pose(rr_Shooting *sh, const double *z, const double *sS,
+                                     double out[3], double *J, double *Jp);
+/* Whether condensing sh pays (at creation: the segments laid out). */
+int rr__shooting_condense_choice(const rr_Shooting *sh);
+/* Every row but continuity's, differentiated in z and the end state as it
+ * stands (not through the segments), condensed into cd (z absolute, the
+ * segments evaluated there). */
+rr_Status rr__shooting_condense_rows(rr_Shooting *sh, const double *z, const rr_Condense *cd);
 
 /* The lift (shooting_lift.c), used by the public face when sh->lift. */
 int rr__shooting_lift_create(rr_Shooting *sh); /* the lifted structure; 0 when out of memory */

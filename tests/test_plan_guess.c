@@ -334,6 +334,109 @@ static void test_reach_runs_no_quadratures(void **state) {
   rr_model_destroy(m);
 }
 
+/* The condensed linearization (rr_shooting_condensed) against central
+ * differences of the transcription along the step it describes, from a
+ * point off the continuity rows (node states and gait perturbed): along
+ * dz(d gait) = (d gait, a_i + M_i d gait) in absolute variables, every row
+ * but continuity's moves at rate gc + Jc . d gait - g, and the continuity
+ * rows at -g (the step meets their linearization). Then it costs fewer RHS
+ * evaluations than the sparse Jacobian at the same point. Every variant
+ * condensing serves: lifted compliant joints with torque rows, a prescribed
+ * drive with a centre-of-mass target, a schedule of 3 segments. */
+static void check_condensed(rr_PlanProblem *p, rr_PlanOptions *o, const char *what) {
+  char err[256];
+  o->rtol = 1e-11;
+  o->atol = 1e-13;
+  rr_Shooting *sh = rr_shooting_create(p, o, 1, err, sizeof err);
+  assert_non_null(sh);
+  assert_true(rr_shooting_condensable(sh));
+  const int n = rr_shooting_nvar(sh), mc = rr_shooting_ncon(sh), ng = rr_shooting_ngait(sh);
+  const int nnz = rr_shooting_nnz(sh);
+  double *z = malloc((size_t)(5 * n + 5 * mc + mc * ng + ng + nnz) * sizeof(double));
+  double *za = z + n, *dza = za + n, *zp = dza + n, *zm = zp + n, *g = zm + n, *gc = g + mc;
+  double *gp = gc + mc, *gm = gp + mc, *d = gm + mc, *Jc = d + mc, *dg = Jc + (size_t)mc * ng;
+  double *jac = dg + ng;
+  assert_int_equal(rr_shooting_guess(sh, &p->gait, 1, o->horizon, z), RR_OK);
+  for (int j = ng; j < n; j++) z[j] += 1e-3 * sin(1.0 + j); /* off the continuity rows */
+  for (int j = 0; j < ng; j++) {
+    z[j] += 0.01 * cos(j);
+    dg[j] = 0.02 * sin(2.0 + j);
+  }
+  assert_int_equal(rr_shooting_condensed(sh, z, g, gc, Jc), RR_OK);
+  rr_shooting_condensed_step(sh, dg, dza);
+  rr_shooting_to_abs(sh, z, za);
+  /* the step is small (|d gait| 0.02, |a_i| ~1e-3): eps 1e-3 keeps the
+   * integration noise (rtol / eps) and the truncation (eps^2) below 1e-7 */
+  const double eps = 1e-3;
+  for (int j = 0; j < n; j++) {
+    zp[j] = za[j] + eps * dza[j];
+    zm[j] = za[j] - eps * dza[j];
+  }
+  rr_shooting_from_abs(sh, zp, zp);
+  rr_shooting_from_abs(sh, zm, zm);
+  assert_int_equal(rr_shooting_constraints(sh, zp, gp), RR_OK);
+  assert_int_equal(rr_shooting_constraints(sh, zm, gm), RR_OK);
+  int first, comp[3];
+  rr_shooting_terminal(sh, &first, comp);
+  double worst = 0;
+  for (int r = 0; r < mc; r++) {
+    double want = -g[r];
+    if (r >= first) {
+      want = gc[r] - g[r];
+      for (int l = 0; l < ng; l++) want += Jc[(size_t)r * ng + l] * dg[l];
+    }
+    d[r] = (gp[r] - gm[r]) / (2 * eps);
+    double e = fabs(d[r] - want) / (1.0 + fabs(want));
+    if (e > worst) worst = e;
+  }
+  printf("    %s: condensed rows against differences along their step: %.2g\n", what, worst);
+  if (!(worst < 1e-6)) fail_msg("%s: condensed linearization off by %.3g", what, worst);
+  rr_ShootingWork w0, w1, w2;
+  rr_shooting_work(sh, &w0);
+  assert_int_equal(rr_shooting_condensed(sh, zp, g, gc, Jc), RR_OK);
+  rr_shooting_work(sh, &w1);
+  assert_int_equal(rr_shooting_jacobian(sh, zm, jac), RR_OK);
+  rr_shooting_work(sh, &w2);
+  printf("    %s: RHS evaluations, condensed %ld, sparse Jacobian %ld\n", what,
+         w1.rhs_evaluations - w0.rhs_evaluations, w2.rhs_evaluations - w1.rhs_evaluations);
+  assert_true(w1.rhs_evaluations - w0.rhs_evaluations < w2.rhs_evaluations - w1.rhs_evaluations);
+  free(z);
+  rr_shooting_destroy(sh);
+}
+
+static void test_condensed_linearization(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
+  rr_PlanProblem p = problem(m);
+  p.target.pose[0] = -0.2, p.target.pose[1] = 0.05, p.target.pose[2] = 0.3;
+  rr_PlanOptions o = options(2.0);
+  o.segments = 3;
+  o.torque_limit = 5.0;
+  check_condensed(&p, &o, "compliant, lifted, torque rows");
+  o = options(2.0);
+  o.segments = 3;
+  o.mode = RR_PLAN_SCHEDULE;
+  check_condensed(&p, &o, "schedule, 3 segments");
+  /* a schedule of 10 segments: its later segments would carry every earlier
+   * node's directions, more than the sparse Jacobian's; not condensed */
+  o.segments = 10;
+  o.nodes = 11;
+  char err[256];
+  rr_Shooting *sh = rr_shooting_create(&p, &o, 1, err, sizeof err);
+  assert_non_null(sh);
+  assert_false(rr_shooting_condensable(sh));
+  rr_shooting_destroy(sh);
+  rr_model_destroy(m);
+  m = tu_rod(RR_DRIVE_PRESCRIBED, 1);
+  p = problem(m);
+  p.target.pose[0] = -0.2, p.target.pose[1] = 0.05;
+  p.target.point = RR_TARGET_COM;
+  o = options(2.0);
+  o.segments = 4;
+  check_condensed(&p, &o, "prescribed, centre of mass");
+  rr_model_destroy(m);
+}
+
 /* A motion library's map (rr_PlanProblem.map_motions) from hostile data:
  * motions NULL with a count, refused; only non-finite motions, the map
  * simulated instead, the note saying why; a whole turn per cycle (no fixed
@@ -379,6 +482,7 @@ int main(void) {
       cmocka_unit_test(test_heading_modulo_two_pi),
       cmocka_unit_test(test_path_of_targets),
       cmocka_unit_test(test_reach_runs_no_quadratures),
+      cmocka_unit_test(test_condensed_linearization),
       cmocka_unit_test(test_library_motions_hostile),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
