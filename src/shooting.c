@@ -1,8 +1,9 @@
 /* shooting.c: the public face of the shooting transcription (shooting.h):
  * creation and the layout of z, then every rr_shooting_* evaluation, which
  * runs the absolute transcription (shooting_abs.c) directly or through the
- * lift of the node joints (shooting_lift.c). Dependencies point one way:
- * this file -> shooting_lift.c -> shooting_abs.c. */
+ * lift of the node joints (shooting_lift.c); the condensed Gauss-Newton
+ * linearization is shooting_condense.c's. Dependencies point one way:
+ * this file -> shooting_condense.c -> shooting_lift.c -> shooting_abs.c. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

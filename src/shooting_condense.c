@@ -4,7 +4,8 @@
  * (lifted Newton: Albersmeyer and Diehl, SIAM J. Optim. 20(3), 2010) while
  * paying about single shooting's sensitivities per step. Runs the segments
  * through shooting_abs.c, in turn: each one's seeds are the last one's
- * result. */
+ * result. Below the public face (shooting.c), beside the lift: it calls
+ * shooting_lift.c and shooting_abs.c only. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -103,7 +104,8 @@ rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, dou
   memcpy(sh->zc, za, (size_t)sh->nvar * sizeof(double));
   sh->status = RR_OK;
   sh->level = 1;
-  if ((st = rr_shooting_constraints(sh, z, g)) != RR_OK) return st;
+  if ((st = rr__shooting_constraints_abs(sh, sh->zc, g)) != RR_OK) return st;
+  if (sh->lift) rr__shooting_lift_limit_rows(sh, sh->zc, g);
   memcpy(gc, g, (size_t)sh->ncon * sizeof(double));
   memset(Jc, 0, (size_t)sh->ncon * ng * sizeof(double));
   rr_Condense cd = {sh, W, ng, Jc, gc};
