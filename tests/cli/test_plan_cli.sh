@@ -97,6 +97,19 @@ grep -Eq "walked the target|along a path of" "$WORK/own-path.json" || fail "own 
 OWN=$(grep -m1 '"simulations":' "$WORK/own-path.json" | tr -dc '0-9.')
 awk -v n="$OWN" 'BEGIN { exit !(n <= 100) }' || fail "own path: $OWN simulations, wanted at most 100"
 
+# multiple shooting's Gauss-Newton steps condensed onto the gait (the node
+# states stepped by the linearized continuity rows): the shipped forward
+# problem over 5 segments lands by Gauss-Newton in single shooting's handful
+# of steps for about a quarter of the RHS evaluations of the sparse steps
+# (101433 against 391788, results/BENCHMARKS.md "Condensed multiple shooting")
+run 0 -- plan "$SRC/problems/forward.yaml" --set plan.segments=5 --set plan.objective=none \
+  --out "$WORK/condensed.json"
+[ "$(json "$WORK/condensed.json" status)" = reached ] || fail "condensed: $(json "$WORK/condensed.json" status)"
+grep -q "Newton_Converged" "$WORK/condensed.json" || fail "condensed: $(json "$WORK/condensed.json" message)"
+[ "$(json "$WORK/condensed.json" iterations)" -le 5 ] || fail "condensed: $(json "$WORK/condensed.json" iterations) steps"
+CRHS=$(grep -m1 '"rhs_evaluations":' "$WORK/condensed.json" | tr -dc '0-9')
+[ "$CRHS" -le 200000 ] || fail "condensed: $CRHS RHS evaluations, wanted at most 200000"
+
 # the effort objective's solve from the problem's own gait that ends infeasible
 # (soft joints: the effort drives the amplitude to 0, where the target rows
 # lose rank) is followed by a solve for the target alone, then the polish;
