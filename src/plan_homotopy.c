@@ -68,7 +68,8 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
   /* where the start ends: the path's origin, from a sensitivity run (the
    * first stage's first Gauss-Newton step needs it at z, and the
    * transcription keeps it: no run of its own); condensed steps use no
-   * sparse Jacobian, so there the values alone */
+   * sparse Jacobian and their sweep keeps no cache, so there a plain run of
+   * the values, which the first sweep repeats */
   rr_Status st = rr_shooting_condensable(sh) ? RR_OK : rr_shooting_jacobian(sh, z, jac);
   if (st == RR_OK) st = rr_shooting_constraints(sh, z, g);
   if (st != RR_OK) {

@@ -47,12 +47,14 @@
  * directional sensitivities per segment instead of nx + the local gait's,
  * and the node states are not simulated but stepped (lifted Newton: the
  * shipped forward and turn plans land in single shooting's 3 to 4 steps at
- * every segment count). A step is then judged by the condensed rows (the
- * pose the linearization predicts once the continuity residuals are carried
- * to the end), not by the raw continuity residuals: those mix joint rates
- * with metres, and rejected the turn's first full step at every segment
- * count, a step after which it converges. Convergence still needs every
- * row, continuity too, within tol. */
+ * every segment count). A step is kept when it lowers the condensed rows'
+ * violation (the pose the linearization predicts once the continuity
+ * residuals are carried to the end) or the violation itself: judged by the
+ * raw continuity residuals alone, which mix joint rates with metres, the
+ * turn's first full step was rejected at every segment count, a step after
+ * which it converges. Convergence still needs every row, continuity too,
+ * within tol, and an attempt that does not converge returns the kept
+ * iterate of the lowest violation. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -79,7 +81,10 @@ static double violation(int m, const double *g, const double *gl, const double *
     if (take) r = g[i] - gl[i];
     else if (g[i] < gl[i]) r = g[i] - gl[i], take = 1;
     else if (g[i] > gu[i]) r = g[i] - gu[i], take = 1;
-    if (!isfinite(g[i])) return HUGE_VAL;
+    if (!isfinite(g[i])) {
+      if (nr) *nr = 0;
+      return HUGE_VAL;
+    }
     if (fabs(r) > worst) worst = fabs(r);
     if (take && rows) {
       rows[n] = i;
@@ -98,7 +103,10 @@ typedef struct Work {
   double *zl, *zu, *gl, *gu, *g, *D2, *D2h;
   int *row, *col, *rows, *map;
   double *vals, *resid, *Jr, *A, *L, *dz, *ztry, *y;
-  double *gc, *Jc, *za, *dza; /* condensed: the linearization, the step in absolute z */
+  double *zbest;  /* the accepted iterate of the lowest violation */
+  double *gc, *Jc, *za, *az, *Mz; /* condensed: the linearization; the step's start in
+                                    * absolute z, and the step's a_i and M_i there */
+  double *mcol, *dg; /* condensed scratch: a column of M (n), the clipped gait step (nc) */
 } Work;
 
 static void work_free(Work *w) {
@@ -117,9 +125,9 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   rr_shooting_terminal(sh, &first, comp);
   w->ncont = first;
   const size_t n = (size_t)w->n, m = (size_t)w->m, nnz = (size_t)w->nnz, nc = (size_t)w->nc;
-  const size_t ncond = w->cond ? m + m * nc + 2 * n : 0;
+  const size_t ncond = w->cond ? m + m * nc + 3 * n + n * nc + nc : 0;
   /* one block of doubles, one of ints */
-  w->zl = malloc((2 * n + 3 * m + 2 * n + nnz + m + m * n + 2 * m * m + 2 * n + m + ncond) *
+  w->zl = malloc((2 * n + 3 * m + 2 * n + nnz + m + m * n + 2 * m * m + 3 * n + m + ncond) *
                  sizeof(double));
   w->row = malloc((2 * nnz + 2 * m + 1) * sizeof(int));
   if (!w->zl || !w->row) {
@@ -139,12 +147,16 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   w->L = w->A + m * m;
   w->dz = w->L + m * m;
   w->ztry = w->dz + n;
-  w->y = w->ztry + n;
+  w->zbest = w->ztry + n;
+  w->y = w->zbest + n;
   if (w->cond) {
     w->gc = w->y + m;
     w->Jc = w->gc + m;
     w->za = w->Jc + m * nc;
-    w->dza = w->za + n;
+    w->az = w->za + n;
+    w->Mz = w->az + n; /* (n x nc) */
+    w->mcol = w->Mz + n * nc;
+    w->dg = w->mcol + n;
   }
   w->col = w->row + nnz;
   w->rows = w->col + nnz;
@@ -219,17 +231,41 @@ static int step(Work *w, int nr, const double *z) {
   return 0;
 }
 
-/* z = the step's start ztry + f dz, the variables clipped to their bounds;
- * condensed, in absolute variables along dza (the node states moved by the
- * linearized continuity rows), the gait clipped */
+/* z = the step's start ztry + f dz, the variables clipped to their bounds.
+ * Condensed, in absolute variables: the gait moved by its clipped step dg,
+ * each node state by f a_i + M_i dg (the linearized continuity rows at the
+ * clipped gait), then clipped too (the node joints' limits are rows of the
+ * lift: unbounded here; what else is bounded is not lifted) */
 static void take_step(Work *w, rr_Shooting *sh, double f, double *z) {
   if (!w->cond) {
     for (int j = 0; j < w->n; j++) z[j] = fmin(fmax(w->ztry[j] + f * w->dz[j], w->zl[j]), w->zu[j]);
     return;
   }
-  for (int j = 0; j < w->n; j++) z[j] = w->za[j] + f * w->dza[j];
-  for (int j = 0; j < w->nc; j++) z[j] = fmin(fmax(z[j], w->zl[j]), w->zu[j]);
+  const int n = w->n, nc = w->nc;
+  double *dg = w->dg;
+  for (int l = 0; l < nc; l++) dg[l] = fmin(fmax(w->za[l] + f * w->dz[l], w->zl[l]), w->zu[l]) - w->za[l];
+  for (int j = 0; j < n; j++) {
+    double d = j < nc ? dg[j] : f * w->az[j];
+    for (int l = 0; j >= nc && l < nc; l++) d += w->Mz[(size_t)j * nc + l] * dg[l];
+    z[j] = fmin(fmax(w->za[j] + d, w->zl[j]), w->zu[j]);
+  }
   rr_shooting_from_abs(sh, z, z);
+}
+
+/* condensed: the step's start in absolute variables, and its a_i and the
+ * columns of M_i (rr_shooting_condensed_step from the sweep at z) */
+static void keep_condensed(Work *w, rr_Shooting *sh, const double *z) {
+  const int n = w->n, nc = w->nc;
+  double *e = w->dg;
+  rr_shooting_to_abs(sh, z, w->za);
+  memset(e, 0, (size_t)nc * sizeof(double));
+  rr_shooting_condensed_step(sh, e, 1.0, w->az);
+  for (int l = 0; l < nc; l++) {
+    e[l] = 1.0;
+    rr_shooting_condensed_step(sh, e, 0.0, w->mcol);
+    for (int j = nc; j < n; j++) w->Mz[(size_t)j * nc + l] = w->mcol[j];
+    e[l] = 0.0;
+  }
 }
 
 rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out) {
@@ -239,7 +275,12 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
   if (work_alloc(&w, sh) != 0) return RR_ERR_MEMORY;
   rr_Status st = RR_OK;
   int nr = 0, halvings = 0;
-  double before = HUGE_VAL, f = 1.0;
+  /* merit: what a step must lower, the violation itself, or condensed the
+   * condensed rows' (an accepted step lowered either); before, vbefore: both
+   * at the last accepted iterate; vbest: the lowest violation accepted, at
+   * zbest, which is what an attempt that does not converge returns */
+  double before = HUGE_VAL, vbefore = HUGE_VAL, vbest = HUGE_VAL, f = 1.0;
+  memcpy(w.zbest, z, (size_t)w.n * sizeof(double));
   for (;;) {
     /* the Jacobian first: the values at z come with the sensitivity run */
     if (w.cond) {
@@ -262,12 +303,11 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       out->converged = 1;
       break;
     }
-    if (out->iterations > 0 && !(merit < before)) {
-      /* the last step did not lower the violation: back along it */
+    if (out->iterations > 0 && !(merit < before || v < vbefore)) {
+      /* the last step lowered neither: back along it */
       if (halvings == MAX_HALVINGS) {
-        memcpy(z, w.ztry, (size_t)w.n * sizeof(double)); /* back to the best iterate */
         snprintf(out->why, sizeof out->why, "no step lowered the violation %.3g (wanted %.3g)%s%.160s",
-                 before, tol, st != RR_OK ? "; the last trial failed: " : "",
+                 vbest, tol, st != RR_OK ? "; the last trial failed: " : "",
                  st != RR_OK ? rr_shooting_error(sh) : "");
         break;
       }
@@ -280,19 +320,26 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       snprintf(out->why, sizeof out->why, "a sensitivity run failed: %.200s", rr_shooting_error(sh));
       break;
     }
-    if (out->iterations >= 2 && merit > SLOW * before) {
-      out->violation = v;
+    if (v < vbest) {
+      vbest = v;
+      memcpy(w.zbest, z, (size_t)w.n * sizeof(double));
+    }
+    if (out->iterations >= 2 && merit > SLOW * before && v > SLOW * vbefore) {
       snprintf(out->why, sizeof out->why, "converging slowly: step %d left %.3g of the violation %.3g",
-               out->iterations, merit / before, before);
+               out->iterations, v / vbefore, vbefore);
       break;
     }
-    out->violation = v;
     before = merit;
+    vbefore = v;
     if (out->iterations == maxit) {
       snprintf(out->why, sizeof out->why, "%d steps left a violation of %.3g (wanted %.3g)", maxit, v, tol);
       break;
     }
-    if (nr == 0 || step(&w, nr, z) != 0) {
+    if (w.cond && nr == 0) {
+      /* every condensed row holds: only the continuity residuals are left,
+       * which the node states' a_i close without moving the gait */
+      memset(w.dz, 0, (size_t)w.nc * sizeof(double));
+    } else if (nr == 0 || step(&w, nr, z) != 0) {
       snprintf(out->why, sizeof out->why, "the constraint Jacobian is rank-deficient");
       break;
     }
@@ -300,12 +347,13 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
     out->iterations++;
     halvings = 0;
     f = 1.0;
+    if (w.cond) keep_condensed(&w, sh, z);
     memcpy(w.ztry, z, (size_t)w.n * sizeof(double)); /* the point the step starts from */
-    if (w.cond) {
-      rr_shooting_to_abs(sh, z, w.za);
-      rr_shooting_condensed_step(sh, w.dz, w.dza);
-    }
     take_step(&w, sh, 1.0, z);
+  }
+  if (!out->converged && st != RR_ERR_INTERRUPTED) {
+    memcpy(z, w.zbest, (size_t)w.n * sizeof(double));
+    out->violation = vbest;
   }
   work_free(&w);
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;

@@ -101,12 +101,14 @@ int rr_shooting_condensable(const rr_Shooting *sh);
 /* At z: the constraints g (ncon), and every row's condensed linearization,
  * row r at the step of d gait ~ gc[r] + Jc[r] . d gait (Jc: ncon x ngait,
  * row-major; the continuity rows, eliminated, hold 0). One pass over the
- * segments in turn. RR_OK or the integration failure (rr_shooting_error). */
+ * segments in turn, on one thread. RR_OK, the integration failure
+ * (rr_shooting_error), or RR_ERR_INPUT when sh is not condensable. */
 rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, double *gc,
                                 double *Jc);
-/* The step in absolute variables (nvar: the gait's, then each node state's
- * a_i + M_i d gait) for d gait (ngait), from the last rr_shooting_condensed. */
-void rr_shooting_condensed_step(const rr_Shooting *sh, const double *dgait, double *dza);
+/* The step in absolute variables (nvar: the gait's d gait, then each node
+ * state's fa a_i + M_i d gait) for d gait (ngait), from the last
+ * rr_shooting_condensed (which must have succeeded). */
+void rr_shooting_condensed_step(const rr_Shooting *sh, const double *dgait, double fa, double *dza);
 /* z in absolute variables (the node joints not lifted), and back (za and z
  * may be the same array). */
 void rr_shooting_to_abs(rr_Shooting *sh, const double *z, double *za);

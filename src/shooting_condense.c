@@ -49,6 +49,10 @@ void rr_shooting_from_abs(rr_Shooting *sh, const double *za, double *z) {
 rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, double *gc,
                                 double *Jc) {
   const int S = sh->S, nx = sh->nx, ng = sh->is0, q = ng + 1;
+  if (!sh->condense) {
+    snprintf(sh->err, sizeof sh->err, "rr_shooting_condensed: not a condensable transcription");
+    return RR_ERR_INPUT;
+  }
   const double *za = rr__shooting_lift_abs(sh, z, 0);
   for (int i = 0; i < S; i++) {
     rr__shooting_seg_gait(sh, i, za);
@@ -74,7 +78,7 @@ rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, dou
     int *act = sh->cact, na = 0;
     double *S0 = sh->cS0, *dp = sh->cdp;
     for (int l = 0; l <= ng; l++) {
-      int on = l == ng;
+      int on = l == ng && i > 0; /* a_0 = 0 */
       for (int k = 0; k < nx && !on; k++) on = Wi[l * nx + k] != 0.0;
       for (int m = 0; m < s->npl && !on; m++) on = s->map[m] == l;
       if (on) act[na++] = l;
@@ -122,14 +126,14 @@ rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, dou
   return RR_OK;
 }
 
-void rr_shooting_condensed_step(const rr_Shooting *sh, const double *dgait, double *dza) {
+void rr_shooting_condensed_step(const rr_Shooting *sh, const double *dgait, double fa, double *dza) {
   const int nx = sh->nx, ng = sh->is0, q = ng + 1;
   memcpy(dza, dgait, (size_t)ng * sizeof(double));
   for (int i = 1; i < sh->S; i++) {
     const double *Wi = sh->cW + (size_t)i * q * nx;
     double *d = dza + state_var(sh, i);
     for (int k = 0; k < nx; k++) {
-      double v = Wi[ng * nx + k];
+      double v = fa * Wi[ng * nx + k];
       for (int l = 0; l < ng; l++) v += Wi[l * nx + k] * dgait[l];
       d[k] = v;
     }

@@ -363,7 +363,7 @@ static void check_condensed(rr_PlanProblem *p, rr_PlanOptions *o, const char *wh
     dg[j] = 0.02 * sin(2.0 + j);
   }
   assert_int_equal(rr_shooting_condensed(sh, z, g, gc, Jc), RR_OK);
-  rr_shooting_condensed_step(sh, dg, dza);
+  rr_shooting_condensed_step(sh, dg, 1.0, dza);
   rr_shooting_to_abs(sh, z, za);
   /* the step is small (|d gait| 0.02, |a_i| ~1e-3): eps 1e-3 keeps the
    * integration noise (rtol / eps) and the truncation (eps^2) below 1e-7 */
@@ -437,6 +437,46 @@ static void test_condensed_linearization(void **state) {
   rr_model_destroy(m);
 }
 
+/* The condensed Gauss-Newton correction from a solved point whose node
+ * states are off (continuity violated by 1e-3, the target met): it closes
+ * them in a step or two, with the terminal box too (there every condensed
+ * row holds, the gait need not move, and the step is a_i alone; it used to
+ * end as "rank-deficient"), and what it reports is the violation of what it
+ * returns. */
+static void test_condensed_newton_closes_nodes(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
+  rr_PlanProblem p = problem(m);
+  const double T = 2.0;
+  tu_end_pose(&p, &p.gait, T, p.target.pose);
+  for (int box = 0; box < 2; box++) {
+    rr_PlanOptions o = options(T);
+    o.segments = 3;
+    o.terminal = box ? RR_TERMINAL_BOX : RR_TERMINAL_EQUALITY;
+    char err[256];
+    rr_Shooting *sh = rr_shooting_create(&p, &o, 1, err, sizeof err);
+    assert_non_null(sh);
+    assert_true(rr_shooting_condensable(sh));
+    const int n = rr_shooting_nvar(sh), mc = rr_shooting_ncon(sh), ng = rr_shooting_ngait(sh);
+    double *z = malloc((size_t)(n + 3 * mc + 2 * n) * sizeof(double));
+    double *g = z + n, *gl = g + mc, *gu = gl + mc, *zl = gu + mc, *zu = zl + n;
+    assert_int_equal(rr_shooting_guess(sh, &p.gait, 1, T, z), RR_OK);
+    for (int j = ng; j < n; j++) z[j] += 1e-3 * sin(3.0 + j);
+    rr__NewtonOutcome out;
+    assert_int_equal(rr__plan_newton(sh, 1e-6, 6, z, &out), RR_OK);
+    if (!out.converged) fail_msg("%s: %s", box ? "box" : "equality", out.why);
+    assert_true(out.iterations <= 3);
+    rr_shooting_bounds(sh, zl, zu, gl, gu);
+    assert_int_equal(rr_shooting_constraints(sh, z, g), RR_OK);
+    double worst = 0;
+    for (int r = 0; r < mc; r++) worst = fmax(worst, fmax(gl[r] - g[r], g[r] - gu[r]));
+    assert_true(worst <= 1e-6 && fabs(worst - out.violation) <= 1e-12 + 1e-9 * worst);
+    free(z);
+    rr_shooting_destroy(sh);
+  }
+  rr_model_destroy(m);
+}
+
 /* A motion library's map (rr_PlanProblem.map_motions) from hostile data:
  * motions NULL with a count, refused; only non-finite motions, the map
  * simulated instead, the note saying why; a whole turn per cycle (no fixed
@@ -483,6 +523,7 @@ int main(void) {
       cmocka_unit_test(test_path_of_targets),
       cmocka_unit_test(test_reach_runs_no_quadratures),
       cmocka_unit_test(test_condensed_linearization),
+      cmocka_unit_test(test_condensed_newton_closes_nodes),
       cmocka_unit_test(test_library_motions_hostile),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
