@@ -106,7 +106,7 @@ typedef struct Work {
   double *zbest;  /* the accepted iterate of the lowest violation */
   double *gc, *Jc, *za, *az, *Mz; /* condensed: the linearization; the step's start in
                                     * absolute z, and the step's a_i and M_i there */
-  double *mcol, *dg; /* condensed scratch: a column of M (n), the clipped gait step (nc) */
+  double *dg;     /* condensed scratch: the clipped gait step (nc) */
 } Work;
 
 static void work_free(Work *w) {
@@ -125,7 +125,7 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
   rr_shooting_terminal(sh, &first, comp);
   w->ncont = first;
   const size_t n = (size_t)w->n, m = (size_t)w->m, nnz = (size_t)w->nnz, nc = (size_t)w->nc;
-  const size_t ncond = w->cond ? m + m * nc + 3 * n + n * nc + nc : 0;
+  const size_t ncond = w->cond ? m + m * nc + 2 * n + n * nc + nc : 0;
   /* one block of doubles, one of ints */
   w->zl = malloc((2 * n + 3 * m + 2 * n + nnz + m + m * n + 2 * m * m + 3 * n + m + ncond) *
                  sizeof(double));
@@ -155,8 +155,7 @@ static int work_alloc(Work *w, rr_Shooting *sh) {
     w->za = w->Jc + m * nc;
     w->az = w->za + n;
     w->Mz = w->az + n; /* (n x nc) */
-    w->mcol = w->Mz + n * nc;
-    w->dg = w->mcol + n;
+    w->dg = w->Mz + n * nc;
   }
   w->col = w->row + nnz;
   w->rows = w->col + nnz;
@@ -252,20 +251,11 @@ static void take_step(Work *w, rr_Shooting *sh, double f, double *z) {
   rr_shooting_from_abs(sh, z, z);
 }
 
-/* condensed: the step's start in absolute variables, and its a_i and the
- * columns of M_i (rr_shooting_condensed_step from the sweep at z) */
+/* condensed: the step's start in absolute variables, and its a_i and M_i
+ * (from the sweep at z) */
 static void keep_condensed(Work *w, rr_Shooting *sh, const double *z) {
-  const int n = w->n, nc = w->nc;
-  double *e = w->dg;
   rr_shooting_to_abs(sh, z, w->za);
-  memset(e, 0, (size_t)nc * sizeof(double));
-  rr_shooting_condensed_step(sh, e, 1.0, w->az);
-  for (int l = 0; l < nc; l++) {
-    e[l] = 1.0;
-    rr_shooting_condensed_step(sh, e, 0.0, w->mcol);
-    for (int j = nc; j < n; j++) w->Mz[(size_t)j * nc + l] = w->mcol[j];
-    e[l] = 0.0;
-  }
+  rr_shooting_condensed_nodes(sh, w->az, w->Mz);
 }
 
 rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out) {
@@ -289,7 +279,9 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       st = rr_shooting_jacobian(sh, z, w.vals);
       if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
     }
-    double v = st == RR_OK ? violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr) : HUGE_VAL;
+    /* the step's rows: the violated ones, or condensed (below) the condensed rows' */
+    double v = st == RR_OK ? violation(w.m, w.g, w.gl, w.gu, w.cond ? NULL : w.rows, w.resid, &nr)
+                           : HUGE_VAL;
     double merit = v;
     if (st == RR_OK && w.cond) {
       /* the step's rows: the condensed ones, continuity eliminated */

@@ -105,10 +105,11 @@ int rr_shooting_condensable(const rr_Shooting *sh);
  * (rr_shooting_error), or RR_ERR_INPUT when sh is not condensable. */
 rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, double *gc,
                                 double *Jc);
-/* The step in absolute variables (nvar: the gait's d gait, then each node
- * state's fa a_i + M_i d gait) for d gait (ngait), from the last
- * rr_shooting_condensed (which must have succeeded). */
-void rr_shooting_condensed_step(const rr_Shooting *sh, const double *dgait, double fa, double *dza);
+/* The step in absolute variables as an affine function of d gait, from the
+ * last rr_shooting_condensed (which must have succeeded): dz = a + M d gait,
+ * a (nvar) and M (nvar x ngait, row-major); the gait's rows 0 and I, each
+ * node state's a_i and M_i. */
+void rr_shooting_condensed_nodes(const rr_Shooting *sh, double *a, double *M);
 /* z in absolute variables (the node joints not lifted), and back (za and z
  * may be the same array). */
 void rr_shooting_to_abs(rr_Shooting *sh, const double *z, double *za);

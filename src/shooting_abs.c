@@ -145,13 +145,26 @@ static void run_segment(rr_Shooting *sh, int i, int tid, int sens) {
   rr__shooting_integrate(sh, i, tid, ns, th->S0, th->dp, g->S, g->dq);
 }
 
-static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
-  if (sh->level >= level && memcmp(sh->zc, z, (size_t)sh->nvar * sizeof(double)) == 0)
-    return sh->status;
+void rr__shooting_load(rr_Shooting *sh, const double *z) {
   for (int i = 0; i < sh->S; i++) {
     rr__shooting_seg_gait(sh, i, z);
     if (i > 0) memcpy(sh->seg[i].ystart, z + state_var(sh, i), (size_t)sh->nx * sizeof(double));
   }
+}
+
+rr_Status rr__shooting_account(rr_Shooting *sh, int i, double T, rr_Status first) {
+  const Segment *g = &sh->seg[i];
+  sh->work.simulations += (g->t1 - g->t0) / T;
+  sh->work.rhs_evaluations += g->rhs;
+  if (first != RR_OK || g->status == RR_OK) return first;
+  snprintf(sh->err, sizeof sh->err, "%s", g->err);
+  return g->status;
+}
+
+static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
+  if (sh->level >= level && memcmp(sh->zc, z, (size_t)sh->nvar * sizeof(double)) == 0)
+    return sh->status;
+  rr__shooting_load(sh, z);
   sh->status = rr__shooting_initial_state(sh, &sh->seg[0].gait, sh->seg[0].ystart,
                              level >= 2 ? sh->x0dp : NULL, sh->seg[0].npl);
   if (sh->status == RR_OK) {
@@ -167,15 +180,7 @@ static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
 #endif
       run_segment(sh, i, tid, sens);
     }
-    for (int i = 0; i < sh->S; i++) {
-      const Segment *g = &sh->seg[i];
-      sh->work.simulations += (g->t1 - g->t0) / horizon(sh, z);
-      sh->work.rhs_evaluations += g->rhs;
-      if (g->status != RR_OK && sh->status == RR_OK) {
-        sh->status = g->status;
-        snprintf(sh->err, sizeof sh->err, "%s", g->err);
-      }
-    }
+    for (int i = 0; i < sh->S; i++) sh->status = rr__shooting_account(sh, i, horizon(sh, z), sh->status);
     sh->work.evaluations++;
   }
   memcpy(sh->zc, z, (size_t)sh->nvar * sizeof(double));
@@ -188,8 +193,8 @@ static rr_Status evaluate(rr_Shooting *sh, const double *z, int level) {
 /* The target point's pose at the end state sS (under the last segment's gait)
  * and, when J is not NULL, its derivatives with respect to sS (3 x nx) and
  * to the last segment's local parameters Jp (3 x npl; prescribed drive). */
-rr_Status rr__shooting_terminal_pose(rr_Shooting *sh, const double *z, const double *sS,
-                                     double out[3], double *J, double *Jp) {
+static rr_Status terminal_pose(rr_Shooting *sh, const double *z, const double *sS, double out[3],
+                               double *J, double *Jp) {
   const rr_Model *m = sh->m;
   const int nx = sh->nx, n = sh->n, nj = sh->nj;
   const Segment *last = &sh->seg[sh->S - 1];
@@ -372,7 +377,7 @@ rr_Status rr__shooting_constraints_abs(rr_Shooting *sh, const double *z, double 
   }
   const double *yend = sh->seg[S - 1].yend;
   double pose[3];
-  if ((st = rr__shooting_terminal_pose(sh, z, yend, pose, NULL, NULL)) != RR_OK) return st;
+  if ((st = terminal_pose(sh, z, yend, pose, NULL, NULL)) != RR_OK) return st;
   for (int a = 0; a < sh->nterm; a++) g[sh->r_term + a] = pose[sh->term[a]];
   double h = horizon(sh, z) / S;
   for (int i = 0; sh->schedule && !sh->single && i < S; i++) {
@@ -404,11 +409,11 @@ typedef struct Emit {
   const rr_Condense *cond; /* condensing (rr__shooting_condense_rows), or NULL */
 } Emit;
 
-static void condense(const rr_Shooting *sh, const rr_Condense *cd, int r, int c, double v);
+static void condense(const rr_Condense *cd, int r, int c, double v);
 
 static void emit(Emit *e, int r, int c, double v) {
   if (e->cond) {
-    condense(e->cond->sh, e->cond, r, c, v);
+    condense(e->cond, r, c, v);
     return;
   }
   if (e->row) {
@@ -492,7 +497,7 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
   double pose[3];
   memset(J, 0, (size_t)(3 * nx) * sizeof(double));
   memset(Jp, 0, (size_t)(3 * ml) * sizeof(double));
-  if (values) st = rr__shooting_terminal_pose(sh, z, last->yend, pose, J, Jp);
+  if (values) st = terminal_pose(sh, z, last->yend, pose, J, Jp);
   int prescribed_com = !sh->compliant && sh->prob.target.point == RR_TARGET_COM;
   for (int a = 0; a < sh->nterm; a++)
     emit_end_row(sh, e, sh->r_term + a, J + sh->term[a] * nx,
@@ -556,7 +561,8 @@ static rr_Status jacobian_walk(rr_Shooting *sh, const double *z, Emit *e) {
 /* One row entry v = d g_r / d (column c) condensed: a column of z (a
  * gait variable, or node state s_i's component), or nvar + k for the end
  * state's component k. */
-static void condense(const rr_Shooting *sh, const rr_Condense *cd, int r, int c, double v) {
+static void condense(const rr_Condense *cd, int r, int c, double v) {
+  const rr_Shooting *sh = cd->sh;
   const int nx = sh->nx, ng = cd->ngait, q = ng + 1;
   double *Jr = cd->Jc + (size_t)r * ng;
   if (c < ng) {

@@ -54,10 +54,7 @@ rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, dou
     return RR_ERR_INPUT;
   }
   const double *za = rr__shooting_lift_abs(sh, z, 0);
-  for (int i = 0; i < S; i++) {
-    rr__shooting_seg_gait(sh, i, za);
-    if (i > 0) memcpy(sh->seg[i].ystart, za + state_var(sh, i), (size_t)nx * sizeof(double));
-  }
+  rr__shooting_load(sh, za);
   sh->level = 0;
   Segment *g0 = &sh->seg[0];
   rr_Status st = rr__shooting_initial_state(sh, &g0->gait, g0->ystart, sh->x0dp, g0->npl);
@@ -90,12 +87,7 @@ rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, dou
         if (s->map[m] == act[a]) dp[a * s->npl + m] = 1.0;
     }
     rr__shooting_integrate(sh, i, 0, na, S0, dp, sh->cSo, NULL);
-    sh->work.simulations += (s->t1 - s->t0) / T;
-    sh->work.rhs_evaluations += s->rhs;
-    if ((st = s->status) != RR_OK) {
-      snprintf(sh->err, sizeof sh->err, "%s", s->err);
-      break;
-    }
+    if ((st = rr__shooting_account(sh, i, T, RR_OK)) != RR_OK) break;
     memset(Wn, 0, (size_t)q * nx * sizeof(double));
     for (int a = 0; a < na; a++)
       memcpy(Wn + (size_t)act[a] * nx, sh->cSo + (size_t)a * nx, (size_t)nx * sizeof(double));
@@ -126,16 +118,17 @@ rr_Status rr_shooting_condensed(rr_Shooting *sh, const double *z, double *g, dou
   return RR_OK;
 }
 
-void rr_shooting_condensed_step(const rr_Shooting *sh, const double *dgait, double fa, double *dza) {
+void rr_shooting_condensed_nodes(const rr_Shooting *sh, double *a, double *M) {
   const int nx = sh->nx, ng = sh->is0, q = ng + 1;
-  memcpy(dza, dgait, (size_t)ng * sizeof(double));
+  memset(a, 0, (size_t)ng * sizeof(double));
+  memset(M, 0, (size_t)ng * ng * sizeof(double));
+  for (int l = 0; l < ng; l++) M[l * ng + l] = 1.0;
   for (int i = 1; i < sh->S; i++) {
     const double *Wi = sh->cW + (size_t)i * q * nx;
-    double *d = dza + state_var(sh, i);
+    const int j0 = state_var(sh, i);
     for (int k = 0; k < nx; k++) {
-      double v = fa * Wi[ng * nx + k];
-      for (int l = 0; l < ng; l++) v += Wi[l * nx + k] * dgait[l];
-      d[k] = v;
+      a[j0 + k] = Wi[ng * nx + k];
+      for (int l = 0; l < ng; l++) M[(size_t)(j0 + k) * ng + l] = Wi[l * nx + k];
     }
   }
 }

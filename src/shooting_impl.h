@@ -140,10 +140,11 @@ void rr__shooting_integrate(rr_Shooting *sh, int i, int tid, int ns, const doubl
  * the npl local parameters (npl x nx). */
 rr_Status rr__shooting_initial_state(rr_Shooting *sh, const rr_Gait *g, double *y, double *dydp,
                                      int npl);
-/* The target point's pose at the end state sS, with J (3 x nx) and Jp
- * (3 x npl of the last segment) its derivatives when not NULL. */
-rr_Status rr__shooting_terminal_pose(rr_Shooting *sh, const double *z, const double *sS,
-                                     double out[3], double *J, double *Jp);
+/* Every segment's gait and start state (the node states) from z. */
+void rr__shooting_load(rr_Shooting *sh, const double *z);
+/* Segment i's work (T the horizon) into sh's counters; first, or, when first
+ * is RR_OK, the segment's status (its message then in sh->err). */
+rr_Status rr__shooting_account(rr_Shooting *sh, int i, double T, rr_Status first);
 /* Whether condensing sh pays (at creation: the segments laid out). */
 int rr__shooting_condense_choice(const rr_Shooting *sh);
 /* Every row but continuity's, differentiated in z and the end state as it

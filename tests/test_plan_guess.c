@@ -355,7 +355,7 @@ static void check_condensed(rr_PlanProblem *p, rr_PlanOptions *o, const char *wh
   double *z = malloc((size_t)(5 * n + 5 * mc + mc * ng + ng + nnz) * sizeof(double));
   double *za = z + n, *dza = za + n, *zp = dza + n, *zm = zp + n, *g = zm + n, *gc = g + mc;
   double *gp = gc + mc, *gm = gp + mc, *d = gm + mc, *Jc = d + mc, *dg = Jc + (size_t)mc * ng;
-  double *jac = dg + ng;
+  double *jac = dg + ng, *M = malloc((size_t)n * ng * sizeof(double));
   assert_int_equal(rr_shooting_guess(sh, &p->gait, 1, o->horizon, z), RR_OK);
   for (int j = ng; j < n; j++) z[j] += 1e-3 * sin(1.0 + j); /* off the continuity rows */
   for (int j = 0; j < ng; j++) {
@@ -363,7 +363,9 @@ static void check_condensed(rr_PlanProblem *p, rr_PlanOptions *o, const char *wh
     dg[j] = 0.02 * sin(2.0 + j);
   }
   assert_int_equal(rr_shooting_condensed(sh, z, g, gc, Jc), RR_OK);
-  rr_shooting_condensed_step(sh, dg, 1.0, dza);
+  rr_shooting_condensed_nodes(sh, dza, M); /* dza = a, then + M dg */
+  for (int j = 0; j < n; j++)
+    for (int l = 0; l < ng; l++) dza[j] += M[(size_t)j * ng + l] * dg[l];
   rr_shooting_to_abs(sh, z, za);
   /* the step is small (|d gait| 0.02, |a_i| ~1e-3): eps 1e-3 keeps the
    * integration noise (rtol / eps) and the truncation (eps^2) below 1e-7 */
@@ -401,6 +403,7 @@ static void check_condensed(rr_PlanProblem *p, rr_PlanOptions *o, const char *wh
          w1.rhs_evaluations - w0.rhs_evaluations, w2.rhs_evaluations - w1.rhs_evaluations);
   assert_true(w1.rhs_evaluations - w0.rhs_evaluations < w2.rhs_evaluations - w1.rhs_evaluations);
   free(z);
+  free(M);
   rr_shooting_destroy(sh);
 }
 
