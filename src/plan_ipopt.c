@@ -94,8 +94,13 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
 
 /* How a start from its own guess begins (the landing pass of rr__plan_ipopt):
  * as usual; with its Gauss-Newton correction alone, no Ipopt after it when it
- * does not land; or without the plain correction, which already failed. */
-enum { LAND_USUAL, LAND_ONLY, LAND_TRIED };
+ * does not land; without the plain correction, which already failed; or as
+ * usual but as the reach of rr__plan_reach_fallback, whose own guess walks
+ * the path of targets, not Levenberg-Marquardt (measured on problems/bench:
+ * the polish from Levenberg-Marquardt's gait found 2 and 1.5 times the
+ * effort, on the soft and the undamped turns, the two problems where the
+ * fallback runs). */
+enum { LAND_USUAL, LAND_ONLY, LAND_TRIED, LAND_FALLBACK };
 
 /* land: LAND_*; under LAND_ONLY a failed path of targets leaves its last
  * stage's gait in *keep (*kept = 1), and under LAND_TRIED Ipopt starts from
@@ -171,15 +176,26 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   const int plain = !path && (land == LAND_ONLY ||
                               (k == 0 && opt->newton &&
                                (!own || (opt->objective == RR_OBJECTIVE_NONE && land != LAND_TRIED))));
+  /* the own guess's path in single shooting (no node states) is
+   * Levenberg-Marquardt instead (plan_newton.c; measured on problems/bench:
+   * every reach the path or Ipopt made, in 0.17 to 1.18 of the RHS
+   * evaluations); with node states, whose continuity rows it was not
+   * measured on, the path as before */
+  const int lm = path && own_path && !map_path && land != LAND_FALLBACK &&
+                 rr_shooting_nvar(sh) == rr_shooting_ngait(sh);
   if (path || plain) {
-    int steps = path ? RR_PLAN_PATH_STEPS : prob->warm_params ? RR_PLAN_NEWTON_STEPS : RR_PLAN_REACH_STEPS;
+    int steps = lm     ? RR_PLAN_LM_STEPS
+                : path ? RR_PLAN_PATH_STEPS
+                : prob->warm_params ? RR_PLAN_NEWTON_STEPS
+                                    : RR_PLAN_REACH_STEPS;
     const double rho = guesses ? guesses->length / sqrt(12.0) : 0;
     /* Ipopt goes on from as far as a map guess's path got; from the problem's
      * own guess's path only when it got at least half the way (measured on
      * problems/bench: from 12% of the way the undamped turn ended infeasible,
      * from its guess it reaches) */
-    const int keep_z = !path ? RR_PLAN_KEEP_START : map_path ? RR_PLAN_KEEP_BEST : RR_PLAN_KEEP_HALFWAY;
-    int landed = rr__plan_newton_start(prob, opt, sh, z, keep_z, steps, fmin(viol, 1e-4), path, rho,
+    const int keep_z = !path || lm ? RR_PLAN_KEEP_START : map_path ? RR_PLAN_KEEP_BEST : RR_PLAN_KEEP_HALFWAY;
+    const int method = lm ? RR_PLAN_CORRECT_LM : path ? RR_PLAN_CORRECT_PATH : RR_PLAN_CORRECT_NEWTON;
+    int landed = rr__plan_newton_start(prob, opt, sh, z, keep_z, steps, fmin(viol, 1e-4), method, rho,
                                        interrupt, r, &st, newton, sizeof newton);
     if (landed || st != RR_OK || land == LAND_ONLY) {
       if (!landed && st == RR_OK) {
@@ -276,6 +292,7 @@ typedef struct StartCtx {
   int threads;
   const rr__PlanGuesses *guesses; /* the global first guess (plan_guess.c) */
   int land_only;                  /* the landing pass runs */
+  int fallback;                   /* rr__plan_reach_fallback runs */
   unsigned tried;                 /* bit k: guess k's correction failed in it */
   unsigned kept;                  /* bit k: and its path of targets got to from[k] */
   rr_GaitParams from[RR_GUESS_MAX];
@@ -303,7 +320,10 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
   }
   rr_shooting_set_interrupt(sh, c->interrupt);
   const int mine = k < RR_GUESS_MAX;
-  const int land = c->land_only ? LAND_ONLY : mine && (c->tried >> k & 1u) ? LAND_TRIED : LAND_USUAL;
+  const int land = c->land_only                   ? LAND_ONLY
+                   : mine && (c->tried >> k & 1u) ? LAND_TRIED
+                   : c->fallback                  ? LAND_FALLBACK
+                                                  : LAND_USUAL;
   int kept = 0;
   rr_GaitParams keep;
   const rr_GaitParams *from = land == LAND_TRIED && (c->kept >> k & 1u) ? &c->from[k] : NULL;
@@ -337,8 +357,11 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
    * iteration limit or a stop, and not for a warm start, whose fallback is
    * this solve */
   if (st == RR_OK && c->opt->objective != RR_OBJECTIVE_NONE && !(k == 0 && aimed.warm_params) &&
-      r->status == RR_PLAN_INFEASIBLE)
+      r->status == RR_PLAN_INFEASIBLE) {
+    c->fallback = 1;
     st = rr__plan_reach_fallback(solve_start, &sc, &aimed, c->opt, k, c->interrupt, r);
+    c->fallback = 0;
+  }
   return st;
 }
 

@@ -30,9 +30,10 @@
  * iteration stalls: the start is too far) ends the attempt early.
  *
  * The same correction is the first try of a plan with objective none (the
- * reach race): from the problem's own guess, as the first stage of the path
- * of targets (plan_homotopy.c, at most RR_PLAN_PATH_STEPS steps in all) when
- * the gait-cycle map is not used, else plainly (at most RR_PLAN_REACH_STEPS);
+ * reach race): from the problem's own guess with node states, as the first
+ * stage of the path of targets (plan_homotopy.c, at most RR_PLAN_PATH_STEPS
+ * steps in all) when the gait-cycle map is not used (in single shooting
+ * rr__plan_lm below instead), else plainly (at most RR_PLAN_REACH_STEPS);
  * a feasibility problem needs nothing else, and where the guess is too far
  * Ipopt takes over (from the path's last stage when that got at least
  * RR_PLAN_HALFWAY of the way, else from the guess). A variable on a bound
@@ -54,7 +55,25 @@
  * turn's first full step was rejected at every segment count, a step after
  * which it converges. Convergence still needs every row, continuity too,
  * within tol, and an attempt that does not converge returns the kept
- * iterate of the lowest violation. */
+ * iterate of the lowest violation.
+ *
+ * rr__plan_lm is the reach race's own-guess correction in single shooting
+ * (issue 14.2): Levenberg-Marquardt on |r|^2 with a trust region. The step
+ * is the same minimum-norm step with a Levenberg term mu that is not tiny
+ * (LM_DAMP0 at first, of the mean diagonal of J D^2 J^T), and no variable
+ * moves more than the radius (LM_RADIUS at most, of its bounds' width). A
+ * trial is kept when |r|^2 falls by at least LM_KEEP of what the
+ * linearization predicts (the ratio rho). It costs one plain run, and the
+ * Jacobian is run only where it is kept; in Newton's regime (the first
+ * trial, and after a step kept uncut with rho > LM_GOOD) the trial is the
+ * sensitivity run itself. A trial that fails sets the radius to half its
+ * own size and doubles mu; one with rho > LM_GOOD quarters mu and lets the
+ * radius grow to twice its size. Measured on problems/bench
+ * (results/BENCHMARKS.md): the full Gauss-Newton step of the halving
+ * correction, unbounded, jumped the undamped turn's amplitude to 0 (the
+ * robot stands still; nothing moves it off that point), and from the soft
+ * turn's and turn-left-45-paper's guesses the halving steps stalled where
+ * these land in 7. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,6 +87,15 @@
 #define MAX_HALVINGS 2
 #define MAX_HELD_PASSES 4 /* steps recomputed with variables held on their bounds */
 #define SLOW 0.9 /* a step that leaves more than this of the violation: stalling, give up */
+
+#define LM_DAMP0 1e-6      /* the first Levenberg term, of the mean diagonal of J D^2 J^T */
+#define LM_RADIUS 0.25     /* the largest step of a variable, of its bounds' width */
+#define LM_MIN_RADIUS 1e-4 /* ... below which no step lowers |r|^2: give up */
+#define LM_KEEP 1e-4       /* a trial is kept when rho, actual over predicted decrease, exceeds this */
+#define LM_GOOD 0.75       /* ... and when it exceeds this the model is trusted more */
+#define LM_SLOW 0.95       /* a kept step that leaves more than this of |r|^2 is slow; */
+#define LM_SLOW_STEPS 4    /* ... this many in a row: stalled, give up */
+#define LM_TRIALS 3        /* trials per step allowed, over the attempt */
 
 /* the worst violation of the rows at g, and which rows enter the step
  * (rows[0..*nr-1], resid their signed distance to the bound) */
@@ -107,6 +135,7 @@ typedef struct Work {
   double *gc, *Jc, *za, *az, *Mz; /* condensed: the linearization; the step's start in
                                     * absolute z, and the step's a_i and M_i there */
   double *dg;     /* condensed scratch: the clipped gait step (nc) */
+  double damp;    /* the Levenberg term, of the mean diagonal of J D^2 J^T (0: 1e-12) */
 } Work;
 
 static void work_free(Work *w) {
@@ -182,7 +211,7 @@ static int step_scaled(Work *w, int nr) {
       w->A[a * nr + b] = w->A[b * nr + a] = s;
       if (a == b) trace += s;
     }
-  double mu = 1e-12 * (trace > 0 ? trace / nr : 1.0);
+  double mu = (w->damp > 0 ? w->damp : 1e-12) * (trace > 0 ? trace / nr : 1.0);
   for (int a = 0; a < nr; a++) w->A[a * nr + a] += mu;
   if (rru_cholesky(nr, w->A, w->L) != 0) return -1;
   double *y = w->y; /* (J D^2 J^T)^-1 r */
@@ -351,8 +380,145 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
 }
 
+/* the sum of the squared distances of the rows to their bounds (HUGE_VAL
+ * when one is not finite): what Levenberg-Marquardt lowers */
+static double sumsq(int m, const double *g, const double *gl, const double *gu) {
+  double s = 0;
+  for (int i = 0; i < m; i++) {
+    if (!isfinite(g[i])) return HUGE_VAL;
+    double r = gl[i] == gu[i] || g[i] < gl[i] ? g[i] - gl[i] : g[i] > gu[i] ? g[i] - gu[i] : 0;
+    s += r * r;
+  }
+  return s;
+}
+
+rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out) {
+  memset(out, 0, sizeof *out);
+  out->violation = HUGE_VAL;
+  Work w;
+  if (work_alloc(&w, sh) != 0) return RR_ERR_MEMORY;
+  double *gt = malloc((size_t)w.m * sizeof(double)); /* a trial's constraints */
+  double *vt = malloc((size_t)(w.nnz > 0 ? w.nnz : 1) * sizeof(double)); /* ... and Jacobian */
+  double *const vals = w.vals; /* in w's block; vt swaps with it */
+  if (!gt || !vt) {
+    free(gt), free(vt);
+    work_free(&w);
+    return RR_ERR_MEMORY;
+  }
+  /* the first trial, and one after a step kept uncut with rho > LM_GOOD: in
+   * Newton's regime */
+  int sure = 1;
+  rr_Status st = RR_OK;
+  int nr = 0, trials = 0, slow = 0;
+  double v = HUGE_VAL, F = HUGE_VAL, radius = LM_RADIUS;
+  w.damp = LM_DAMP0;
+  if (w.cond) {
+    snprintf(out->why, sizeof out->why, "Levenberg-Marquardt takes no condensed steps");
+    goto done;
+  }
+  st = rr_shooting_jacobian(sh, z, w.vals);
+  if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
+  if (st != RR_OK) {
+    snprintf(out->why, sizeof out->why, "the start's sensitivity run failed: %.200s", rr_shooting_error(sh));
+    goto done;
+  }
+  v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr);
+  F = sumsq(w.m, w.g, w.gl, w.gu);
+  for (;;) {
+    if (v <= tol) {
+      out->converged = 1;
+      break;
+    }
+    if (!isfinite(F)) {
+      snprintf(out->why, sizeof out->why, "the constraints at the start are not finite");
+      break;
+    }
+    if (out->iterations == maxit || trials == LM_TRIALS * maxit) {
+      snprintf(out->why, sizeof out->why, "%d Levenberg-Marquardt steps (%d trials) left a violation of %.3g (wanted %.3g)",
+               out->iterations, trials, v, tol);
+      break;
+    }
+    if (nr == 0 || step(&w, nr, z) != 0) {
+      snprintf(out->why, sizeof out->why, "the constraint Jacobian is rank-deficient");
+      break;
+    }
+    /* within the radius: no variable moves more than radius of its bounds' width */
+    double size = 0;
+    for (int j = 0; j < w.n; j++)
+      if (w.D2[j] > 0) size = fmax(size, fabs(w.dz[j]) / sqrt(w.D2[j]));
+    if (size > radius) {
+      for (int j = 0; j < w.n; j++) w.dz[j] *= radius / size;
+      size = radius;
+    }
+    for (int j = 0; j < w.n; j++) w.ztry[j] = fmin(fmax(z[j] + w.dz[j], w.zl[j]), w.zu[j]);
+    double lin = 0; /* |r + J dz|^2 for the clipped step: the predicted |r|^2 */
+    for (int a = 0; a < nr; a++) {
+      double s = w.resid[a];
+      for (int j = 0; j < w.n; j++) s += w.Jr[(size_t)a * w.n + j] * (w.ztry[j] - z[j]);
+      lin += s * s;
+    }
+    trials++;
+    /* in Newton's regime a trial is likely kept: the sensitivity run there
+     * gives its values and the next step's Jacobian at once (as in
+     * rr__plan_newton); else a plain run judges it first */
+    const int newton = sure && size < radius;
+    st = newton ? rr_shooting_jacobian(sh, w.ztry, vt) : RR_OK;
+    if (st == RR_OK) st = rr_shooting_constraints(sh, w.ztry, gt);
+    if (st == RR_ERR_INTERRUPTED) break;
+    const double Ft = st == RR_OK ? sumsq(w.m, gt, w.gl, w.gu) : HUGE_VAL; /* a failed run: rejected */
+    st = RR_OK;
+    const double pred = F - lin, rho = pred > 0 ? (F - Ft) / pred : -1.0;
+    if (rho > LM_KEEP) {
+      memcpy(z, w.ztry, (size_t)w.n * sizeof(double));
+      out->iterations++;
+      slow = Ft > LM_SLOW * F ? slow + 1 : 0;
+      if (newton) {
+        double *t = w.vals;
+        w.vals = vt, vt = t;
+        memcpy(w.g, gt, (size_t)w.m * sizeof(double));
+      } else {
+        st = rr_shooting_jacobian(sh, z, w.vals);
+        if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
+      }
+      if (st != RR_OK) {
+        if (st != RR_ERR_INTERRUPTED)
+          snprintf(out->why, sizeof out->why, "a sensitivity run failed: %.200s", rr_shooting_error(sh));
+        break;
+      }
+      v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr);
+      F = sumsq(w.m, w.g, w.gl, w.gu);
+      sure = rho > LM_GOOD && size < radius;
+      if (rho > LM_GOOD) {
+        w.damp = fmax(0.25 * w.damp, 1e-12);
+        radius = fmin(LM_RADIUS, fmax(radius, 2 * size));
+      }
+      if (slow == LM_SLOW_STEPS && v > tol) {
+        snprintf(out->why, sizeof out->why, "Levenberg-Marquardt stalled at a violation of %.3g after %d steps", v,
+                 out->iterations);
+        break;
+      }
+    } else {
+      sure = 0;
+      radius = 0.5 * size;
+      w.damp *= 2;
+      if (radius < LM_MIN_RADIUS) {
+        snprintf(out->why, sizeof out->why,
+                 "no Levenberg-Marquardt step lowered the violation %.3g (a local minimum of |r|^2)", v);
+        break;
+      }
+    }
+  }
+done:
+  out->violation = v;
+  free(gt);
+  free(vt == vals ? w.vals : vt);
+  w.vals = vals;
+  work_free(&w);
+  return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
+}
+
 int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
-                         double *z0, int keep, int maxit, double tol, int path, double rho,
+                         double *z0, int keep, int maxit, double tol, int method, double rho,
                          const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st,
                          char *why, size_t whylen) {
   const int n = rr_shooting_nvar(sh);
@@ -361,10 +527,12 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   if (!z) return 0;
   memcpy(z, z0, (size_t)n * sizeof(double));
   rr__NewtonOutcome nw;
+  const int path = method == RR_PLAN_CORRECT_PATH;
   /* a path kept only from half the way on is given up as soon as it starts badly */
   *st = path ? rr__plan_homotopy(sh, rho, tol, maxit,
                                  keep == RR_PLAN_KEEP_HALFWAY ? RR_PLAN_HALFWAY : 0.0, z, &nw)
-                      : rr__plan_newton(sh, tol, maxit, z, &nw);
+        : method == RR_PLAN_CORRECT_LM ? rr__plan_lm(sh, tol, maxit, z, &nw)
+                                       : rr__plan_newton(sh, tol, maxit, z, &nw);
   int moved = 0;
   if (*st == RR_OK && !nw.converged && nw.iterations > 0 &&
       (keep == RR_PLAN_KEEP_BEST || (keep == RR_PLAN_KEEP_HALFWAY && path && nw.lambda >= RR_PLAN_HALFWAY))) {
@@ -409,8 +577,9 @@ int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
              nw.stages == 1 ? "" : "s");
   snprintf(r->message, sizeof r->message,
            "verified within the tolerance: the %s corrected onto the constraints by %d "
-           "Gauss-Newton step%s%s (%s; plan.newton: false for Ipopt alone)",
+           "%s step%s%s (%s; plan.newton: false for Ipopt alone)",
            prob->warm_params ? "warm start" : "initial guess", nw.iterations,
+           method == RR_PLAN_CORRECT_LM ? "Levenberg-Marquardt" : "Gauss-Newton",
            nw.iterations == 1 ? "" : "s", along,
            opt->objective == RR_OBJECTIVE_NONE ? "no objective" : "the objective not minimized further");
   return 1;

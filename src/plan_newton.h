@@ -20,6 +20,16 @@ typedef struct rr__NewtonOutcome {
  * or RR_ERR_MEMORY otherwise. */
 rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out);
 
+/* Levenberg-Marquardt on the same rows from z (n; updated: the converged
+ * point, or the last kept iterate, the lowest sum of squared violations):
+ * the minimum-norm step damped, within a trust region on each variable's
+ * share of its bounds' width, a trial kept when it lowers the sum of
+ * squares as the linearization predicts (plan_newton.c); at most maxit kept
+ * steps, one sensitivity run each, and one plain run per trial. Not for a
+ * condensed transcription (out says so). RR_OK whether or not it converged
+ * (out says); RR_ERR_INTERRUPTED or RR_ERR_MEMORY otherwise. */
+rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out);
+
 /* Continuation in the target (plan_homotopy.c): from z (n; updated: the
  * converged point, else the last stage reached), the target walked from
  * where z's gait ends to sh's target in stages (the first the whole way,
@@ -39,6 +49,13 @@ rr_Status rr__plan_homotopy(rr_Shooting *sh, double rho, double tol, int budget,
 enum { RR_PLAN_KEEP_START = 0, RR_PLAN_KEEP_BEST = 1, RR_PLAN_KEEP_HALFWAY = 2 };
 #define RR_PLAN_HALFWAY 0.5
 
+/* how rr__plan_newton_start corrects: rr__plan_newton, rr__plan_homotopy's
+ * path of targets, or rr__plan_lm */
+enum { RR_PLAN_CORRECT_NEWTON = 0, RR_PLAN_CORRECT_PATH = 1, RR_PLAN_CORRECT_LM = 2 };
+
+/* Levenberg-Marquardt steps from the problem's own guess in the reach race. */
+#define RR_PLAN_LM_STEPS 30
+
 /* Gauss-Newton steps the path from a map guess may take in all. */
 #define RR_PLAN_PATH_STEPS 15
 
@@ -47,9 +64,8 @@ enum { RR_PLAN_KEEP_START = 0, RR_PLAN_KEEP_BEST = 1, RR_PLAN_KEEP_HALFWAY = 2 }
 /* Steps from the problem's guess in a plan with objective none. */
 #define RR_PLAN_REACH_STEPS 10
 
-/* The start z0 (n), corrected by rr__plan_newton (at most maxit steps) to
- * tol, or with path along rr__plan_homotopy's path of targets (heading
- * weighted by rho), and verified: 1 when r then holds a reached plan (status, gait,
+/* The start z0 (n), corrected to tol by method (RR_PLAN_CORRECT_*; at most
+ * maxit steps; rho weights the heading of a path of targets), and verified: 1 when r then holds a reached plan (status, gait,
  * message; the work is counted by the caller from sh and by the
  * verification into r); 0 with why, for the full solve to take over from
  * z0, which with keep RR_PLAN_KEEP_BEST is replaced by the best iterate (with
@@ -57,7 +73,7 @@ enum { RR_PLAN_KEEP_START = 0, RR_PLAN_KEEP_BEST = 1, RR_PLAN_KEEP_HALFWAY = 2 }
  * RR_PLAN_HALFWAY of the way, else z0 stays). *st: RR_OK, or
  * RR_ERR_INTERRUPTED / RR_ERR_MEMORY to stop. */
 int rr__plan_newton_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
-                         double *z0, int keep, int maxit, double tol, int path, double rho,
+                         double *z0, int keep, int maxit, double tol, int method, double rho,
                          const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st,
                          char *why, size_t whylen);
 

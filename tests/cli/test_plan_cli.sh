@@ -87,15 +87,20 @@ run 0 -- plan "$SRC/problems/bench/sidestep-paper-schedule.yaml" --out "$WORK/sc
 stderr_has "a schedule of [0-9]+ nodes over"
 stderr_has "^    t = +0\.0000 s  A = [0-9.]+ rad, omega = [0-9.]+ rad/s, beta = -?[0-9.]+ rad, gamma = -?[0-9.]+ rad, psi"
 
-# a near target (no map) in the reach race whose own gait's Gauss-Newton
-# correction does not land the whole way: the correction walks a path of
-# targets, and Ipopt goes on from the last stage (more than half the way):
-# 40 simulations; 534 before, Ipopt from the guess
-run 0 -- plan "$SRC/problems/bench/turn-left-45-paper.yaml" --set plan.objective=none --out "$WORK/own-path.json"
-[ "$(json "$WORK/own-path.json" status)" = reached ] || fail "own path: $(json "$WORK/own-path.json" status)"
-grep -Eq "walked the target|along a path of" "$WORK/own-path.json" || fail "own path: $(json "$WORK/own-path.json" message)"
-OWN=$(grep -m1 '"simulations":' "$WORK/own-path.json" | tr -dc '0-9.')
-awk -v n="$OWN" 'BEGIN { exit !(n <= 100) }' || fail "own path: $OWN simulations, wanted at most 100"
+# a near target (no map) in the reach race: the own guess is corrected by
+# Levenberg-Marquardt steps within a trust region (src/plan_newton.c). From
+# turn-left-45-paper's guess the plain Gauss-Newton correction stalls (534
+# simulations through Ipopt; 40 along a path of targets before this); from
+# the soft turn's it stalls too (209 through Ipopt); the undamped turn's
+# full first step jumps the amplitude to 0, where nothing moves the robot
+# (275 through Ipopt). Each lands here in under 40 simulations.
+for b in turn-left-45-paper turn-right-45-soft-k1e2 turn-right-90-paper-undamped; do
+  run 0 -- plan "$SRC/problems/bench/$b.yaml" --set plan.objective=none --out "$WORK/lm-$b.json" --quiet
+  [ "$(json "$WORK/lm-$b.json" status)" = reached ] || fail "$b: $(json "$WORK/lm-$b.json" status)"
+  grep -q "Levenberg-Marquardt step" "$WORK/lm-$b.json" || fail "$b: $(json "$WORK/lm-$b.json" message)"
+  LM=$(grep -m1 '"simulations":' "$WORK/lm-$b.json" | tr -dc '0-9.')
+  awk -v n="$LM" 'BEGIN { exit !(n <= 40) }' || fail "$b: $LM simulations, wanted at most 40"
+done
 
 # multiple shooting's Gauss-Newton steps condensed onto the gait (the node
 # states stepped by the linearized continuity rows): the shipped forward
