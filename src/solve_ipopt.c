@@ -225,7 +225,7 @@ static int set_option(IpoptProblem p, const rr_SolverOption *s) {
                                      : set_str(p, s->name, s->string);
 }
 
-int rr__ipopt_options_check(const rr_SolverOptions *opts, int *bad, char *msg, size_t len) {
+int rr__ipopt_options_check(rr_SolverOptions *opts, int *bad, char *msg, size_t len) {
   *bad = -1;
   for (int i = 0; i < opts->n; i++) {
     const char *why = refused_option(&opts->items[i]);
@@ -251,8 +251,19 @@ int rr__ipopt_options_check(const rr_SolverOptions *opts, int *bad, char *msg, s
   set_int(p, "print_level", 0);
   set_int(p, "max_iter", 0);
   IpoptSolve(p, &x, NULL, NULL, NULL, NULL, NULL, NULL);
-  for (int i = 0; i < opts->n && *bad < 0; i++)
-    if (!set_option(p, &opts->items[i])) *bad = i;
+  for (int i = 0; i < opts->n && *bad < 0; i++) {
+    rr_SolverOption *o = &opts->items[i];
+    /* an integer-looking value of a real option (obj_scaling_factor: 2) is
+     * a number from here on: set_option tries it as an integer first, and in
+     * a solve's fresh application that refusal is printed, documentation and
+     * all, on the standard output the CLI writes its result to */
+    if (o->type == RR_OPT_INTEGER && !set_int(p, o->name, o->integer) &&
+        set_num(p, o->name, (double)o->integer)) {
+      o->number = (double)o->integer;
+      o->type = RR_OPT_NUMBER;
+    }
+    if (!set_option(p, o)) *bad = i;
+  }
   FreeIpoptProblem(p);
   if (*bad < 0) return 0;
   snprintf(msg, len, "not accepted by Ipopt: no such option, a value of the wrong type, or out "

@@ -33,9 +33,11 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
  * load a shared library (linear_solver other than mumps, HSL's mc19
  * scalings) are refused; the rest are set on a throwaway Ipopt problem whose
  * output is silenced first, so an unknown name or a bad value is told
- * without Ipopt's documentation. 0 when all are fine; else 1 with the index
+ * without Ipopt's documentation. An integer-looking value of a real option
+ * (obj_scaling_factor: 2) is made a number in opts, so that no solve prints
+ * Ipopt's refusal of it as an integer. 0 when all are fine; else 1 with the index
  * of the first bad one in *bad and the reason in msg ("not accepted by
  * Ipopt: unknown option, or a value out of its range"). */
-int rr__ipopt_options_check(const rr_SolverOptions *opts, int *bad, char *msg, size_t len);
+int rr__ipopt_options_check(rr_SolverOptions *opts, int *bad, char *msg, size_t len);
 
 #endif

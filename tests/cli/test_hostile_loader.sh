@@ -143,6 +143,12 @@ for o in no_such_option=3 max_iter=-5 mu_strategy=bogus tol=abc; do
     plan "$F" --set "plan.ipopt.$o" --quiet --out "$JSON"
   grep -q '###\|Valid Settings' "$WORK/err" && fail "$LAST: Ipopt's documentation on stderr"
 done
+# an integer-looking value of a real option is taken as a number: the result
+# on the standard output is JSON alone (Ipopt printed its refusal of the
+# integer, documentation and all, at the head of it)
+run 3 -- plan "$F" --set plan.ipopt.obj_scaling_factor=2 --set plan.ipopt.max_iter=3 --quiet
+[ "$(head -c 1 "$WORK/out")" = "{" ] || fail "$LAST: stdout is not the result alone: $(head -c 200 "$WORK/out")"
+grep -q '###\|Tried to set' "$WORK/out" "$WORK/err" && fail "$LAST: Ipopt's complaint printed"
 
 # --- angles in degrees by mistake: a warning naming the key, and the run goes on ---
 run 0 -- simulate "$B" --set gait.amplitude=30 --quiet --out "$OUT"
