@@ -252,7 +252,10 @@ static void test_heading_modulo_two_pi(void **state) {
 /* Continuation in the target (src/plan_homotopy.c): from a gait whose end
  * is over a metre from the target, Gauss-Newton steps aimed at the target
  * itself stall, while the same steps along a path of targets from the
- * gait's own end get there; the transcription's target is restored. */
+ * gait's own end get there; the transcription's target is restored.
+ * Levenberg-Marquardt in its trust region (src/plan_newton.c, the reach
+ * race's own-guess correction) lands from the same gait on the target
+ * itself, no path needed, within the variable bounds. */
 static void test_path_of_targets(void **state) {
   (void)state;
   rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
@@ -288,45 +291,11 @@ static void test_path_of_targets(void **state) {
   assert_true(gl[first] == goal[0] && gl[first + 1] == goal[1]); /* restored */
   assert_int_equal(rr_shooting_constraints(sh, z, g), RR_OK);
   assert_true(hypot(g[first] - goal[0], g[first + 1] - goal[1]) < 2e-4);
-  free(z0), free(z), free(b);
-  rr_shooting_destroy(sh);
-  rr_model_destroy(m);
-}
-
-/* Levenberg-Marquardt (src/plan_newton.c, the reach race's own guess) from
- * the same far gait, where plain Gauss-Newton steps stall: it lands on the
- * target itself, no path of targets needed, and its kept steps never raise
- * the sum of squares, so it ends no farther than it started. */
-static void test_levenberg_marquardt(void **state) {
-  (void)state;
-  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
-  rr_PlanProblem p = problem(m);
-  const double T = 8.0;
-  const rr_GaitParams from = {0.4, 12.0, -2.8, 0.2};
-  double goal[3];
-  forward_target(&p, T, goal);
-  rr_PlanOptions o = options(T);
-  char err[256];
-  rr_Shooting *sh = rr_shooting_create(&p, &o, 1, err, sizeof err);
-  assert_non_null(sh);
-  const int n = rr_shooting_nvar(sh), mc = rr_shooting_ncon(sh);
-  double *z0 = malloc((size_t)n * sizeof(double)), *z = malloc((size_t)n * sizeof(double));
-  double *b = malloc((size_t)(2 * n + 3 * mc) * sizeof(double));
-  double *g = b, *gl = g + mc, *gu = gl + mc, *zl = gu + mc, *zu = zl + n;
-  rr_shooting_bounds(sh, zl, zu, gl, gu);
-  int first, comp[3];
-  assert_int_equal(rr_shooting_terminal(sh, &first, comp), 2);
-  assert_int_equal(rr_shooting_guess(sh, &from, 1, T, z0), RR_OK);
-  assert_int_equal(rr_shooting_constraints(sh, z0, g), RR_OK);
-  const double miss0 = hypot(g[first] - goal[0], g[first + 1] - goal[1]);
-  rr__NewtonOutcome out;
-  memcpy(z, z0, (size_t)n * sizeof(double));
-  assert_int_equal(rr__plan_newton(sh, 1e-4, RR_PLAN_LM_STEPS, z, &out), RR_OK);
-  assert_false(out.converged);
   memcpy(z, z0, (size_t)n * sizeof(double));
   assert_int_equal(rr__plan_lm(sh, 1e-4, RR_PLAN_LM_STEPS, z, &out), RR_OK);
-  printf("    from %.3g m off: Levenberg-Marquardt %s in %d steps (%s)\n", miss0,
-         out.converged ? "converged" : "did not converge", out.iterations, out.why);
+  printf("    from %.3g m off: Levenberg-Marquardt %s in %d steps%s%s\n",
+         hypot(goal[0] - start[0], goal[1] - start[1]), out.converged ? "converged" : "did not converge",
+         out.iterations, out.why[0] ? ": " : "", out.why);
   assert_true(out.converged);
   assert_int_equal(rr_shooting_constraints(sh, z, g), RR_OK);
   assert_true(fabs(g[first] - goal[0]) <= 1e-4 && fabs(g[first + 1] - goal[1]) <= 1e-4);
@@ -567,7 +536,6 @@ int main(void) {
       cmocka_unit_test(test_single_and_multiple_shooting_agree),
       cmocka_unit_test(test_heading_modulo_two_pi),
       cmocka_unit_test(test_path_of_targets),
-      cmocka_unit_test(test_levenberg_marquardt),
       cmocka_unit_test(test_reach_runs_no_quadratures),
       cmocka_unit_test(test_condensed_linearization),
       cmocka_unit_test(test_condensed_newton_closes_nodes),
