@@ -279,9 +279,10 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   }
   size_t at = strlen(r->message);
   if (newton[0] && at < sizeof r->message)
-    snprintf(r->message + at, sizeof r->message - at, "; the %s's Gauss-Newton correction "
+    snprintf(r->message + at, sizeof r->message - at, "; the %s's %s correction "
              "did not land (%.200s), so Ipopt took over",
-             prob->warm_params ? "warm start" : "initial guess", newton);
+             prob->warm_params ? "warm start" : "initial guess", lm ? "Levenberg-Marquardt" : "Gauss-Newton",
+             newton);
   return RR_OK;
 }
 

@@ -64,9 +64,9 @@
  * moves more than the radius (LM_RADIUS at most, of its bounds' width). A
  * trial is kept when |r|^2 falls by at least LM_KEEP of what the
  * linearization predicts (the ratio rho). It costs one plain run, and the
- * Jacobian is run only where it is kept; in Newton's regime (the first
- * trial, and after a step kept uncut with rho > LM_GOOD) the trial is the
- * sensitivity run itself. A trial that fails sets the radius to half its
+ * Jacobian is run only where it is kept; in Newton's regime (a step the
+ * radius does not cut, first or after a step kept uncut with rho > LM_GOOD)
+ * the trial is the sensitivity run itself. A trial that fails sets the radius to half its
  * own size and doubles mu; one with rho > LM_GOOD quarters mu and lets the
  * radius grow to twice its size. Measured on problems/bench
  * (results/BENCHMARKS.md): the full Gauss-Newton step of the halving
@@ -405,8 +405,8 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
     work_free(&w);
     return RR_ERR_MEMORY;
   }
-  /* the first trial, and one after a step kept uncut with rho > LM_GOOD: in
-   * Newton's regime */
+  /* before the first trial and after a step kept uncut with rho > LM_GOOD:
+   * an uncut step is in Newton's regime */
   int sure = 1;
   rr_Status st = RR_OK;
   int nr = 0, trials = 0, slow = 0;
@@ -460,31 +460,31 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
     trials++;
     /* in Newton's regime a trial is likely kept: the sensitivity run there
      * gives its values and the next step's Jacobian at once (as in
-     * rr__plan_newton); else a plain run judges it first */
-    const int newton = sure && size < radius;
+     * rr__plan_newton); else a plain run judges it first. Not with
+     * differences, whose Jacobian ends away from the trial (its values
+     * would be one more run) */
+    const int newton = sure && size < radius && !rr_shooting_differences(sh);
     st = newton ? rr_shooting_jacobian(sh, w.ztry, vt) : RR_OK;
     if (st == RR_OK) st = rr_shooting_constraints(sh, w.ztry, gt);
-    if (st == RR_ERR_INTERRUPTED) break;
+    if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
     const double Ft = st == RR_OK ? sumsq(w.m, gt, w.gl, w.gu) : HUGE_VAL; /* a failed run: rejected */
-    st = RR_OK;
-    const double pred = F - lin, rho = pred > 0 ? (F - Ft) / pred : -1.0;
+    const double pred = F - lin;
+    double rho = pred > 0 ? (F - Ft) / pred : -1.0;
+    /* kept: its Jacobian, into vt so that z's stays whole if that run fails
+     * (a failed run rejects the trial), and the values of the same run */
+    if (rho > LM_KEEP && !newton) {
+      st = rr_shooting_jacobian(sh, w.ztry, vt);
+      if (st == RR_OK) st = rr_shooting_constraints(sh, w.ztry, gt);
+    }
+    if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
+    if (st != RR_OK) rho = -1.0, st = RR_OK;
     if (rho > LM_KEEP) {
       memcpy(z, w.ztry, (size_t)w.n * sizeof(double));
       out->iterations++;
       slow = Ft > LM_SLOW * F ? slow + 1 : 0;
-      if (newton) {
-        double *t = w.vals;
-        w.vals = vt, vt = t;
-        memcpy(w.g, gt, (size_t)w.m * sizeof(double));
-      } else {
-        st = rr_shooting_jacobian(sh, z, w.vals);
-        if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
-      }
-      if (st != RR_OK) {
-        if (st != RR_ERR_INTERRUPTED)
-          snprintf(out->why, sizeof out->why, "a sensitivity run failed: %.200s", rr_shooting_error(sh));
-        break;
-      }
+      double *t = w.vals;
+      w.vals = vt, vt = t;
+      memcpy(w.g, gt, (size_t)w.m * sizeof(double));
       v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr);
       F = sumsq(w.m, w.g, w.gl, w.gu);
       sure = rho > LM_GOOD && size < radius;

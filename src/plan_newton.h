@@ -25,7 +25,8 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
  * the minimum-norm step damped, within a trust region on each variable's
  * share of its bounds' width, a trial kept when it lowers the sum of
  * squares as the linearization predicts (plan_newton.c); at most maxit kept
- * steps, one sensitivity run each, and one plain run per trial. Not for a
+ * steps, one sensitivity run each, and one plain run per trial outside
+ * Newton's regime (inside it the trial is the sensitivity run). Not for a
  * condensed transcription (out says so). RR_OK whether or not it converged
  * (out says); RR_ERR_INTERRUPTED or RR_ERR_MEMORY otherwise. */
 rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out);

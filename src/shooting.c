@@ -216,6 +216,7 @@ int rr_shooting_nvar(const rr_Shooting *sh) { return sh->nvar; }
 int rr_shooting_ncon(const rr_Shooting *sh) { return sh->ncon; }
 int rr_shooting_nnz(const rr_Shooting *sh) { return sh->nnz; }
 int rr_shooting_ngait(const rr_Shooting *sh) { return sh->is0; }
+int rr_shooting_differences(const rr_Shooting *sh) { return sh->differences; }
 const char *rr_shooting_error(const rr_Shooting *sh) { return sh->err; }
 void rr_shooting_work(const rr_Shooting *sh, rr_ShootingWork *w) { *w = sh->work; }
 

@@ -52,6 +52,10 @@ int rr_shooting_nvar(const rr_Shooting *sh);
 int rr_shooting_ncon(const rr_Shooting *sh);
 int rr_shooting_nnz(const rr_Shooting *sh);   /* constraint Jacobian nonzeros */
 int rr_shooting_ngait(const rr_Shooting *sh); /* gait variables (and T) at the front of z */
+/* 1 when the Jacobian is central differences of plain runs (plan.derivatives:
+ * differences), whose last runs are at perturbed points: the constraints at z
+ * are then a run of their own after it */
+int rr_shooting_differences(const rr_Shooting *sh);
 
 /* Variable and constraint bounds (+-1e19 for none). */
 void rr_shooting_bounds(const rr_Shooting *sh, double *zl, double *zu, double *gl, double *gu);

@@ -120,7 +120,10 @@ typedef struct rr_PlanOptions {
   double energy_smoothing; /* width of the smoothed max(P, 0) in the energy objective (W) */
   int threads;             /* segment integrations in parallel; 0: one per core */
   char solver[32];         /* "ipopt", or "nlopt:ALG" */
-  rr_SolverOptions ipopt;  /* passed to Ipopt as given */
+  rr_SolverOptions ipopt;  /* passed to Ipopt as given (a real option as RR_OPT_NUMBER:
+                            * an RR_OPT_INTEGER value is tried as an integer first, and
+                            * Ipopt prints its refusal on the standard output; the
+                            * problem loader stores such values as numbers) */
   rr_NloptOptions nlopt;
 } rr_PlanOptions;
 

@@ -93,13 +93,16 @@ stderr_has "^    t = +0\.0000 s  A = [0-9.]+ rad, omega = [0-9.]+ rad/s, beta = 
 # simulations through Ipopt; 40 along a path of targets before this); from
 # the soft turn's it stalls too (209 through Ipopt); the undamped turn's
 # full first step jumps the amplitude to 0, where nothing moves the robot
-# (275 through Ipopt). Each lands here in under 40 simulations.
+# (275 through Ipopt). Each lands by Levenberg-Marquardt alone (15, 15 and 39
+# simulations here; at most 60 asked, to leave room for another platform's
+# rounding).
 for b in turn-left-45-paper turn-right-45-soft-k1e2 turn-right-90-paper-undamped; do
   run 0 -- plan "$SRC/problems/bench/$b.yaml" --set plan.objective=none --out "$WORK/lm-$b.json" --quiet
   [ "$(json "$WORK/lm-$b.json" status)" = reached ] || fail "$b: $(json "$WORK/lm-$b.json" status)"
-  grep -q "Levenberg-Marquardt step" "$WORK/lm-$b.json" || fail "$b: $(json "$WORK/lm-$b.json" message)"
+  grep -Eq "corrected onto the constraints by [0-9]+ Levenberg-Marquardt step" "$WORK/lm-$b.json" ||
+    fail "$b: $(json "$WORK/lm-$b.json" message)"
   LM=$(grep -m1 '"simulations":' "$WORK/lm-$b.json" | tr -dc '0-9.')
-  awk -v n="$LM" 'BEGIN { exit !(n <= 40) }' || fail "$b: $LM simulations, wanted at most 40"
+  awk -v n="$LM" 'BEGIN { exit !(n <= 60) }' || fail "$b: $LM simulations, wanted at most 60"
 done
 
 # multiple shooting's Gauss-Newton steps condensed onto the gait (the node
