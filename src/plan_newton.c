@@ -398,10 +398,12 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
   Work w;
   if (work_alloc(&w, sh) != 0) return RR_ERR_MEMORY;
   double *gt = malloc((size_t)w.m * sizeof(double)); /* a trial's constraints */
-  double *vt = malloc((size_t)(w.nnz > 0 ? w.nnz : 1) * sizeof(double)); /* ... and Jacobian */
-  double *const vals = w.vals; /* in w's block; vt swaps with it */
-  if (!gt || !vt) {
-    free(gt), free(vt);
+  /* the Jacobian at z is jac[cur] (w.vals), a trial's goes to the other */
+  double *extra = malloc((size_t)(w.nnz > 0 ? w.nnz : 1) * sizeof(double));
+  double *jac[2] = {w.vals, extra};
+  int cur = 0;
+  if (!gt || !extra) {
+    free(gt), free(extra);
     work_free(&w);
     return RR_ERR_MEMORY;
   }
@@ -434,7 +436,8 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
       break;
     }
     if (out->iterations == maxit || trials == LM_TRIALS * maxit) {
-      snprintf(out->why, sizeof out->why, "%d Levenberg-Marquardt steps (%d trials) left a violation of %.3g (wanted %.3g)",
+      snprintf(out->why, sizeof out->why,
+               "%d Levenberg-Marquardt steps (%d trials) left a violation of %.3g (wanted %.3g)",
                out->iterations, trials, v, tol);
       break;
     }
@@ -464,16 +467,17 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
      * differences, whose Jacobian ends away from the trial (its values
      * would be one more run) */
     const int newton = sure && size < radius && !rr_shooting_differences(sh);
-    st = newton ? rr_shooting_jacobian(sh, w.ztry, vt) : RR_OK;
+    st = newton ? rr_shooting_jacobian(sh, w.ztry, jac[1 - cur]) : RR_OK;
     if (st == RR_OK) st = rr_shooting_constraints(sh, w.ztry, gt);
     if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
     const double Ft = st == RR_OK ? sumsq(w.m, gt, w.gl, w.gu) : HUGE_VAL; /* a failed run: rejected */
     const double pred = F - lin;
     double rho = pred > 0 ? (F - Ft) / pred : -1.0;
-    /* kept: its Jacobian, into vt so that z's stays whole if that run fails
-     * (a failed run rejects the trial), and the values of the same run */
+    /* kept: its Jacobian, into the other buffer so that z's stays whole if
+     * that run fails (a failed run rejects the trial), and the values of the
+     * same run */
     if (rho > LM_KEEP && !newton) {
-      st = rr_shooting_jacobian(sh, w.ztry, vt);
+      st = rr_shooting_jacobian(sh, w.ztry, jac[1 - cur]);
       if (st == RR_OK) st = rr_shooting_constraints(sh, w.ztry, gt);
     }
     if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
@@ -482,8 +486,8 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
       memcpy(z, w.ztry, (size_t)w.n * sizeof(double));
       out->iterations++;
       slow = Ft > LM_SLOW * F ? slow + 1 : 0;
-      double *t = w.vals;
-      w.vals = vt, vt = t;
+      cur = 1 - cur;
+      w.vals = jac[cur];
       memcpy(w.g, gt, (size_t)w.m * sizeof(double));
       v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr);
       F = sumsq(w.m, w.g, w.gl, w.gu);
@@ -493,8 +497,8 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
         radius = fmin(LM_RADIUS, fmax(radius, 2 * size));
       }
       if (slow == LM_SLOW_STEPS && v > tol) {
-        snprintf(out->why, sizeof out->why, "Levenberg-Marquardt stalled at a violation of %.3g after %d steps", v,
-                 out->iterations);
+        snprintf(out->why, sizeof out->why,
+                 "Levenberg-Marquardt stalled at a violation of %.3g after %d steps", v, out->iterations);
         break;
       }
     } else {
@@ -511,8 +515,8 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
 done:
   out->violation = v;
   free(gt);
-  free(vt == vals ? w.vals : vt);
-  w.vals = vals;
+  w.vals = jac[0];
+  free(extra);
   work_free(&w);
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
 }
