@@ -53,6 +53,9 @@ check '0|3' plan-sidestep-schedule plan problems/sidestep.yaml --set plan.ipopt.
   --out "$out/sidestep.json"
 check '0|3' plan-turn-segments plan problems/turn.yaml --set plan.segments=3 --set plan.threads=2 \
   --set plan.ipopt.max_iter=2 --quiet --out "$out/turn.json"
+# the reach race's own guess, landed by Levenberg-Marquardt (plan_newton.c)
+check 0 plan-reach-lm plan problems/bench/turn-right-45-soft-k1e2.yaml --set plan.objective=none \
+  --quiet --out "$out/lm.json"
 # failure paths free what they made
 check 2 simulate-bad-input simulate problems/paper-8r.yaml --set robot.links=1
 check 3 simulate-singular simulate problems/paper-8r.yaml --set initial.head=[0,0,0] \
