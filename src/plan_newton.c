@@ -66,9 +66,9 @@
  * linearization predicts (the ratio rho). It costs one plain run, and the
  * Jacobian is run only where it is kept; in Newton's regime (a step the
  * radius does not cut, first or after a step kept uncut with rho > LM_GOOD)
- * the trial is the sensitivity run itself. A trial that fails sets the radius to half its
- * own size and doubles mu; one with rho > LM_GOOD quarters mu and lets the
- * radius grow to twice its size. Measured on problems/bench
+ * the trial is the sensitivity run itself. A trial that fails sets the
+ * radius to half its own size and doubles mu; one with rho > LM_GOOD
+ * quarters mu and lets the radius grow to twice its size. Measured on problems/bench
  * (results/BENCHMARKS.md): the full Gauss-Newton step of the halving
  * correction, unbounded, jumped the undamped turn's amplitude to 0 (the
  * robot stands still; nothing moves it off that point), and from the soft
@@ -98,10 +98,12 @@
 #define LM_TRIALS 3        /* trials per step allowed, over the attempt */
 
 /* the worst violation of the rows at g, and which rows enter the step
- * (rows[0..*nr-1], resid their signed distance to the bound) */
+ * (rows[0..*nr-1], resid their signed distance to the bound); *ss, when
+ * ss is not NULL, the sum of the squared distances, what Levenberg-Marquardt
+ * lowers (HUGE_VAL, as the violation, when a row is not finite) */
 static double violation(int m, const double *g, const double *gl, const double *gu, int *rows,
-                        double *resid, int *nr) {
-  double worst = 0;
+                        double *resid, int *nr, double *ss) {
+  double worst = 0, sum = 0;
   int n = 0;
   for (int i = 0; i < m; i++) {
     double r = 0;
@@ -111,15 +113,18 @@ static double violation(int m, const double *g, const double *gl, const double *
     else if (g[i] > gu[i]) r = g[i] - gu[i], take = 1;
     if (!isfinite(g[i])) {
       if (nr) *nr = 0;
+      if (ss) *ss = HUGE_VAL;
       return HUGE_VAL;
     }
     if (fabs(r) > worst) worst = fabs(r);
+    sum += r * r;
     if (take && rows) {
       rows[n] = i;
       resid[n++] = r;
     }
   }
   if (nr) *nr = n;
+  if (ss) *ss = sum;
   return worst;
 }
 
@@ -309,13 +314,13 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
     }
     /* the step's rows: the violated ones, or condensed (below) the condensed rows' */
-    double v = st == RR_OK ? violation(w.m, w.g, w.gl, w.gu, w.cond ? NULL : w.rows, w.resid, &nr)
+    double v = st == RR_OK ? violation(w.m, w.g, w.gl, w.gu, w.cond ? NULL : w.rows, w.resid, &nr, NULL)
                            : HUGE_VAL;
     double merit = v;
     if (st == RR_OK && w.cond) {
       /* the step's rows: the condensed ones, continuity eliminated */
       merit = violation(w.m - w.ncont, w.gc + w.ncont, w.gl + w.ncont, w.gu + w.ncont, w.rows,
-                        w.resid, &nr);
+                        w.resid, &nr, NULL);
       for (int k = 0; k < nr; k++) w.rows[k] += w.ncont;
     }
     if (st == RR_ERR_INTERRUPTED) break;
@@ -380,18 +385,6 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
 }
 
-/* the sum of the squared distances of the rows to their bounds (HUGE_VAL
- * when one is not finite): what Levenberg-Marquardt lowers */
-static double sumsq(int m, const double *g, const double *gl, const double *gu) {
-  double s = 0;
-  for (int i = 0; i < m; i++) {
-    if (!isfinite(g[i])) return HUGE_VAL;
-    double r = gl[i] == gu[i] || g[i] < gl[i] ? g[i] - gl[i] : g[i] > gu[i] ? g[i] - gu[i] : 0;
-    s += r * r;
-  }
-  return s;
-}
-
 rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__NewtonOutcome *out) {
   memset(out, 0, sizeof *out);
   out->violation = HUGE_VAL;
@@ -424,8 +417,7 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
     snprintf(out->why, sizeof out->why, "the start's sensitivity run failed: %.200s", rr_shooting_error(sh));
     goto done;
   }
-  v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr);
-  F = sumsq(w.m, w.g, w.gl, w.gu);
+  v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr, &F);
   for (;;) {
     if (v <= tol) {
       out->converged = 1;
@@ -470,7 +462,8 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
     st = newton ? rr_shooting_jacobian(sh, w.ztry, jac[1 - cur]) : RR_OK;
     if (st == RR_OK) st = rr_shooting_constraints(sh, w.ztry, gt);
     if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
-    const double Ft = st == RR_OK ? sumsq(w.m, gt, w.gl, w.gu) : HUGE_VAL; /* a failed run: rejected */
+    double Ft = HUGE_VAL; /* a failed run: rejected */
+    if (st == RR_OK) violation(w.m, gt, w.gl, w.gu, NULL, NULL, NULL, &Ft);
     const double pred = F - lin;
     double rho = pred > 0 ? (F - Ft) / pred : -1.0;
     /* kept: its Jacobian, into the other buffer so that z's stays whole if
@@ -489,8 +482,7 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
       cur = 1 - cur;
       w.vals = jac[cur];
       memcpy(w.g, gt, (size_t)w.m * sizeof(double));
-      v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr);
-      F = sumsq(w.m, w.g, w.gl, w.gu);
+      v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr, &F);
       sure = rho > LM_GOOD && size < radius;
       if (rho > LM_GOOD) {
         w.damp = fmax(0.25 * w.damp, 1e-12);

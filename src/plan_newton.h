@@ -66,7 +66,8 @@ enum { RR_PLAN_CORRECT_NEWTON = 0, RR_PLAN_CORRECT_PATH = 1, RR_PLAN_CORRECT_LM 
 #define RR_PLAN_REACH_STEPS 10
 
 /* The start z0 (n), corrected to tol by method (RR_PLAN_CORRECT_*; at most
- * maxit steps; rho weights the heading of a path of targets), and verified: 1 when r then holds a reached plan (status, gait,
+ * maxit steps; rho weights the heading of a path of targets), and verified:
+ * 1 when r then holds a reached plan (status, gait,
  * message; the work is counted by the caller from sh and by the
  * verification into r); 0 with why, for the full solve to take over from
  * z0, which with keep RR_PLAN_KEEP_BEST is replaced by the best iterate (with

@@ -257,12 +257,13 @@ int rr__ipopt_options_check(rr_SolverOptions *opts, int *bad, char *msg, size_t 
      * a number from here on: set_option tries it as an integer first, and in
      * a solve's fresh application that refusal is printed, documentation and
      * all, on the standard output the CLI writes its result to */
-    if (o->type == RR_OPT_INTEGER && !set_int(p, o->name, o->integer) &&
-        set_num(p, o->name, (double)o->integer)) {
+    int ok = o->type == RR_OPT_INTEGER ? set_int(p, o->name, o->integer) : set_option(p, o);
+    if (!ok && o->type == RR_OPT_INTEGER && set_num(p, o->name, (double)o->integer)) {
       o->number = (double)o->integer;
       o->type = RR_OPT_NUMBER;
+      ok = 1;
     }
-    if (!set_option(p, o)) *bad = i;
+    if (!ok) *bad = i;
   }
   FreeIpoptProblem(p);
   if (*bad < 0) return 0;
