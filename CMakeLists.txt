@@ -106,6 +106,7 @@ add_library(rootless
   src/plan_history.c
   src/plan_ipopt.c
   src/plan_newton.c
+  src/plan_descent.c
   src/plan_homotopy.c
   src/plan_starts.c
   src/replay.c

@@ -56,6 +56,8 @@ check '0|3' plan-turn-segments plan problems/turn.yaml --set plan.segments=3 --s
 # the reach race's own guess, landed by Levenberg-Marquardt (plan_newton.c)
 check 0 plan-reach-lm plan problems/bench/turn-right-45-soft-k1e2.yaml --set plan.objective=none \
   --quiet --out "$out/lm.json"
+# a reach first from the gait-cycle map, polished by the descent along the constraints (plan_descent.c)
+check 0 plan-descent plan problems/far/heavy10-back-12s.yaml --quiet --out "$out/descent.json"
 # failure paths free what they made
 check 2 simulate-bad-input simulate problems/paper-8r.yaml --set robot.links=1
 check 3 simulate-singular simulate problems/paper-8r.yaml --set initial.head=[0,0,0] \

@@ -32,6 +32,7 @@ rr_PlanOptions rr_default_plan_options(void) {
   o.verify_atol = 1e-12;
   o.sens_errcon = 0;
   o.newton = 1;
+  o.polish = RR_POLISH_DESCENT;
   o.energy_smoothing = 1e-2;
   o.threads = 0;
   snprintf(o.solver, sizeof o.solver, "ipopt");
@@ -99,6 +100,7 @@ rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, cha
   }
   if (o->starts < 1 || o->starts > 256) FAIL("plan.starts: must be in [1, 256]");
   if (o->guess < RR_GUESS_AUTO || o->guess > RR_GUESS_PROBLEM) FAIL("plan.guess: must be auto, map or problem");
+  if (o->polish < RR_POLISH_DESCENT || o->polish > RR_POLISH_IPOPT) FAIL("plan.polish: must be descent or ipopt");
   if (!(o->rtol >= RR_RTOL_MIN && o->rtol <= RR_RTOL_MAX))
     FAIL("plan.rtol: must be in [%g, %g], got %.15g", RR_RTOL_MIN, RR_RTOL_MAX, o->rtol);
   if (!(o->atol >= RR_ATOL_MIN && o->atol <= RR_ATOL_MAX))

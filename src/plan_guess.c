@@ -341,7 +341,7 @@ static rr_Status land_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProb
   if (!fix_items) return RR_ERR_MEMORY;
   rr_PlanResult third;
   memset(&third, 0, sizeof third);
-  rr_Status st = solve(ctx, &warm, &fix, 0, &third);
+  rr_Status st = solve(ctx, &warm, &fix, 0, RR_SOLVE_FULL, &third);
   free(fix_items);
   *done = 0;
   if (st == RR_OK && third.status == RR_PLAN_REACHED) {
@@ -362,7 +362,7 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
   rr_SolverOption *items = capped(opt, RR_GUESS_REACH_ITER, &reach);
   if (!items) return RR_ERR_MEMORY;
   reach.objective = RR_OBJECTIVE_NONE;
-  rr_Status st = solve(ctx, prob, &reach, k, r);
+  rr_Status st = solve(ctx, prob, &reach, k, RR_SOLVE_FULL, r);
   free(items);
   /* a plan without an objective is done: the capped reach was all of it */
   if (st != RR_OK || r->status == RR_PLAN_FAILED || opt->objective == RR_OBJECTIVE_NONE) return st;
@@ -387,7 +387,7 @@ static rr_Status polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *
     polish.newton = 0;
     rr_PlanResult second;
     memset(&second, 0, sizeof second);
-    st = solve(ctx, &warm, &polish, 0, &second);
+    st = solve(ctx, &warm, &polish, 0, RR_SOLVE_POLISH, &second);
     free(polish_items);
     if (st == RR_OK && second.status == RR_PLAN_REACHED) {
       if (minimized) *minimized = 1;
@@ -421,7 +421,7 @@ rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_Pla
   rr_PlanResult second;
   memset(&second, 0, sizeof second);
   second.jacobian_check = -1;
-  rr_Status st = solve(ctx, prob, &reach, k, &second);
+  rr_Status st = solve(ctx, prob, &reach, k, RR_SOLVE_FULL, &second);
   int minimized = 0;
   if (st == RR_OK && second.status == RR_PLAN_REACHED)
     st = polish(solve, ctx, prob, &again, k, interrupt, &second, &minimized);

@@ -92,13 +92,18 @@ void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
  * RR_GUESS_REACH_ITER iterations instead of Ipopt's max_iter. One start of
  * the plan with the given options: */
 typedef rr_Status (*rr__PlanSolveFn)(void *ctx, const rr_PlanProblem *prob,
-                                     const rr_PlanOptions *opt, int k, rr_PlanResult *r);
+                                     const rr_PlanOptions *opt, int k, int how, rr_PlanResult *r);
+/* how a start solves: as configured, or as the polish of the reached gait
+ * its warm start is (plan.polish) */
+enum { RR_SOLVE_FULL = 0, RR_SOLVE_POLISH = 1 };
 int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob, int k);
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r);
 /* The second half of reach first: r is start k's reach (objective none);
- * minimize from it when it reached, else verify its gait under opt's
+ * minimize from it when it reached (plan.polish: by the descent along the
+ * constraints of plan_descent.c, or by Ipopt capped at
+ * RR_GUESS_POLISH_ITER iterations), else verify its gait under opt's
  * objective. */
 rr_Status rr__plan_polish(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                           const rr_PlanOptions *opt, int k, const volatile sig_atomic_t *interrupt,

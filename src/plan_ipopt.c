@@ -11,6 +11,7 @@
 #include "plan_history.h"
 #include "plan_impl.h"
 #include "schedule_impl.h"
+#include "plan_descent.h"
 #include "plan_newton.h"
 #include "shooting.h"
 #include "solve_ipopt.h"
@@ -99,8 +100,10 @@ static rr_Status jacobian_check(rr_Shooting *sh, const double *z0, double *worst
  * the path of targets, not Levenberg-Marquardt (measured on problems/bench:
  * the polish from Levenberg-Marquardt's gait found 2 and 1.5 times the
  * effort, on the soft and the undamped turns, the two problems where the
- * fallback runs). */
-enum { LAND_USUAL, LAND_ONLY, LAND_TRIED, LAND_FALLBACK };
+ * fallback runs); or as the polish of the reached gait its warm start is:
+ * by the descent along the constraints (plan_descent.c) where plan.polish
+ * is descent and it applies, else by Ipopt. */
+enum { LAND_USUAL, LAND_ONLY, LAND_TRIED, LAND_FALLBACK, LAND_POLISH };
 
 /* land: LAND_*; under LAND_ONLY a failed path of targets leaves its last
  * stage's gait in *keep (*kept = 1), and under LAND_TRIED Ipopt starts from
@@ -133,6 +136,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   snprintf(r->guess, sizeof r->guess, "%s", source);
   r->guess_gait = params[0];
   const int own = !(k == 0 && prob->warm_params); /* the start's own guess, not a warm one */
+  const int polish = land == LAND_POLISH && !own;
   if (!own) land = LAND_USUAL;
   /* the guess's path of targets failed in the landing pass: on from its last stage */
   if (from && land == LAND_TRIED) guess = *from;
@@ -159,6 +163,20 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   /* the constraints to a tenth of the target's tolerance, or 1e-4 */
   double viol = 0.1 * prob->target.tol_position;
   if (!isnan(prob->target.pose[2])) viol = fmin(viol, 0.1 * prob->target.tol_heading);
+  /* the polish of a reached gait along the constraints: over the gait
+   * alone (no node states, a fixed horizon), with sensitivities (the
+   * descent's restorations are Gauss-Newton steps on them) */
+  if (polish && opt->polish == RR_POLISH_DESCENT && rr_shooting_nvar(sh) == rr_shooting_ngait(sh) &&
+      !rr_shooting_differences(sh) && opt->objective != RR_OBJECTIVE_NONE &&
+      opt->objective != RR_OBJECTIVE_TIME) {
+    if (!rr__plan_descend_start(prob, opt, sh, z, fmin(viol, 1e-4), interrupt, r, &st) && st == RR_OK &&
+        r->status != RR_PLAN_NOT_REACHED) {
+      r->status = RR_PLAN_NOT_REACHED;
+      snprintf(r->message, sizeof r->message, "the descent along the constraints failed");
+    }
+    free(z);
+    return st;
+  }
   /* a warm start, or any first start without an objective: Gauss-Newton
    * onto the constraints first (plan_newton.c) */
   char newton[300] = "";
@@ -309,7 +327,7 @@ typedef struct SolveCtx {
 /* one start, with its own transcription: the unit a worker process runs */
 /* one start from guess k of prob, with its own transcription */
 static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_PlanOptions *opt,
-                             int k, rr_PlanResult *r) {
+                             int k, int how, rr_PlanResult *r) {
   const SolveCtx *sc = vctx;
   StartCtx *c = sc->c;
   char err[512] = "";
@@ -328,8 +346,8 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
   int kept = 0;
   rr_GaitParams keep;
   const rr_GaitParams *from = land == LAND_TRIED && (c->kept >> k & 1u) ? &c->from[k] : NULL;
-  rr_Status st = ipopt_start(prob, opt, c->guesses, land, &keep, &kept, from, sh, k, sc->cb,
-                             sc->user, c->interrupt, r, err, sizeof err);
+  rr_Status st = ipopt_start(prob, opt, c->guesses, how == RR_SOLVE_POLISH ? LAND_POLISH : land, &keep,
+                             &kept, from, sh, k, sc->cb, sc->user, c->interrupt, r, err, sizeof err);
   if (kept && c->land_only && mine) {
     c->from[k] = keep;
     c->kept |= 1u << k;
@@ -352,7 +370,7 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
   rr__plan_guess_aim(c->guesses, k, &aimed);
   if (rr__plan_reach_first_applies(c->guesses, &aimed, k))
     return rr__plan_reach_first(solve_start, &sc, &aimed, c->opt, k, c->interrupt, r);
-  rr_Status st = solve_start(&sc, &aimed, c->opt, k, r);
+  rr_Status st = solve_start(&sc, &aimed, c->opt, k, RR_SOLVE_FULL, r);
   /* a minimizing solve from the start's own guess that ended in a point of
    * local infeasibility: reach, then minimize (plan_guess.c); not after an
    * iteration limit or a stop, and not for a warm start, whose fallback is
@@ -393,7 +411,7 @@ static rr_Status landing_pass(StartCtx *c, int most, rr_PlanCallback cb, void *u
     rr_PlanResult a;
     memset(&a, 0, sizeof a);
     a.jacobian_check = -1;
-    st = solve_start(&sc, &aimed, &reach, j, &a);
+    st = solve_start(&sc, &aimed, &reach, j, RR_SOLVE_FULL, &a);
     if (st == RR_OK && a.status == RR_PLAN_REACHED) {
       *k = j;
       *r = a;

@@ -99,6 +99,7 @@ static const Name OBJECTIVE_NAMES[] = {{"effort", RR_OBJECTIVE_EFFORT},
                                        {"time", RR_OBJECTIVE_TIME},
                                        {"none", RR_OBJECTIVE_NONE},
                                        {NULL, 0}};
+static const Name POLISH_NAMES[] = {{"descent", RR_POLISH_DESCENT}, {"ipopt", RR_POLISH_IPOPT}, {NULL, 0}};
 static const Name GUESS_NAMES[] = {{"auto", RR_GUESS_AUTO},
                                    {"map", RR_GUESS_MAP},
                                    {"problem", RR_GUESS_PROBLEM},
@@ -308,6 +309,8 @@ const Key rr__schema[] = {
     /* not TGT, as plan.threads: an entry is a verified plan either way; with
      * objective none it picks which reaching gait is found, not whether one is */
     {KEY("plan.newton", K_BOOL, plan.newton)},
+    /* not TGT either: how a reached gait is minimized, not what is solved */
+    {KEY("plan.polish", K_ENUM, plan.polish), .names = POLISH_NAMES},
     {KEY("plan.derivatives", K_ENUM, plan.derivatives), .flags = TGT, .names = DERIV_NAMES},
     {KEY("plan.energy_smoothing", K_REAL, plan.energy_smoothing), .flags = TGT, GT(0)},
     {KEY("plan.threads", K_INT, plan.threads), GE(0), LE(256)},

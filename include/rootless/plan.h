@@ -92,6 +92,12 @@ typedef enum rr_PlanGuess {
   RR_GUESS_PROBLEM = 2 /* the problem's gait, then a spread over plan.bounds */
 } rr_PlanGuess;
 
+/* plan.polish: how a reached gait is minimized further (reach first) */
+typedef enum rr_PlanPolish {
+  RR_POLISH_DESCENT = 0, /* along the constraints, every iterate on them and each lower */
+  RR_POLISH_IPOPT = 1    /* Ipopt warm-started from the reached gait */
+} rr_PlanPolish;
+
 /* plan.segments: auto, chosen by rr_plan_auto_segments */
 #define RR_PLAN_SEGMENTS_AUTO 0
 
@@ -116,6 +122,7 @@ typedef struct rr_PlanOptions {
   int newton;         /* a warm start is first corrected by Gauss-Newton steps on the
                               constraints and returned when that verifies (no objective
                               minimized); else (or 0) Ipopt solves from it in full */
+  rr_PlanPolish polish;    /* how a reached gait is minimized after a reach first */
   rr_Derivatives derivatives;
   double energy_smoothing; /* width of the smoothed max(P, 0) in the energy objective (W) */
   int threads;             /* segment integrations in parallel; 0: one per core */

@@ -131,6 +131,25 @@ grep -q "ended infeasible, so it reached the target first" "$WORK/fallback.json"
 EFF=$(grep -A2 '"objective":' "$WORK/fallback.json" | awk '/"value":/ { v = $2; gsub(/,/, "", v); print v; exit }')
 awk -v e="$EFF" 'BEGIN { exit !(e + 0 > 0 && e + 0 < 1e6) }' || fail "reach fallback: effort '$EFF'"
 
+# the polish after a reach first (the gait-cycle map's guess for a target 1.2 m
+# behind) is the descent along the constraints: it ends no higher than the
+# reach's gait it starts from, both in its message, and its verified objective is
+# the one it ended at; with plan.polish ipopt the polish is Ipopt's
+run 0 -- plan "$SRC/problems/far/heavy10-back-12s.yaml" --out "$WORK/descent.json" --quiet
+[ "$(json "$WORK/descent.json" status)" = reached ] || fail "descent: $(json "$WORK/descent.json" status)"
+MSG=$(grep -m1 '"message":' "$WORK/descent.json")
+case "$MSG" in *"descent step"*) ;; *) fail "descent: $MSG" ;; esac
+EFF=$(grep -A2 '"objective":' "$WORK/descent.json" | awk '/"value":/ { v = $2; gsub(/,/, "", v); print v; exit }')
+echo "$MSG" | awk -v e="$EFF" '{ if (!match($0, /the objective [0-9.e+-]+ to [0-9.e+-]+/)) exit 1
+  split(substr($0, RSTART, RLENGTH), w, " "); from = w[3] + 0; to = w[5] + 0
+  exit !(to <= from && e + 0 > 0 && (e - to < 0 ? to - e : e - to) <= 1e-3 * to) }' \
+  || fail "descent: effort $EFF, message: $MSG"
+run 0 -- plan "$SRC/problems/far/heavy10-back-12s.yaml" --set plan.polish=ipopt --out "$WORK/polish-ipopt.json" --quiet
+[ "$(json "$WORK/polish-ipopt.json" status)" = reached ] || fail "ipopt polish: $(json "$WORK/polish-ipopt.json" status)"
+grep -q "descent step" "$WORK/polish-ipopt.json" && fail "ipopt polish: $(json "$WORK/polish-ipopt.json" message)"
+run 2 -- plan "$P" --set plan.polish=newton --out "$WORK/polish-bad.json"; stderr_has "plan.polish"
+no_file "$WORK/polish-bad.json"
+
 # a warm start from that result reaches it again, in fewer iterations
 run 0 -- plan "$P" --warm-start "$R" --out "$WORK/warm.json"
 [ "$(json "$WORK/warm.json" status)" = reached ] || fail "warm start: $(json "$WORK/warm.json" status)"
