@@ -10,31 +10,38 @@
  * (results/BENCHMARKS.md, "Reach first from the own guess"). This is a
  * feasible descent instead (a reduced-gradient method with a quasi-Newton
  * model, as GRG and feasible SQP are): every iterate is on the
- * constraints, and every accepted one has a lower objective, so the result
- * is never worse than the reach's gait.
+ * constraints (within the tolerance), every accepted one lowers the
+ * Lagrangian, and the result is the iterate of the lowest objective, so
+ * never worse than the reach's gait.
  *
  * In the variables scaled by their bounds' widths (u = z / D), at a
  * feasible z with the gradient g, the Jacobian J_A of the active rows (the
- * equalities, and the inequalities at their bound) and B a model of the
- * Lagrangian's Hessian, the step is the equality-constrained QP's,
+ * equalities, and the inequalities at their bound), their residuals r
+ * (within the tolerance) and B a model of the Lagrangian's Hessian, the step
+ * is the equality-constrained QP's,
  *
- *   min g^T d + 1/2 d^T B d   s.t.   J_A d = 0,
- *   d = -B^-1 (g + J_A^T lambda),  (J_A B^-1 J_A^T) lambda = -J_A B^-1 g,
+ *   min g^T d + 1/2 d^T B d   s.t.   J_A d = -r,
+ *   d = -B^-1 (g + J_A^T lambda),  (J_A B^-1 J_A^T) lambda = r - J_A B^-1 g,
  *
  * over the variables free to move (one on a bound whose step would leave it
  * is held, and the step computed again), cut to a radius on each variable
- * (of its bounds' width). The trial z + d is taken back onto the
- * constraints by the Gauss-Newton correction (rr__plan_newton, at most
- * RESTORE_STEPS sensitivity runs: a tangent step leaves them at second
- * order), and kept when its objective falls by at least ARMIJO of the QP's
- * predicted decrease for it; else the step is halved, at most HALVINGS
- * times. The model: beta I at first (the first step RADIUS0 long), then
- * damped BFGS updates (Powell's) from the change of the Lagrangian's
+ * (of its bounds' width) and to the first bound it crosses. The trial is
+ * taken back onto the constraints (restore: chord steps with z's Jacobian
+ * over the free variables, plain runs; where they do not halve the
+ * violation, rr__plan_newton: a tangent step leaves the rows at second
+ * order), and kept when the Lagrangian f + lambda^T r falls by at least
+ * ARMIJO of the QP's predicted decrease for it, on the restoring run and on
+ * the trial's sensitivity run (which gives the next step's Jacobian and
+ * gradient); else the step is halved, at most HALVINGS times. An active
+ * inequality is held at its bound (no multiplier sign test), a bound by the
+ * step's sign. The model: beta I at first (the first step RADIUS0 long),
+ * then damped BFGS updates (Powell's) from the change of the Lagrangian's
  * gradient at the new point's least-squares multipliers. The radius doubles
- * after a kept step it cut, and halves with a halving. It stops when the
- * predicted decrease is under DESC_TOL of |f| (converged), after maxit
- * steps, or when no halving descends. The restoration's last sensitivity
- * run gives the next step's Jacobian and gradient. */
+ * after a kept step it cut; after halvings of a step it cut it becomes the
+ * step kept. It stops when the predicted decrease is under DESC_TOL of |f|
+ * (converged), after maxit steps, when no halving descends, or when the
+ * progress callback asks; the result is the kept iterate of the lowest
+ * objective. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,7 +69,7 @@ typedef struct Desc {
   int *row, *col, *act, *idx;    /* the Jacobian's structure; active rows; free variables */
   double *vals, *c;              /* the Jacobian's values and the rows, at the last evaluation */
   double *J, *g, *Jn, *gn;       /* scaled dense Jacobian (m x n) and gradient at z, at a trial */
-  double *zt, *B, *I, *BF, *LF, *V, *S, *SL, *w, *lam, *res, *rest, *rr, *d, *s, *y, *Bs;
+  double *zt, *zb, *B, *I, *BF, *LF, *V, *S, *SL, *w, *lam, *res, *rest, *rr, *d, *s, *y, *Bs;
   int *rows; /* the rows a restoration step corrects */
 } Desc;
 
@@ -79,7 +86,7 @@ static int desc_alloc(Desc *q, rr_Shooting *sh) {
   const size_t n = (size_t)q->n, m = (size_t)q->m, nnz = (size_t)q->nnz;
   /* one block of doubles, one of ints, carved below in this order */
   const size_t nd = 3 * n + 2 * m + nnz + m + 2 * m * n + 2 * n + n + 4 * n * n + n * m + 2 * m * m +
-                    n + 4 * m + 4 * n;
+                    n + 4 * m + 5 * n;
   q->zl = malloc(nd * sizeof(double));
   q->row = malloc((2 * nnz + 2 * m + n + 1) * sizeof(int));
   if (!q->zl || !q->row) {
@@ -98,6 +105,7 @@ static int desc_alloc(Desc *q, rr_Shooting *sh) {
   q->g = p, p += n;
   q->gn = p, p += n;
   q->zt = p, p += n;
+  q->zb = p, p += n;
   q->B = p, p += n * n;
   q->I = p, p += n * n;
   q->BF = p, p += n * n;
@@ -136,10 +144,18 @@ static rr_Status evaluate(Desc *q, rr_Shooting *sh, const double *z, double *f, 
   if (st == RR_OK) st = rr_shooting_objective(sh, z, f);
   if (st == RR_OK) st = rr_shooting_gradient(sh, z, gs);
   if (st != RR_OK) return st;
+  int finite = isfinite(*f);
   memset(Js, 0, (size_t)q->m * (size_t)q->n * sizeof(double));
-  for (int k = 0; k < q->nnz; k++) Js[(size_t)q->row[k] * q->n + q->col[k]] += q->vals[k] * q->D[q->col[k]];
-  for (int j = 0; j < q->n; j++) gs[j] *= q->D[j];
-  return isfinite(*f) ? RR_OK : RR_ERR_SOLVER;
+  for (int k = 0; k < q->nnz; k++) {
+    Js[(size_t)q->row[k] * q->n + q->col[k]] += q->vals[k] * q->D[q->col[k]];
+    finite = finite && isfinite(q->vals[k]);
+  }
+  for (int j = 0; j < q->n; j++) {
+    gs[j] *= q->D[j];
+    finite = finite && isfinite(gs[j]);
+  }
+  for (int i = 0; i < q->m; i++) finite = finite && isfinite(q->c[i]);
+  return finite ? RR_OK : RR_ERR_SOLVER;
 }
 
 /* the active rows at the feasible point whose rows are q->c: the
@@ -277,12 +293,14 @@ static void bfgs(Desc *q) {
 /* The trial zt taken back onto the constraints by chord steps: the
  * minimum-norm step for the rows off their bounds at zt (the equalities and
  * any inequality past a bound) with the Jacobian at the step's start (q->J,
- * scaled), each a plain run, at most RESTORE_STEPS, while each at least
+ * scaled) over the step's nf free variables (q->idx: one held on a bound
+ * stays there), each a plain run, at most RESTORE_STEPS, while each at least
  * halves the violation. 1 when every row is then within tol (q->c the rows
  * at zt, its objective in the same run's cache), 0 when not (or a run
  * failed), -1 with *st on an interruption or out of memory. */
-static int restore(Desc *q, rr_Shooting *sh, double tol, double *zt, rr_Status *st) {
+static int restore(Desc *q, rr_Shooting *sh, double tol, int nf, double *zt, rr_Status *st) {
   const int n = q->n;
+  const int *ix = q->idx;
   double before = HUGE_VAL;
   for (int it = 0;; it++) {
     *st = rr_shooting_constraints(sh, zt, q->c);
@@ -294,26 +312,29 @@ static int restore(Desc *q, rr_Shooting *sh, double tol, double *zt, rr_Status *
     int nr = 0;
     double worst = 0;
     for (int i = 0; i < q->m; i++) {
+      if (!isfinite(q->c[i])) return 0;
       const int eq = q->gl[i] == q->gu[i];
       const double r = eq || q->c[i] < q->gl[i] ? q->c[i] - q->gl[i] : q->c[i] > q->gu[i] ? q->c[i] - q->gu[i] : 0.0;
-      if (!isfinite(r)) return 0;
       worst = fmax(worst, fabs(r));
       if (eq || r != 0) q->rows[nr] = i, q->rr[nr++] = r;
     }
     if (worst <= tol) return 1;
     if (it == RESTORE_STEPS || worst > 0.5 * before) return 0;
     before = worst;
-    double trace = 0; /* A = J_R J_R^T, factored into SL */
+    double trace = 0; /* A = J_R J_R^T over the free columns, factored into SL */
     for (int a = 0; a < nr; a++)
       for (int b = 0; b <= a; b++) {
-        const double v = dot(n, q->J + (size_t)q->rows[a] * n, q->J + (size_t)q->rows[b] * n);
+        const double *ja = q->J + (size_t)q->rows[a] * n, *jb = q->J + (size_t)q->rows[b] * n;
+        double v = 0;
+        for (int c = 0; c < nf; c++) v += ja[ix[c]] * jb[ix[c]];
         q->S[a * nr + b] = q->S[b * nr + a] = v;
         if (a == b) trace += v;
       }
     for (int a = 0; a < nr; a++) q->S[a * nr + a] += 1e-12 * (trace > 0 ? trace / nr : 1.0);
     if (rru_cholesky(nr, q->S, q->SL) != 0) return 0;
     rru_cholesky_solve(nr, q->SL, q->rr);
-    for (int j = 0; j < n; j++) {
+    for (int c = 0; c < nf; c++) {
+      const int j = ix[c];
       double du = 0;
       for (int a = 0; a < nr; a++) du -= q->J[(size_t)q->rows[a] * n + j] * q->rr[a];
       zt[j] = fmin(fmax(zt[j] + q->D[j] * du, q->zl[j]), q->zu[j]);
@@ -321,18 +342,22 @@ static int restore(Desc *q, rr_Shooting *sh, double tol, double *zt, rr_Status *
   }
 }
 
-rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, double *z, rr__DescentOutcome *out) {
+rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, const rr__DescentReport *rep, double *z,
+                           rr__DescentOutcome *out) {
   memset(out, 0, sizeof *out);
   Desc q;
   if (desc_alloc(&q, sh) != 0) return RR_ERR_MEMORY;
   const int n = q.n;
+  const double t0 = rr__plan_wall();
   double f = 0;
   rr_Status st = evaluate(&q, sh, z, &f, q.g, q.J);
   out->f0 = out->f = f;
   if (st != RR_OK) {
-    snprintf(out->why, sizeof out->why, "the start's sensitivity run failed: %.200s", rr_shooting_error(sh));
+    if (st != RR_ERR_INTERRUPTED && st != RR_ERR_MEMORY)
+      snprintf(out->why, sizeof out->why, "the start's sensitivity run failed: %.200s", rr_shooting_error(sh));
     goto done;
   }
+  memcpy(q.zb, z, (size_t)n * sizeof(double)); /* the iterate of the lowest objective */
   int na = active_rows(&q, tol);
   residuals(&q, na, q.res);
   double radius = RADIUS0;
@@ -393,7 +418,7 @@ rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, double *z, rr
     int kept = 0, h = 0;
     for (;;) {
       for (int j = 0; j < n; j++) q.zt[j] = fmin(fmax(z[j] + alpha * q.d[j] * q.D[j], q.zl[j]), q.zu[j]);
-      int on = restore(&q, sh, tol, q.zt, &st);
+      int on = restore(&q, sh, tol, nf, q.zt, &st);
       if (on < 0) break;
       if (!on) { /* the chord is not enough where the constraints curve: Newton steps */
         rr__NewtonOutcome nw;
@@ -401,22 +426,21 @@ rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, double *z, rr
         st = rr__plan_newton(sh, tol, NEWTON_STEPS, q.zt, &nw);
         if (st != RR_OK) break;
         on = nw.converged;
-        if (on) st = rr_shooting_constraints(sh, q.zt, q.c); /* the rows there (cached) */
-        if (st != RR_OK) break;
       }
-      if (on) {
-        st = rr_shooting_objective(sh, q.zt, &ft); /* the last plain run's */
-        if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
-        residuals(&q, na, q.rest); /* the same rows at the trial */
-        const double predt = -(alpha * gd + 0.5 * alpha * alpha * dBd) + alpha * lr;
+      /* the merit test twice: on the plain run that restored the trial (or
+       * the Newton steps' last run), then on the trial's sensitivity run,
+       * which z's values came from too; a failed run rejects the trial */
+      const double predt = -(alpha * gd + 0.5 * alpha * alpha * dBd) + alpha * lr;
+      for (int pass = 0; on && pass < 2 && st == RR_OK; pass++) {
+        st = pass ? evaluate(&q, sh, q.zt, &ft, q.gn, q.Jn) : rr_shooting_constraints(sh, q.zt, q.c);
+        if (st == RR_OK && pass == 0) st = rr_shooting_objective(sh, q.zt, &ft);
+        if (st == RR_OK) residuals(&q, na, q.rest); /* the same rows at the trial */
         kept = st == RR_OK && isfinite(ft) && predt > 0 && ft + dot(na, q.lam, q.rest) <= phi - ARMIJO * predt;
-        /* kept: the sensitivity run there, for the next step (a failed one
-         * rejects the trial) */
-        if (kept) st = evaluate(&q, sh, q.zt, &ft, q.gn, q.Jn);
-        if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
-        if (st != RR_OK) kept = 0;
-        st = RR_OK;
+        if (!kept) break;
       }
+      if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
+      if (st != RR_OK) kept = 0;
+      st = RR_OK;
       if (kept || h == HALVINGS) break;
       h++;
       alpha *= 0.5;
@@ -428,8 +452,10 @@ rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, double *z, rr
       break;
     }
     out->iterations++;
-    /* the radius: twice after a step it cut that was kept whole, else the step kept */
-    radius = h == 0 && cut ? fmin(RADIUS_MAX, 2 * radius) : h > 0 ? alpha * size : radius;
+    /* the radius: twice after a step it cut that was kept whole, the step
+     * kept after halvings of a step it cut (not of one cut at a bound) */
+    const int by_radius = cut && radius / size <= reach;
+    radius = h == 0 && cut ? fmin(RADIUS_MAX, 2 * radius) : h > 0 && by_radius ? alpha * size : radius;
     /* the model, from the Lagrangian's gradient at both points with the new
      * point's least-squares multipliers (the QP with the identity) */
     for (int j = 0; j < n; j++) q.s[j] = q.D[j] > 0 ? (q.zt[j] - z[j]) / q.D[j] : 0.0;
@@ -451,18 +477,32 @@ rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, double *z, rr
     memcpy(q.g, q.gn, (size_t)n * sizeof(double));
     memcpy(q.J, q.Jn, (size_t)q.m * n * sizeof(double));
     f = ft;
-    out->f = f;
+    if (f < out->f) {
+      out->f = f;
+      memcpy(q.zb, z, (size_t)n * sizeof(double));
+    }
+    if (rep && rep->cb) {
+      double worst = 0;
+      for (int r = 0; r < na; r++) worst = fmax(worst, fabs(q.res[r]));
+      const rr_PlanProgress pr = {rep->start, rep->starts, rep->first + out->iterations, f, worst,
+                                  rr__plan_wall() - t0};
+      if (rep->cb(&pr, rep->user)) {
+        snprintf(out->why, sizeof out->why, "stopped by the progress callback after %d steps", out->iterations);
+        break;
+      }
+    }
   }
+  memcpy(z, q.zb, (size_t)n * sizeof(double));
 done:
   desc_free(&q);
   return st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY ? st : RR_OK;
 }
 
 int rr__plan_descend_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
-                           double *z, double tol, const volatile sig_atomic_t *interrupt,
-                           rr_PlanResult *r, rr_Status *st) {
+                           double *z, double tol, const rr__DescentReport *rep,
+                           const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st) {
   rr__DescentOutcome ds;
-  *st = rr__plan_descend(sh, tol, RR_PLAN_DESCENT_STEPS, z, &ds);
+  *st = rr__plan_descend(sh, tol, RR_PLAN_DESCENT_STEPS, rep, z, &ds);
   if (*st != RR_OK) return 0;
   int nn;
   rr_shooting_decode(sh, z, r->params, r->times, r->phases, &nn, &r->horizon);

@@ -13,14 +13,24 @@ typedef struct rr__DescentOutcome {
   char why[256];  /* why it stopped */
 } rr__DescentOutcome;
 
-/* From z (n; feasible: every row within tol), steps along the constraints
- * that lower sh's objective, each taken back onto the constraints by
- * Gauss-Newton (plan_newton.c) and kept when the objective falls; at most
- * maxit steps. z is updated to the last kept step (feasible, its objective
- * out->f <= out->f0). RR_OK however it stopped (out says); RR_ERR_INTERRUPTED
- * or RR_ERR_MEMORY otherwise. Single shooting over the gait (a fixed
- * horizon) is what it was measured on. */
-rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, double *z, rr__DescentOutcome *out);
+/* Progress: each kept step reported to cb (when not NULL) as iteration
+ * first + k of start `start` of `starts`; nonzero from cb stops the descent */
+typedef struct rr__DescentReport {
+  rr_PlanCallback cb;
+  void *user;
+  int start, starts, first;
+} rr__DescentReport;
+
+/* From z (n; feasible: every row within tol), steps along the constraints,
+ * each taken back onto them (chord or Gauss-Newton steps, plan_newton.c) and
+ * kept when it lowers the Lagrangian f + lambda^T r; at most maxit steps.
+ * z is updated to the kept iterate of the lowest objective (feasible; out->f
+ * <= out->f0, at sh's tolerances). rep: progress, or NULL. RR_OK however it
+ * stopped (out says); RR_ERR_INTERRUPTED or RR_ERR_MEMORY otherwise (z as
+ * it was). Single shooting over the gait (a fixed horizon) is what it was
+ * measured on. */
+rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, const rr__DescentReport *rep, double *z,
+                           rr__DescentOutcome *out);
 
 /* Steps the polish of a reached gait may take. */
 #define RR_PLAN_DESCENT_STEPS 100
@@ -31,6 +41,6 @@ rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, double *z, rr
  * reached; 0 with r not reached and its message saying why (its gait the
  * descent's), or with *st RR_ERR_INTERRUPTED / RR_ERR_MEMORY to stop. */
 int rr__plan_descend_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Shooting *sh,
-                           double *z, double tol, const volatile sig_atomic_t *interrupt,
-                           rr_PlanResult *r, rr_Status *st);
+                           double *z, double tol, const rr__DescentReport *rep,
+                           const volatile sig_atomic_t *interrupt, rr_PlanResult *r, rr_Status *st);
 #endif

@@ -169,10 +169,13 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   if (polish && opt->polish == RR_POLISH_DESCENT && rr_shooting_nvar(sh) == rr_shooting_ngait(sh) &&
       !rr_shooting_differences(sh) && opt->objective != RR_OBJECTIVE_NONE &&
       opt->objective != RR_OBJECTIVE_TIME) {
-    if (!rr__plan_descend_start(prob, opt, sh, z, fmin(viol, 1e-4), interrupt, r, &st) && st == RR_OK &&
+    const rr__DescentReport rep = {cb, user, k, opt->starts, 0};
+    if (!rr__plan_descend_start(prob, opt, sh, z, fmin(viol, 1e-4), &rep, interrupt, r, &st) && st == RR_OK &&
         r->status != RR_PLAN_NOT_REACHED) {
-      r->status = RR_PLAN_NOT_REACHED;
-      snprintf(r->message, sizeof r->message, "the descent along the constraints failed");
+      r->status = RR_PLAN_NOT_REACHED; /* the verification's message, and what failed */
+      const size_t at = strlen(r->message);
+      snprintf(r->message + at, sizeof r->message - at, "%sthe descent along the constraints failed",
+               at ? "; " : "");
     }
     free(z);
     return st;

@@ -72,8 +72,16 @@ static double along(rr_Shooting *sh, const double *z, const double *t, double h,
   return f;
 }
 
+/* a progress callback that asks to stop at its first report */
+static int stop_at_once(const rr_PlanProgress *p, void *user) {
+  int *calls = user;
+  ++*calls;
+  return p->iteration >= 1;
+}
+
 /* From a gait the Levenberg-Marquardt correction put on a target's two
- * position rows, the descent lowers the effort, stays on the rows and in
+ * position rows, a descent whose progress callback asks to stop after its
+ * first step stops there, lower and on the rows. In full, the descent lowers the effort, stays on the rows and in
  * the bounds, and ends where the objective is stationary along them: there
  * its central differences along two directions of the rows' null space are
  * under a hundredth of those at the start, where they are not small. */
@@ -147,9 +155,17 @@ static void test_descent_reaches_a_stationary_point(void **state) {
     const double h = 1e-3;
     for (int t = 0; t < 2; t++)
       slope[at][t] = (along(sh, x, basis[t], h, zt) - along(sh, x, basis[t], -h, zt)) / (2 * h);
-    if (at == 0) { /* the descent, from z0 */
+    if (at == 0) { /* the descent, from z0: stopped by its callback, then in full */
       rr__DescentOutcome out;
-      assert_int_equal(rr__plan_descend(sh, TOL, RR_PLAN_DESCENT_STEPS, z, &out), RR_OK);
+      int calls = 0;
+      const rr__DescentReport rep = {stop_at_once, &calls, 0, 1, 0};
+      memcpy(zt, z0, (size_t)n * sizeof(double));
+      assert_int_equal(rr__plan_descend(sh, TOL, RR_PLAN_DESCENT_STEPS, &rep, zt, &out), RR_OK);
+      assert_int_equal(calls, 1);
+      assert_int_equal(out.iterations, 1);
+      assert_false(out.converged);
+      assert_true(out.f < out.f0 && worst(sh, zt) <= TOL);
+      assert_int_equal(rr__plan_descend(sh, TOL, RR_PLAN_DESCENT_STEPS, NULL, z, &out), RR_OK);
       printf("    descent: %d steps, effort %.6g -> %.6g (%s)\n", out.iterations, out.f0, out.f, out.why);
       assert_true(out.converged);
       assert_true(out.f < 0.9 * out.f0);

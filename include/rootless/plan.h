@@ -122,7 +122,6 @@ typedef struct rr_PlanOptions {
   int newton;         /* a warm start is first corrected by Gauss-Newton steps on the
                               constraints and returned when that verifies (no objective
                               minimized); else (or 0) Ipopt solves from it in full */
-  rr_PlanPolish polish;    /* how a reached gait is minimized after a reach first */
   rr_Derivatives derivatives;
   double energy_smoothing; /* width of the smoothed max(P, 0) in the energy objective (W) */
   int threads;             /* segment integrations in parallel; 0: one per core */
@@ -132,6 +131,7 @@ typedef struct rr_PlanOptions {
                             * Ipopt prints its refusal on the standard output; the
                             * problem loader stores such values as numbers) */
   rr_NloptOptions nlopt;
+  rr_PlanPolish polish;    /* how a reached gait is minimized after a reach first */
 } rr_PlanOptions;
 
 /* Defaults (documented in README.md): T = 10 s, S auto, guess auto, constant gait,
