@@ -310,14 +310,8 @@ static int restore(Desc *q, rr_Shooting *sh, double tol, int nf, double *zt, rr_
       return 0;
     }
     int nr = 0;
-    double worst = 0;
-    for (int i = 0; i < q->m; i++) {
-      if (!isfinite(q->c[i])) return 0;
-      const int eq = q->gl[i] == q->gu[i];
-      const double r = eq || q->c[i] < q->gl[i] ? q->c[i] - q->gl[i] : q->c[i] > q->gu[i] ? q->c[i] - q->gu[i] : 0.0;
-      worst = fmax(worst, fabs(r));
-      if (eq || r != 0) q->rows[nr] = i, q->rr[nr++] = r;
-    }
+    const double worst = rr__plan_violation(q->m, q->c, q->gl, q->gu, q->rows, q->rr, &nr, NULL);
+    if (!isfinite(worst)) return 0; /* a row not finite */
     if (worst <= tol) return 1;
     if (it == RESTORE_STEPS || worst > 0.5 * before) return 0;
     before = worst;
@@ -484,7 +478,7 @@ rr_Status rr__plan_descend(rr_Shooting *sh, double tol, int maxit, const rr__Des
     if (rep && rep->cb) {
       double worst = 0;
       for (int r = 0; r < na; r++) worst = fmax(worst, fabs(q.res[r]));
-      const rr_PlanProgress pr = {rep->start, rep->starts, rep->first + out->iterations, f, worst,
+      const rr_PlanProgress pr = {rep->start, rep->starts, out->iterations, f, worst,
                                   rr__plan_wall() - t0};
       if (rep->cb(&pr, rep->user)) {
         snprintf(out->why, sizeof out->why, "stopped by the progress callback after %d steps", out->iterations);

@@ -13,12 +13,12 @@ typedef struct rr__DescentOutcome {
   char why[256];  /* why it stopped */
 } rr__DescentOutcome;
 
-/* Progress: each kept step reported to cb (when not NULL) as iteration
- * first + k of start `start` of `starts`; nonzero from cb stops the descent */
+/* Progress: each kept step k (1, 2, ...) reported to cb (when not NULL) as
+ * iteration k of start `start` of `starts`; nonzero from cb stops the descent */
 typedef struct rr__DescentReport {
   rr_PlanCallback cb;
   void *user;
-  int start, starts, first;
+  int start, starts;
 } rr__DescentReport;
 
 /* From z (n; feasible: every row within tol), steps along the constraints,

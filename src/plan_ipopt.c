@@ -169,7 +169,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   if (polish && opt->polish == RR_POLISH_DESCENT && rr_shooting_nvar(sh) == rr_shooting_ngait(sh) &&
       !rr_shooting_differences(sh) && opt->objective != RR_OBJECTIVE_NONE &&
       opt->objective != RR_OBJECTIVE_TIME) {
-    const rr__DescentReport rep = {cb, user, k, opt->starts, 0};
+    const rr__DescentReport rep = {cb, user, k, opt->starts};
     if (!rr__plan_descend_start(prob, opt, sh, z, fmin(viol, 1e-4), &rep, interrupt, r, &st) && st == RR_OK &&
         r->status != RR_PLAN_NOT_REACHED) {
       r->status = RR_PLAN_NOT_REACHED; /* the verification's message, and what failed */

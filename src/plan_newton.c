@@ -97,12 +97,9 @@
 #define LM_SLOW_STEPS 4    /* ... this many in a row: stalled, give up */
 #define LM_TRIALS 3        /* trials per step allowed, over the attempt */
 
-/* the worst violation of the rows at g, and which rows enter the step
- * (rows[0..*nr-1], resid their signed distance to the bound); *ss, when
- * ss is not NULL, the sum of the squared distances, what Levenberg-Marquardt
- * lowers (HUGE_VAL, as the violation, when a row is not finite) */
-static double violation(int m, const double *g, const double *gl, const double *gu, int *rows,
-                        double *resid, int *nr, double *ss) {
+/* (plan_newton.h) */
+double rr__plan_violation(int m, const double *g, const double *gl, const double *gu, int *rows,
+                          double *resid, int *nr, double *ss) {
   double worst = 0, sum = 0;
   int n = 0;
   for (int i = 0; i < m; i++) {
@@ -314,12 +311,13 @@ rr_Status rr__plan_newton(rr_Shooting *sh, double tol, int maxit, double *z, rr_
       if (st == RR_OK) st = rr_shooting_constraints(sh, z, w.g);
     }
     /* the step's rows: the violated ones, or condensed (below) the condensed rows' */
-    double v = st == RR_OK ? violation(w.m, w.g, w.gl, w.gu, w.cond ? NULL : w.rows, w.resid, &nr, NULL)
-                           : HUGE_VAL;
+    double v = st == RR_OK
+                   ? rr__plan_violation(w.m, w.g, w.gl, w.gu, w.cond ? NULL : w.rows, w.resid, &nr, NULL)
+                   : HUGE_VAL;
     double merit = v;
     if (st == RR_OK && w.cond) {
       /* the step's rows: the condensed ones, continuity eliminated */
-      merit = violation(w.m - w.ncont, w.gc + w.ncont, w.gl + w.ncont, w.gu + w.ncont, w.rows,
+      merit = rr__plan_violation(w.m - w.ncont, w.gc + w.ncont, w.gl + w.ncont, w.gu + w.ncont, w.rows,
                         w.resid, &nr, NULL);
       for (int k = 0; k < nr; k++) w.rows[k] += w.ncont;
     }
@@ -417,7 +415,7 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
     snprintf(out->why, sizeof out->why, "the start's sensitivity run failed: %.200s", rr_shooting_error(sh));
     goto done;
   }
-  v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr, &F);
+  v = rr__plan_violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr, &F);
   for (;;) {
     if (v <= tol) {
       out->converged = 1;
@@ -463,7 +461,7 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
     if (st == RR_OK) st = rr_shooting_constraints(sh, w.ztry, gt);
     if (st == RR_ERR_INTERRUPTED || st == RR_ERR_MEMORY) break;
     double Ft = HUGE_VAL; /* a failed run: rejected */
-    if (st == RR_OK) violation(w.m, gt, w.gl, w.gu, NULL, NULL, NULL, &Ft);
+    if (st == RR_OK) rr__plan_violation(w.m, gt, w.gl, w.gu, NULL, NULL, NULL, &Ft);
     const double pred = F - lin;
     double rho = pred > 0 ? (F - Ft) / pred : -1.0;
     /* kept: its Jacobian, into the other buffer so that z's stays whole if
@@ -482,7 +480,7 @@ rr_Status rr__plan_lm(rr_Shooting *sh, double tol, int maxit, double *z, rr__New
       cur = 1 - cur;
       w.vals = jac[cur];
       memcpy(w.g, gt, (size_t)w.m * sizeof(double));
-      v = violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr, &F);
+      v = rr__plan_violation(w.m, w.g, w.gl, w.gu, w.rows, w.resid, &nr, &F);
       sure = rho > LM_GOOD && size < radius;
       if (rho > LM_GOOD) {
         w.damp = fmax(0.25 * w.damp, 1e-12);

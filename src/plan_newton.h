@@ -13,6 +13,14 @@ typedef struct rr__NewtonOutcome {
   char why[256];    /* why it did not converge */
 } rr__NewtonOutcome;
 
+/* The worst violation of the m rows at g (bounds gl, gu), and which rows a
+ * correction step takes (the equalities and the inequalities past a bound:
+ * rows[0..*nr-1], resid their signed distance to the bound; rows may be
+ * NULL); *ss, when ss is not NULL, the sum of the squared distances, what
+ * Levenberg-Marquardt lowers. HUGE_VAL (and *nr 0, *ss HUGE_VAL) when a row
+ * is not finite. */
+double rr__plan_violation(int m, const double *g, const double *gl, const double *gu, int *rows,
+                          double *resid, int *nr, double *ss);
 /* Minimum-norm Gauss-Newton steps on the equalities (and the violated
  * inequalities) of sh from z (n; updated in place: the converged point, or
  * the iterate of the lowest violation), at most maxit steps, until the worst violation is at

@@ -158,7 +158,7 @@ static void test_descent_reaches_a_stationary_point(void **state) {
     if (at == 0) { /* the descent, from z0: stopped by its callback, then in full */
       rr__DescentOutcome out;
       int calls = 0;
-      const rr__DescentReport rep = {stop_at_once, &calls, 0, 1, 0};
+      const rr__DescentReport rep = {stop_at_once, &calls, 0, 1};
       memcpy(zt, z0, (size_t)n * sizeof(double));
       assert_int_equal(rr__plan_descend(sh, TOL, RR_PLAN_DESCENT_STEPS, &rep, zt, &out), RR_OK);
       assert_int_equal(calls, 1);
