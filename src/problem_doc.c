@@ -453,9 +453,12 @@ static double expanded_size(Expansion *x, struct fy_node *n, int depth) {
 /* Nodes in YAML text, counted from libfyaml's events before a node is
  * built, up to budget + 1: a 3-million-number list is refused at its
  * 100001st number in a few ms, not after a gigabyte of nodes (issue 12).
- * *at: the 1-based place of the node past the budget. Syntax errors are
- * left to the parse proper to report; -1: out of memory. */
-long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *column) {
+ * *at: the 1-based place of the node past the budget. -1: out of memory.
+ * A syntax error ends the count; with bad (size > 0), its message is put
+ * there (empty if the events end cleanly, or at the budget), else it is
+ * left to the parse proper to report. */
+long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *column, char *bad,
+                     size_t size) {
   struct fy_parse_cfg cfg;
   memset(&cfg, 0, sizeof cfg);
   cfg.flags = (enum fy_parse_cfg_flags)(FYPCF_QUIET | FYPCF_ALLOW_DUPLICATE_KEYS);
@@ -463,6 +466,7 @@ long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *
   struct fy_parser *fyp = cfg.diag ? fy_parser_create(&cfg) : NULL;
   long nodes = -1;
   if (fyp && fy_parser_set_string(fyp, text, len) == 0) nodes = 0;
+  if (bad && size) bad[0] = '\0';
   struct fy_event *ev;
   while (nodes >= 0 && nodes <= budget && (ev = fy_parser_parse(fyp))) {
     enum fy_event_type t = ev->type;
@@ -475,6 +479,10 @@ long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *
     }
     fy_parser_event_free(fyp, ev);
   }
+  if (nodes >= 0 && nodes <= budget && bad && size && fy_parser_get_stream_error(fyp)) {
+    struct fy_diag_error *e = rr__diag_error(cfg.diag, 0);
+    snprintf(bad, size, "%s", e && e->msg ? e->msg : "cannot parse it");
+  }
   if (fyp) fy_parser_destroy(fyp);
   if (cfg.diag) fy_diag_destroy(cfg.diag);
   return nodes;
@@ -485,7 +493,7 @@ rr_Status rr__parse_document(Loader *L) {
   Where at = {NULL, 1, 1};
   if (rr__check_text(L->text, L->len, &at.line, &at.column, bad, sizeof bad))
     return rr__report(L, RR_ERR_INPUT, at, "", "%s", bad);
-  L->nodes = rr__count_nodes(L->text, L->len, RR_MAX_NODES, &at.line, &at.column);
+  L->nodes = rr__count_nodes(L->text, L->len, RR_MAX_NODES, &at.line, &at.column, NULL, 0);
   if (L->nodes < 0) return rr__no_memory(L);
   if (L->nodes > RR_MAX_NODES)
     return rr__report(L, RR_ERR_INPUT, at, "",

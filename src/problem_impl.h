@@ -168,8 +168,10 @@ int rr__diag_count(struct fy_diag *d);
  * place of the first bad character and a reason. */
 int rr__check_text(const char *text, size_t len, int *line, int *col, char *msg, size_t size);
 /* Nodes in YAML text (libfyaml's events, no node built), counted up to
- * budget + 1, with the place of the one past the budget; -1: no memory. */
-long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *column);
+ * budget + 1, with the place of the one past the budget; -1: no memory.
+ * With bad (size > 0): the message of a syntax error in the text, or "". */
+long rr__count_nodes(const char *text, size_t len, long budget, int *line, int *column, char *bad,
+                     size_t size);
 /* Parse L->text's one document (a mapping), within the node limit, without
  * duplicate keys, aliases resolved. */
 rr_Status rr__parse_document(Loader *L);

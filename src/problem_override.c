@@ -136,11 +136,18 @@ static rr_Status apply_override(Loader *L, Origin *o) {
   int line, col;
   if (rr__check_text(val, strlen(val), &line, &col, bad, sizeof bad))
     return rr__report(L, RR_ERR_INPUT, w, key, "value is not valid YAML: %s", bad);
-  long nodes = rr__count_nodes(val, strlen(val), RR_MAX_NODES - L->nodes, &line, &col);
+  /* The value's syntax is judged here, from its events, before libfyaml
+   * builds a node of it: libfyaml 0.7.12's fy_node_build_from_string loses
+   * the whole node it built when an error follows a complete one (a
+   * directive or a stray ']' after the value: "a: b\n%YAML 1.2"; found by
+   * fuzz_problem) */
+  long nodes =
+      rr__count_nodes(val, strlen(val), RR_MAX_NODES - L->nodes, &line, &col, bad, sizeof bad);
   if (nodes < 0) return rr__no_memory(L);
   if (nodes > RR_MAX_NODES - L->nodes)
     return rr__report(L, RR_ERR_INPUT, w, key,
                       "more than %d keys and values in the file and its overrides", RR_MAX_NODES);
+  if (bad[0]) return rr__report(L, RR_ERR_INPUT, w, key, "value is not valid YAML: %s", bad);
   L->nodes += nodes;
   int before = rr__diag_count(L->diag);
   struct fy_node *n = fy_node_build_from_string(L->doc, val, strlen(val));

@@ -502,6 +502,12 @@ static BadCase BAD[] = {
      "robot.links.count", HAS("robot.links takes a value")},
     {"set_bad_yaml", VALID, SET("robot.length=[0.1, 0.2"), RR_ERR_INPUT, 0, 0, "robot.length",
      HAS("--set robot.length=[0.1, 0.2: robot.length: value is not valid YAML")},
+    /* an error after a complete value: libfyaml's node builder would lose the
+     * value's nodes (found by fuzz_problem); refused from the value's events */
+    {"set_error_after_value", VALID, SET("robot.length=a: b # c\n%YAML 1.2"), RR_ERR_INPUT, 0, 0,
+     "robot.length", HAS("robot.length: value is not valid YAML: missing explicit document end")},
+    {"set_bracket_after_value", VALID, SET("robot.length=|\n x\n]"), RR_ERR_INPUT, 0, 0,
+     "robot.length", HAS("value is not valid YAML: flow sequence with invalid extra closing")},
     {"set_list_mismatch", "robot:\n  links: 3\n  length: [0.1, 0.2, 0.3]\n  mass: 0.1\n"
      "  inertia: 0.1\n" GAIT INITIAL SIM, SET("robot.links=5"), RR_ERR_INPUT, 3, 11, "robot.length",
      HAS("expected 5 values", "got 3")},
