@@ -185,9 +185,16 @@ check_at 2.8 280
 # it plays: with play=1 the shown time moves on
 CHECKS=$((CHECKS + 1))
 # (how far it gets in the virtual time budget depends on how often the browser
-# runs animation frames; any advance shows it plays)
-browser --virtual-time-budget=5000 --dump-dom "file://$HTML?play=1&speed=2&w=$W&h=$H" >"$WORK/dom"
-t=$(probe_field t); playing=$(probe_field playing)
+# runs animation frames, which it does on real time: 10 to 26 frames on a quiet
+# machine, and on a loaded one as few as one, which leaves t at 0. So a run
+# that shows no advance is tried again, three runs at most: a page that does
+# not play shows none in any of them)
+for try in 1 2 3; do
+  browser --virtual-time-budget=5000 --dump-dom "file://$HTML?play=1&speed=2&w=$W&h=$H" >"$WORK/dom"
+  t=$(probe_field t); playing=$(probe_field playing)
+  awk -v t="$t" 'BEGIN { exit !(t > 0.001) }' && break
+  echo "note: ?play=1 run $try: time did not advance (t = $t, frame $(probe_field frame))"
+done
 [ "$playing" = true ] || fail "?play=1: the page is not playing ($playing)"
 awk -v t="$t" 'BEGIN { exit !(t > 0.001) }' || fail "?play=1: time did not advance (t = $t)"
 echo "screenshots in $OUTDIR"
