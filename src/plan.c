@@ -8,6 +8,7 @@
 
 #include "plan_impl.h"
 #include "rr_math.h"
+#include "schedule_impl.h"
 #include "solve_nlopt.h"
 
 rr_PlanOptions rr_default_plan_options(void) {
@@ -47,13 +48,31 @@ rr_PlanOptions rr_default_plan_options(void) {
 }
 
 int rr_plan_auto_segments(const rr_PlanOptions *o) {
-  /* a schedule's nodes and the torque limit's checks sit on the segment
-   * boundaries: as many as before auto was the default */
-  if (o->mode == RR_PLAN_SCHEDULE || o->torque_limit > 0) return RR_PLAN_AUTO_SCHEDULE_SEGMENTS;
+  /* the torque limit's checks sit on the segment boundaries: as many as
+   * before auto was the default */
+  if (o->torque_limit > 0) return RR_PLAN_AUTO_SCHEDULE_SEGMENTS;
   double T = o->objective == RR_OBJECTIVE_TIME ? o->horizon_bounds[1] : o->horizon;
+  /* a schedule's nodes need not be segment boundaries: over one segment
+   * (RR_PLAN_AUTO_SCHEDULE_NODES of them) it reached problems/far's targets
+   * in schedule mode where ten segments stalled (results/BENCHMARKS.md) */
   if (!(T > RR_PLAN_AUTO_SINGLE_HORIZON)) return 1;
+  if (o->mode == RR_PLAN_SCHEDULE) return RR_PLAN_AUTO_SCHEDULE_SEGMENTS;
   double S = ceil(T / RR_PLAN_AUTO_SINGLE_HORIZON);
   return S < 1000 ? (int)S : 1000;
+}
+
+rr_PlanOptions rr_plan_resolved(const rr_PlanOptions *o) {
+  rr_PlanOptions r = *o;
+  if (r.segments == RR_PLAN_SEGMENTS_AUTO) {
+    r.segments = rr_plan_auto_segments(o);
+    if (r.mode == RR_PLAN_SCHEDULE && r.segments == 1 && r.nodes == 0) r.nodes = RR_PLAN_AUTO_SCHEDULE_NODES;
+  }
+  return r;
+}
+
+int rr_plan_nodes(const rr_PlanOptions *o) {
+  const rr_PlanOptions r = rr_plan_resolved(o);
+  return rr__schedule_nodes(&r);
 }
 
 rr_Target rr_default_target(void) {
@@ -148,9 +167,9 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
     snprintf(err, errlen, "map_motions: NULL with nmap_motions %d", prob->nmap_motions);
     return RR_ERR_INPUT;
   }
-  /* plan.segments auto, resolved once: every layer below sees a count */
-  rr_PlanOptions resolved = *opt;
-  if (resolved.segments == RR_PLAN_SEGMENTS_AUTO) resolved.segments = rr_plan_auto_segments(opt);
+  /* plan.segments auto (and a schedule's nodes with it), resolved once:
+   * every layer below sees a count */
+  rr_PlanOptions resolved = rr_plan_resolved(opt);
   if (strcmp(opt->solver, "ipopt") != 0)
     st = rr__plan_nlopt(prob, &resolved, cb, user, interrupt, out, err, errlen);
   else

@@ -120,8 +120,7 @@ rr_Status rr_library_spec_check(const rr_Problem *spec, char *key, int keylen, c
     if (!constrained)
       FAIL_AT("library.grid", "a targets library needs at least one of x, y, phi that is not free");
     const rr_PlanOptions *o = &spec->plan;
-    const int S = o->segments == RR_PLAN_SEGMENTS_AUTO ? rr_plan_auto_segments(o) : o->segments;
-    int K = o->mode != RR_PLAN_SCHEDULE ? 1 : S == 1 ? (o->nodes >= 2 ? o->nodes : 2) : S + 1;
+    const int S = rr_plan_resolved(o).segments, K = rr_plan_nodes(o);
     if (K > RR_LIBRARY_MAX_NODES)
       FAIL_AT(S == 1 ? "plan.nodes" : "plan.segments",
               "a targets library stores schedules of at most %d nodes, this plan has %d",

@@ -170,9 +170,33 @@ static void test_segments_auto(void **state) {
   }
   o.horizon = 2.5 * RR_PLAN_AUTO_SINGLE_HORIZON;
   assert_int_equal(rr_plan_auto_segments(&o), 3);
+  assert_int_equal(rr_plan_nodes(&o), 1);
+  /* a schedule: one segment of RR_PLAN_AUTO_SCHEDULE_NODES nodes, or the
+   * nodes it names; beyond the single-shooting horizon, as before */
   o.mode = RR_PLAN_SCHEDULE;
   o.horizon = 5;
+  assert_int_equal(rr_plan_auto_segments(&o), 1);
+  assert_int_equal(rr_plan_resolved(&o).segments, 1);
+  assert_int_equal(rr_plan_nodes(&o), RR_PLAN_AUTO_SCHEDULE_NODES);
+  o.nodes = 4;
+  assert_int_equal(rr_plan_nodes(&o), 4);
+  o.nodes = 0;
+  o.horizon = 2 * RR_PLAN_AUTO_SINGLE_HORIZON;
   assert_int_equal(rr_plan_auto_segments(&o), RR_PLAN_AUTO_SCHEDULE_SEGMENTS);
+  assert_int_equal(rr_plan_nodes(&o), RR_PLAN_AUTO_SCHEDULE_SEGMENTS + 1);
+  /* a segments count given is kept: one segment has 2 nodes unless told */
+  o.horizon = 5;
+  o.segments = 1;
+  assert_int_equal(rr_plan_nodes(&o), 2);
+  o.segments = 3;
+  assert_int_equal(rr_plan_nodes(&o), 4);
+  o.segments = RR_PLAN_SEGMENTS_AUTO;
+  /* the torque limit's checks need the segment boundaries */
+  o.torque_limit = 1.0;
+  assert_int_equal(rr_plan_auto_segments(&o), RR_PLAN_AUTO_SCHEDULE_SEGMENTS);
+  o.mode = RR_PLAN_CONSTANT;
+  assert_int_equal(rr_plan_auto_segments(&o), RR_PLAN_AUTO_SCHEDULE_SEGMENTS);
+  assert_int_equal(rr_plan_nodes(&o), 1);
   /* a plan says what it used */
   rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
   rr_PlanProblem p = problem(m);

@@ -140,16 +140,26 @@ typedef struct rr_PlanOptions {
  * limit, 1 start, rtol 1e-7 / atol 1e-9 while iterating, verification at
  * 1e-10 / 1e-12, energy smoothing 1e-2 W, Ipopt. */
 rr_PlanOptions rr_default_plan_options(void);
-/* What plan.segments auto resolves to: a constant gait is planned by single
- * shooting (1 segment) up to a horizon of RR_PLAN_AUTO_SINGLE_HORIZON s (the
- * upper horizon bound with the time objective), by multiple shooting with
- * segments of at most that length beyond it; a schedule, or a plan with a
- * torque limit (checked at the segment boundaries), gets
- * RR_PLAN_AUTO_SCHEDULE_SEGMENTS. Measured on problems/far and problems/bench
- * (results/BENCHMARKS.md, "Far targets"). */
+/* What plan.segments auto resolves to: a gait is planned by single shooting
+ * (1 segment) up to a horizon of RR_PLAN_AUTO_SINGLE_HORIZON s (the upper
+ * horizon bound with the time objective); beyond it a constant gait gets
+ * segments of at most that length, a schedule RR_PLAN_AUTO_SCHEDULE_SEGMENTS;
+ * a plan with a torque limit (checked at the segment boundaries) gets
+ * RR_PLAN_AUTO_SCHEDULE_SEGMENTS at any horizon. A schedule in one segment
+ * whose plan.nodes is 0 gets RR_PLAN_AUTO_SCHEDULE_NODES nodes (the nodes
+ * its RR_PLAN_AUTO_SCHEDULE_SEGMENTS segments had when auto gave those).
+ * Measured on problems/far and problems/bench (results/BENCHMARKS.md, "Far
+ * targets" and "Schedules in one segment"). */
 #define RR_PLAN_AUTO_SINGLE_HORIZON 30.0
 #define RR_PLAN_AUTO_SCHEDULE_SEGMENTS 10
+#define RR_PLAN_AUTO_SCHEDULE_NODES 11
 int rr_plan_auto_segments(const rr_PlanOptions *o);
+/* o with plan.segments auto (and, where it applies, plan.nodes 0) resolved
+ * as rr_plan resolves them: what every layer below it sees */
+rr_PlanOptions rr_plan_resolved(const rr_PlanOptions *o);
+/* the gait nodes a plan with options o has: 1 for a constant gait, a
+ * schedule's nodes (plan.nodes in one segment, else segments + 1) */
+int rr_plan_nodes(const rr_PlanOptions *o);
 rr_Target rr_default_target(void); /* all components free, head, 1e-3 m, 1e-2 rad */
 /* Check options, and the target unless t is NULL. */
 rr_Status rr_plan_options_check(const rr_PlanOptions *o, const rr_Target *t, char *err,

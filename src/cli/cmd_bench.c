@@ -320,8 +320,7 @@ static int check_problem(rr_Bench *b, rr_BenchProblem *bp) {
   bp->mode = p->plan.mode;
   bp->objective = p->plan.objective;
   bp->links = p->links;
-  const int S = p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? rr_plan_auto_segments(&p->plan) : p->plan.segments;
-  int K = p->plan.mode != RR_PLAN_SCHEDULE ? 1 : S == 1 ? (p->plan.nodes >= 2 ? p->plan.nodes : 2) : S + 1;
+  const int K = rr_plan_nodes(&p->plan);
   bp->nparams = 4 * K + (p->plan.objective == RR_OBJECTIVE_TIME);
   rr_problem_free(p);
   return bp->description ? 0 : -1;

@@ -427,13 +427,14 @@ int rr_cmd_plan(int argc, char **argv) {
     }
     if (path) rr_atomic_abort(&probe);
   }
-  const int segs = p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? rr_plan_auto_segments(&p->plan)
-                                                             : p->plan.segments;
+  const int segs = rr_plan_resolved(&p->plan).segments, nodes = rr_plan_nodes(&p->plan);
+  char mode[48];
+  if (p->plan.mode == RR_PLAN_SCHEDULE) snprintf(mode, sizeof mode, "schedule mode (%d nodes)", nodes);
+  else snprintf(mode, sizeof mode, "constant mode");
   if (!quiet)
-    fprintf(stderr, "rootless plan: %s, %s mode, %d segment%s%s, %s, %d start%s\n", p->source,
-            p->plan.mode == RR_PLAN_SCHEDULE ? "schedule" : "constant", segs, segs == 1 ? "" : "s",
-            p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? " (auto)" : "", p->plan.solver,
-            p->plan.starts, p->plan.starts > 1 ? "s" : "");
+    fprintf(stderr, "rootless plan: %s, %s, %d segment%s%s, %s, %d start%s\n", p->source, mode, segs,
+            segs == 1 ? "" : "s", p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? " (auto)" : "",
+            p->plan.solver, p->plan.starts, p->plan.starts > 1 ? "s" : "");
   rr_Status st = rr_plan(&prob, &p->plan, progress, &quiet, &rr_cli_interrupted, &r, err, sizeof err);
   if (st == RR_ERR_INTERRUPTED) {
     /* a start that finished before the signal has a verified gait: it is

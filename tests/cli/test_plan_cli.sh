@@ -86,6 +86,13 @@ grep -q "simulation.max_steps" "$WORK/steps.json" || fail "max_steps: $(json "$W
 run 0 -- plan "$SRC/problems/bench/sidestep-paper-schedule.yaml" --out "$WORK/sched.json"
 stderr_has "a schedule of [0-9]+ nodes over"
 stderr_has "^    t = +0\.0000 s  A = [0-9.]+ rad, omega = [0-9.]+ rad/s, beta = -?[0-9.]+ rad, gamma = -?[0-9.]+ rad, psi"
+# plan.segments auto gives a schedule one segment of 11 nodes, and says so
+run 0 -- plan "$SRC/problems/bench/sidestep-paper-schedule.yaml" --set plan.segments=auto \
+  --set plan.nodes=0 --set plan.objective=none --out "$WORK/sched-auto.json"
+stderr_has "schedule mode \(11 nodes\), 1 segment \(auto\)"
+stderr_has "a schedule of 11 nodes over"
+[ "$(json "$WORK/sched-auto.json" segments)" = 1 ] || fail "auto schedule: segments $(json "$WORK/sched-auto.json" segments)"
+[ "$(json "$WORK/sched-auto.json" status)" = reached ] || fail "auto schedule: $(json "$WORK/sched-auto.json" message)"
 
 # a near target (no map) in the reach race: the own guess is corrected by
 # Levenberg-Marquardt steps within a trust region (src/plan_newton.c). From
