@@ -2,7 +2,7 @@
 # fuzz.sh BUILD_DIR [SECONDS]: run each libFuzzer target of BUILD_DIR
 # (fuzz_problem, fuzz_result, fuzz_library)
 # (configured with CC=clang -DROOTLESS_FUZZ=ON) for SECONDS (default 60) on
-# a corpus seeded from the shipped problems, the test problems, the result
+# a corpus seeded from the shipped problems (problems/far too), the test problems, the result
 # seeds and every regression input. Exits nonzero on the first crash, leak,
 # timeout (a hang) or memory blow-up, naming the input it wrote: fix the bug,
 # then keep that input as tests/fuzz/regressions/<target>/<what-it-does>,
@@ -30,7 +30,7 @@ for target in problem result library; do
   mkdir -p "$corpus"
   case $target in
     problem)
-      for f in problems/*.yaml problems/bench/*.yaml problems/library/*.yaml tests/data/problems/*.yaml; do
+      for f in problems/*.yaml problems/bench/*.yaml problems/library/*.yaml problems/far/*.yaml tests/data/problems/*.yaml; do
         cp "$f" "$corpus/$(echo "$f" | tr / -)"
       done ;;
     result) cp tests/fuzz/seeds/result/*.json "$corpus/" ;;
