@@ -359,10 +359,10 @@ rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanPr
                                const rr_PlanOptions *opt, int k,
                                const volatile sig_atomic_t *interrupt, rr_PlanResult *r) {
   rr_PlanOptions reach;
-  rr_SolverOption *items = capped(opt, RR_GUESS_REACH_ITER, &reach);
+  rr_SolverOption *items = capped(opt, RR_GUESS_REACH_MAX_ITER, &reach);
   if (!items) return RR_ERR_MEMORY;
   reach.objective = RR_OBJECTIVE_NONE;
-  rr_Status st = solve(ctx, prob, &reach, k, RR_SOLVE_FULL, r);
+  rr_Status st = solve(ctx, prob, &reach, k, RR_SOLVE_REACH, r);
   free(items);
   /* a plan without an objective is done: the capped reach was all of it */
   if (st != RR_OK || r->status == RR_PLAN_FAILED || opt->objective == RR_OBJECTIVE_NONE) return st;

@@ -27,9 +27,14 @@
 /* map gaits simulated over the whole horizon before the starts are chosen */
 #define RR_GUESS_EXACT 4
 #define RR_GUESS_MAX (RR_GUESS_EXACT + 1)
-/* the solve for the target alone from a map guess, and the minimizing one
- * after it: at most this many Ipopt iterations each */
-#define RR_GUESS_REACH_ITER 20
+/* the solve for the target alone from a map guess: on while it halves its
+ * least violation every RR_IPOPT_STALL_WINDOW (10) iterations, stopped
+ * ("Stalled") from iteration RR_GUESS_REACH_ITER on when it does not
+ * (solve_ipopt.h's stall rule), at most RR_GUESS_REACH_MAX_ITER; it was a
+ * flat cap of 20 (results/BENCHMARKS.md, "The capped reach's stall rule");
+ * the minimizing one after it: at most RR_GUESS_POLISH_ITER */
+#define RR_GUESS_REACH_ITER 10
+#define RR_GUESS_REACH_MAX_ITER 60
 #define RR_GUESS_POLISH_ITER 15
 /* map guesses tried one after another while none has reached */
 #define RR_GUESS_TRIES 3
@@ -83,19 +88,19 @@ void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
                           const char **source);
 
 /* Reach first: from a map guess (far from the target) a start solves for
- * the target alone (plan.objective none, at most RR_GUESS_REACH_ITER Ipopt
- * iterations), then minimizes the objective from the feasible gait it
+ * the target alone (plan.objective none, Ipopt until it stalls, at most
+ * RR_GUESS_REACH_MAX_ITER iterations), then minimizes the objective from the feasible gait it
  * found (at most RR_GUESS_POLISH_ITER; plan.ipopt.max_iter if fewer); it keeps the second solve's result when that
  * is verified reached, else the first one's (its objective verified under
  * the real objective). A plan without an objective (the reach race) takes
- * the capped reach alone, so a poor guess hands over to the next one after
- * RR_GUESS_REACH_ITER iterations instead of Ipopt's max_iter. One start of
+ * the capped reach alone, so a poor guess hands over to the next one once
+ * it stalls instead of after Ipopt's max_iter. One start of
  * the plan with the given options: */
 typedef rr_Status (*rr__PlanSolveFn)(void *ctx, const rr_PlanProblem *prob,
                                      const rr_PlanOptions *opt, int k, int how, rr_PlanResult *r);
 /* how a start solves: as configured, or as the polish of the reached gait
  * its warm start is (plan.polish) */
-enum { RR_SOLVE_FULL = 0, RR_SOLVE_POLISH = 1 };
+enum { RR_SOLVE_FULL = 0, RR_SOLVE_POLISH = 1, RR_SOLVE_REACH = 2 };
 int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob, int k);
 rr_Status rr__plan_reach_first(rr__PlanSolveFn solve, void *ctx, const rr_PlanProblem *prob,
                                const rr_PlanOptions *opt, int k,

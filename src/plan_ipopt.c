@@ -112,7 +112,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
                              const rr__PlanGuesses *guesses, int land, rr_GaitParams *keep,
                              int *kept, const rr_GaitParams *from, rr_Shooting *sh, int k,
                              rr_PlanCallback cb, void *user,
-                             const volatile sig_atomic_t *interrupt, rr_PlanResult *r,
+                             const volatile sig_atomic_t *interrupt, int stall, rr_PlanResult *r,
                              char *err, size_t errlen) {
   const int n = rr_shooting_nvar(sh);
   double *z = malloc((size_t)n * sizeof(double));
@@ -245,7 +245,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     free(z);
     return RR_ERR_MEMORY;
   }
-  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, cb, user, k, opt->starts, interrupt, &hist,
+  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, stall, cb, user, k, opt->starts, interrupt, &hist,
                       &out, err, errlen);
   if (st == RR_OK && !rr__history_into(r, &hist)) st = RR_ERR_MEMORY;
   rr__history_free(&hist);
@@ -350,7 +350,8 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
   rr_GaitParams keep;
   const rr_GaitParams *from = land == LAND_TRIED && (c->kept >> k & 1u) ? &c->from[k] : NULL;
   rr_Status st = ipopt_start(prob, opt, c->guesses, how == RR_SOLVE_POLISH ? LAND_POLISH : land, &keep,
-                             &kept, from, sh, k, sc->cb, sc->user, c->interrupt, r, err, sizeof err);
+                             &kept, from, sh, k, sc->cb, sc->user, c->interrupt,
+                             how == RR_SOLVE_REACH ? RR_GUESS_REACH_ITER : 0, r, err, sizeof err);
   if (kept && c->land_only && mine) {
     c->from[k] = keep;
     c->kept |= 1u << k;

@@ -25,6 +25,9 @@ typedef struct Ctx {
   rr_Status eval_status;/* the last failed evaluation */
   char eval_err[512];
   double t0;
+  int stall;            /* the stall rule from this iteration on; 0: none */
+  int stalled;
+  double least[RR_IPOPT_STALL_WINDOW + 1]; /* the least violation so far, at the last iterations */
 } Ctx;
 
 static double now(void) {
@@ -104,6 +107,17 @@ static Bool intermediate(Index alg_mod, Index iter, Number obj, Number inf_pr, N
     rr_PlanProgress p = {c->start, c->starts, iter, obj, inf_pr, now() - c->t0};
     if (c->cb(&p, c->user)) {
       c->stopped = 1;
+      return FALSE;
+    }
+  }
+  if (c->stall > 0) {
+    /* least[iter mod (W + 1)]: the least violation up to iter */
+    const int W = RR_IPOPT_STALL_WINDOW, at = iter % (W + 1);
+    const double prev = iter > 0 ? c->least[(iter - 1) % (W + 1)] : HUGE_VAL;
+    c->least[at] = fmin(prev, inf_pr);
+    if (iter >= c->stall && iter >= W &&
+        !(c->least[at] < RR_IPOPT_STALL_RATIO * c->least[(iter - W) % (W + 1)])) {
+      c->stalled = 1;
       return FALSE;
     }
   }
@@ -303,7 +317,7 @@ static int apply_options(IpoptProblem p, const rr_PlanOptions *o, double viol, c
 }
 
 rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol, double *z,
-                         rr_PlanCallback cb, void *user, int start, int starts,
+                         int stall, rr_PlanCallback cb, void *user, int start, int starts,
                          const volatile sig_atomic_t *interrupt, rr__History *hist,
                          rr_IpoptOutcome *out,
                          char *err, size_t errlen) {
@@ -331,7 +345,7 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
     free(buf);
     return RR_ERR_INPUT;
   }
-  Ctx c = {sh, cb, user, start, starts, interrupt, hist, 0, 0, RR_OK, "", now()};
+  Ctx c = {sh, cb, user, start, starts, interrupt, hist, 0, 0, RR_OK, "", now(), stall, 0, {0}};
   SetIntermediateCallback(p, intermediate);
   double obj = 0;
   enum ApplicationReturnStatus code = IpoptSolve(p, z, g, &obj, mult_g, mult_zl, mult_zu, &c);
@@ -339,7 +353,8 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
   free(buf);
   out->code = (int)code;
   out->infeasible = code == Infeasible_Problem_Detected;
-  snprintf(out->status, sizeof out->status, "%s", status_name((int)code));
+  out->stalled = c.stalled && code == User_Requested_Stop;
+  snprintf(out->status, sizeof out->status, "%s", out->stalled ? "Stalled" : status_name((int)code));
   out->iterations = c.iterations;
   out->objective = obj;
   out->interrupted = c.stopped && interrupt && *interrupt;

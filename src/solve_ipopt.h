@@ -12,17 +12,26 @@ typedef struct rr_IpoptOutcome {
   int iterations;
   double objective;       /* Ipopt's final objective */
   int interrupted;        /* stopped by the interrupt flag */
+  int stalled;            /* stopped by the stall rule (status "Stalled") */
   rr_Status eval_status;  /* the last failed evaluation, RR_OK if none */
   char eval_error[512];
 } rr_IpoptOutcome;
 
+/* The stall rule: a solve stops at an iteration (from `stall` on, and not
+ * before RR_IPOPT_STALL_WINDOW) where the least violation so far is not
+ * below RR_IPOPT_STALL_RATIO of the least RR_IPOPT_STALL_WINDOW iterations
+ * before: it has not halved its violation in that many iterations. */
+#define RR_IPOPT_STALL_WINDOW 10
+#define RR_IPOPT_STALL_RATIO 0.5
+
 /* Solve from the guess z (nvar), leaving Ipopt's last iterate in z; viol is
- * Ipopt's constr_viol_tol (plan.ipopt may override it). Every iteration
- * is offered to hist (may be NULL).
+ * Ipopt's constr_viol_tol (plan.ipopt may override it); stall: the stall
+ * rule from that iteration on (0: never; out->stalled, status "Stalled").
+ * Every iteration is offered to hist (may be NULL).
  * Returns RR_ERR_INPUT for a rejected option, RR_OK otherwise (the outcome
  * says how it went). */
 rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol, double *z,
-                         rr_PlanCallback cb, void *user, int start, int starts,
+                         int stall, rr_PlanCallback cb, void *user, int start, int starts,
                          const volatile sig_atomic_t *interrupt, rr__History *hist,
                          rr_IpoptOutcome *out,
                          char *err, size_t errlen);

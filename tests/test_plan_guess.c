@@ -15,6 +15,7 @@
 #include "test_util.h"
 #include "plan_newton.h"
 #include "shooting.h"
+#include "solve_ipopt.h"
 
 #define RR_PI_TEST 3.14159265358979323846
 
@@ -443,6 +444,53 @@ static void check_condensed(rr_PlanProblem *p, rr_PlanOptions *o, const char *wh
   rr_shooting_destroy(sh);
 }
 
+/* Ipopt's stall rule (the capped reach from a map guess): from iteration
+ * `stall` on, a solve whose least violation of the last
+ * RR_IPOPT_STALL_WINDOW iterations is not below RR_IPOPT_STALL_RATIO of the
+ * least before them stops, "Stalled". A target far beyond what the rod
+ * covers in 2 s stalls (without the rule Ipopt ends there
+ * Infeasible_Problem_Detected after 29 iterations); a reachable one
+ * converges with the rule on from the first iteration (in 17: the rule
+ * looks from the 10th on), since a converging solve halves its violation
+ * in every window. */
+static void test_ipopt_stall_rule(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_PRESCRIBED, 0);
+  rr_PlanProblem p = problem(m);
+  rr_PlanOptions o = options(2.0);
+  static rr_SolverOption it = {"max_iter", RR_OPT_INTEGER, 0, 200, ""};
+  o.ipopt.items = &it;
+  char err[256];
+  for (int far = 1; far >= 0; far--) {
+    if (far) {
+      p.target.pose[0] = 30.0, p.target.pose[1] = 5.0; /* 30 m in 2 s */
+    } else {
+      double pose[3];
+      const rr_GaitParams near = {0.6, 5.0, 1.2, 0.05}; /* near the problem's own (0.5, 3, 1.5, 0) */
+      tu_end_pose(&p, &near, 2.0, pose);
+      p.target.pose[0] = pose[0], p.target.pose[1] = pose[1];
+    }
+    rr_Shooting *sh = rr_shooting_create(&p, &o, 1, err, sizeof err);
+    assert_non_null(sh);
+    double z[8];
+    assert_int_equal(rr_shooting_nvar(sh), 4);
+    assert_int_equal(rr_shooting_guess(sh, &p.gait, 1, 2.0, z), RR_OK);
+    rr_IpoptOutcome out;
+    assert_int_equal(rr_solve_ipopt(sh, &o, 1e-5, z, far ? 12 : 1, NULL, NULL, 0, 1, NULL, NULL, &out,
+                                    err, sizeof err), RR_OK);
+    if (far) {
+      if (!(out.stalled && out.iterations >= 12 && out.iterations < 200))
+        fail_msg("far: %s after %d iterations, stalled %d", out.status, out.iterations, out.stalled);
+      assert_string_equal(out.status, "Stalled");
+    } else {
+      if (out.stalled || out.code != 0) /* Solve_Succeeded */
+        fail_msg("near: %s after %d iterations", out.status, out.iterations);
+    }
+    rr_shooting_destroy(sh);
+  }
+  rr_model_destroy(m);
+}
+
 static void test_condensed_linearization(void **state) {
   (void)state;
   rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
@@ -561,6 +609,7 @@ int main(void) {
       cmocka_unit_test(test_heading_modulo_two_pi),
       cmocka_unit_test(test_path_of_targets),
       cmocka_unit_test(test_reach_runs_no_quadratures),
+      cmocka_unit_test(test_ipopt_stall_rule),
       cmocka_unit_test(test_condensed_linearization),
       cmocka_unit_test(test_condensed_newton_closes_nodes),
       cmocka_unit_test(test_library_motions_hostile),
