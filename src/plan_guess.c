@@ -269,9 +269,9 @@ static rr_SolverOption *capped(const rr_PlanOptions *opt, long cap, rr_PlanOptio
   return items;
 }
 
-int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt) {
-  if (!g->used_map || opt->starts >= RR_GUESS_TRIES) return opt->starts;
-  return g->n < RR_GUESS_TRIES ? (g->n > opt->starts ? g->n : opt->starts) : RR_GUESS_TRIES;
+int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt, int tries) {
+  if (!g->used_map || opt->starts >= tries) return opt->starts;
+  return g->n < tries ? (g->n > opt->starts ? g->n : opt->starts) : tries;
 }
 
 int rr__plan_reach_first_applies(const rr__PlanGuesses *g, const rr_PlanProblem *prob, int k) {

@@ -36,8 +36,12 @@
 #define RR_GUESS_REACH_ITER 10
 #define RR_GUESS_REACH_MAX_ITER 60
 #define RR_GUESS_POLISH_ITER 15
-/* map guesses tried one after another while none has reached */
+/* map guesses tried one after another while none has reached: the first
+ * RR_GUESS_TRIES (their landing pass, then their starts), then, when none
+ * reached, the rest up to RR_GUESS_TRIES_ALL the same way (results/BENCHMARKS.md,
+ * "A second round of map guesses") */
 #define RR_GUESS_TRIES 3
+#define RR_GUESS_TRIES_ALL RR_GUESS_MAX
 /* beyond reach: farther than RR_MAP_REACH_FACTOR (gait_map.h) times the
  * map's best reach plus one body length (a coarse grid may miss the
  * fastest gait) */
@@ -128,8 +132,9 @@ rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_Pla
                                   const volatile sig_atomic_t *interrupt, rr_PlanResult *r);
 
 /* How many starts a plan may run: plan.starts, or with a map guess up to
- * RR_GUESS_TRIES, those past plan.starts only while no start has reached. */
-int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt);
+ * tries (RR_GUESS_TRIES, or RR_GUESS_TRIES_ALL for the second round), those
+ * past plan.starts only while no start has reached. */
+int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt, int tries);
 
 /* The result of a target beyond reach: the nearest guess verified, status
  * not_reached, and why (the distance the robot can cover). */

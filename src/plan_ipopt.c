@@ -399,7 +399,7 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
  * failed attempts' work goes to *sims and *rhs, and c->tried marks them so
  * their later starts skip the correction, from the last stage of a failed
  * path (c->from) as before the pass. *k = -1 when none landed. */
-static rr_Status landing_pass(StartCtx *c, int most, rr_PlanCallback cb, void *user, int *k,
+static rr_Status landing_pass(StartCtx *c, int lo, int most, rr_PlanCallback cb, void *user, int *k,
                               rr_PlanResult *r, double *sims, long *rhs) {
   SolveCtx sc = {c, cb, user};
   rr_PlanOptions reach = *c->opt;
@@ -408,7 +408,7 @@ static rr_Status landing_pass(StartCtx *c, int most, rr_PlanCallback cb, void *u
   rr_Status st = RR_OK;
   *k = -1;
   c->land_only = 1;
-  for (int j = 0; j < most && j < RR_GUESS_MAX && *k < 0 && st == RR_OK; j++) {
+  for (int j = lo; j < most && j < RR_GUESS_MAX && *k < 0 && st == RR_OK; j++) {
     if (!rr__plan_reach_first_applies(g, c->prob, j)) continue;
     rr_PlanProblem aimed = *c->prob;
     rr__plan_guess_aim(g, j, &aimed);
@@ -469,9 +469,11 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   ctx.interrupt = interrupt;
   ctx.threads = workers > 1 ? 1 : cores;
   ctx.guesses = &guesses;
-  const int most = rr__plan_guess_fallbacks(&guesses, opt); /* plan_guess.c */
-  rr_PlanResult *res = calloc((size_t)most, sizeof *res);
-  rr_Status *sts = calloc((size_t)most, sizeof *sts);
+  /* the first round's starts, and both rounds' (plan_guess.c) */
+  const int most = rr__plan_guess_fallbacks(&guesses, opt, RR_GUESS_TRIES);
+  const int all = rr__plan_guess_fallbacks(&guesses, opt, RR_GUESS_TRIES_ALL);
+  rr_PlanResult *res = calloc((size_t)all, sizeof *res);
+  rr_Status *sts = calloc((size_t)all, sizeof *sts);
   if (!res || !sts) {
     free(res);
     free(sts);
@@ -481,8 +483,9 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   double land_sims = 0;
   long land_rhs = 0;
   /* with plan.starts 1 only: more starts are all run, wherever they run */
-  if (opt->starts == 1 && opt->newton && guesses.used_map) {
-    sts[0] = landing_pass(&ctx, most, cb, user, &first, &res[0], &land_sims, &land_rhs);
+  const int land = opt->starts == 1 && opt->newton && guesses.used_map;
+  if (land) {
+    sts[0] = landing_pass(&ctx, 0, most, cb, user, &first, &res[0], &land_sims, &land_rhs);
     settled = sts[0] != RR_OK || first >= 0; /* landed (res[0] is guess first's plan), or stopped */
   }
   if (settled) {
@@ -508,6 +511,26 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
     sts[k] = run_start(&ctx, k, cb, user, &res[k]);
     ran = k + 1;
     reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
+  }
+  /* the second round, when the first reached nothing: the map's other
+   * guesses, their landing pass, then their starts one at a time. A plan
+   * the first round reaches is as it was; only misses pay for it */
+  if (!settled && !reached && ran == most && all > most && sts[ran - 1] == RR_OK) {
+    if (land) {
+      int second = -1;
+      sts[ran] = landing_pass(&ctx, most, all, cb, user, &second, &res[ran], &land_sims, &land_rhs);
+      if (sts[ran] != RR_OK || second >= 0) {
+        first = second;
+        settled = 1;
+        ran++;
+      }
+    }
+    for (int k = most; !settled && k < all && !reached && sts[k - 1] == RR_OK; k++) {
+      res[k].jacobian_check = -1;
+      sts[k] = run_start(&ctx, k, cb, user, &res[k]);
+      ran = k + 1;
+      reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
+    }
   }
   /* the best verified result; the work of every start counts */
   int best = -1;
@@ -539,7 +562,7 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
     out->history = history;
     out->nhistory = nhistory;
   }
-  for (int k = 0; k < most; k++) rr_plan_result_free(&res[k]);
+  for (int k = 0; k < all; k++) rr_plan_result_free(&res[k]);
   free(res);
   free(sts);
   if (best < 0) return st != RR_OK ? st : RR_ERR_SOLVER;

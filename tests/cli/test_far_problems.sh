@@ -9,7 +9,10 @@
 # before Ipopt runs from any: the third guess lands, so the reach costs
 # under 150 simulations (308.7 when Ipopt spent 20 iterations on each of the
 # first two); with plan.starts 2 there is no landing pass, on any number of
-# cores: both starts run.
+# cores: both starts run. A target no map guess reaches (rod12-ahead-10s's
+# position with the heading turned back by pi) gets both rounds of guesses:
+# the first three, then the other two (5 starts, 3 before the second
+# round), each capped reach stopped by the stall rule, exit 3.
 source "$(dirname "$0")/lib.sh"
 
 CHECKS=$((CHECKS + 1))
@@ -40,5 +43,11 @@ run 0 plan "$SRC/problems/far/rod12-ahead-12s.yaml" --set plan.objective=none --
   --set plan.threads=1 --out "$WORK/two.json" --quiet
 grep -A1 '"starts"' "$WORK/two.json" | grep -q '"run":[[:space:]]*2' ||
   fail "rod12-ahead-12s, plan.starts 2 on one thread: not both starts ran ($(grep -A1 '"starts"' "$WORK/two.json" | tr -d '\n'))"
+
+run 3 plan "$SRC/problems/far/rod12-ahead-10s.yaml" --set 'target.pose=[1.829993, -0.064936, 2.72]' \
+  --set plan.objective=none --out "$WORK/round2.json" --quiet
+grep -A1 '"starts"' "$WORK/round2.json" | grep -q '"run":[[:space:]]*5' ||
+  fail "rod12-ahead-10s, heading turned back: not every map guess ran ($(grep -A1 '"starts"' "$WORK/round2.json" | tr -d '\n'))"
+grep -q 'Ipopt: Stalled' "$WORK/round2.json" || fail "rod12-ahead-10s, heading turned back: no start stopped by the stall rule"
 
 finish
