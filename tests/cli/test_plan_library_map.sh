@@ -51,11 +51,13 @@ stderr_has "a library of another robot"
 no_file "$WORK/other.json"
 
 # --- no start from the library's map reaches (Ipopt given no iterations):
-# the map built on the fly is tried after it, and the note says so ---
+# the map built on the fly is tried after it, and the note says so; each
+# map's five guesses are tried, the first three and then, none reaching,
+# the other two (the second round) ---
 run 3 -- plan "$P" --library "$DB" --set plan.ipopt.max_iter=0 --set plan.newton=false --out "$WORK/both.json"
-field "$WORK/both.json" map note | grep -q "no start from the motion library's map (starts 1 to 3) reached the target: the gait-cycle map was simulated and its guesses tried after them (starts 4 to 6)" ||
+field "$WORK/both.json" map note | grep -q "no start from the motion library's map (starts 1 to 5) reached the target: the gait-cycle map was simulated and its guesses tried after them (starts 6 to 10)" ||
   fail "library, then grid: note '$(field "$WORK/both.json" map note)'"
-[ "$(field "$WORK/both.json" starts run)" = 6 ] || fail "library, then grid: $(field "$WORK/both.json" starts run) starts"
+[ "$(field "$WORK/both.json" starts run)" = 10 ] || fail "library, then grid: $(field "$WORK/both.json" starts run) starts"
 less "$GM" "$(field "$WORK/both.json" map simulations)" || fail "library, then grid: the grid's map work is not counted"
 
 # --- libraries that cannot serve: the map built on the fly, and why ---
