@@ -392,8 +392,9 @@ static rr_Status run_start(void *vctx, int k, rr_PlanCallback cb, void *user, rr
  * order, gets its Gauss-Newton correction alone (the path of targets for one
  * over a body length off, the plain correction for a nearer one; a few
  * simulations where it stalls), and the first that lands is polished
- * (rr__plan_polish) into *r, its index in *k. Ipopt's 20
- * capped iterations from a guess that does not land cost tens of
+ * (rr__plan_polish) into *r, its index in *k; guesses lo to most - 1 (the
+ * first round, or the second). Ipopt's capped iterations (20 then) from a
+ * guess that does not land cost tens of
  * simulations: on r8-left-15s the first two guesses spent 290 there while
  * the third landed in 8 Gauss-Newton steps (results/BENCHMARKS.md). The
  * failed attempts' work goes to *sims and *rhs, and c->tried marks them so

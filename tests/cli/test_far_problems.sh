@@ -12,7 +12,7 @@
 # cores: both starts run. A target no map guess reaches (rod12-ahead-10s's
 # position with the heading turned back by pi) gets both rounds of guesses:
 # the first three, then the other two (5 starts, 3 before the second
-# round), each capped reach stopped by the stall rule, exit 3.
+# round), the best start's capped reach stopped by the stall rule, exit 3.
 source "$(dirname "$0")/lib.sh"
 
 CHECKS=$((CHECKS + 1))
