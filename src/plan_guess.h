@@ -29,11 +29,11 @@
 #define RR_GUESS_MAX (RR_GUESS_EXACT + 1)
 /* the solve for the target alone from a map guess: on while it halves its
  * least violation every RR_IPOPT_STALL_WINDOW (10) iterations, stopped
- * ("Stalled") from iteration RR_GUESS_REACH_ITER on when it does not
+ * ("Stalled") from iteration RR_GUESS_REACH_STALL_FROM on when it does not
  * (solve_ipopt.h's stall rule), at most RR_GUESS_REACH_MAX_ITER; it was a
  * flat cap of 20 (results/BENCHMARKS.md, "The capped reach's stall rule");
  * the minimizing one after it: at most RR_GUESS_POLISH_ITER */
-#define RR_GUESS_REACH_ITER 10
+#define RR_GUESS_REACH_STALL_FROM 10
 #define RR_GUESS_REACH_MAX_ITER 60
 #define RR_GUESS_POLISH_ITER 15
 /* map guesses tried one after another while none has reached: the first

@@ -351,7 +351,7 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
   const rr_GaitParams *from = land == LAND_TRIED && (c->kept >> k & 1u) ? &c->from[k] : NULL;
   rr_Status st = ipopt_start(prob, opt, c->guesses, how == RR_SOLVE_POLISH ? LAND_POLISH : land, &keep,
                              &kept, from, sh, k, sc->cb, sc->user, c->interrupt,
-                             how == RR_SOLVE_REACH ? RR_GUESS_REACH_ITER : 0, r, err, sizeof err);
+                             how == RR_SOLVE_REACH ? RR_GUESS_REACH_STALL_FROM : 0, r, err, sizeof err);
   if (kept && c->land_only && mine) {
     c->from[k] = keep;
     c->kept |= 1u << k;
@@ -438,6 +438,18 @@ static rr_Status landing_pass(StartCtx *c, int lo, int most, rr_PlanCallback cb,
   return st;
 }
 
+/* The map's further guesses lo to hi - 1, one start at a time, while none
+ * has reached (*reached) and the last one ran (sts); *ran follows. */
+static void further_starts(StartCtx *c, int lo, int hi, rr_PlanCallback cb, void *user,
+                           rr_PlanResult *res, rr_Status *sts, int *ran, int *reached) {
+  for (int k = lo; k < hi && !*reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
+    res[k].jacobian_check = -1;
+    sts[k] = run_start(c, k, cb, user, &res[k]);
+    *ran = k + 1;
+    *reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
+  }
+}
+
 static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                                    rr_PlanCallback cb, void *user,
                                    const volatile sig_atomic_t *interrupt, rr_PlanResult *out,
@@ -507,12 +519,7 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   /* the map's further guesses, one at a time, while none has reached */
   int reached = 0;
   for (int k = 0; k < ran; k++) reached |= sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
-  for (int k = ran; !settled && k < most && !reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
-    res[k].jacobian_check = -1;
-    sts[k] = run_start(&ctx, k, cb, user, &res[k]);
-    ran = k + 1;
-    reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
-  }
+  if (!settled) further_starts(&ctx, ran, most, cb, user, res, sts, &ran, &reached);
   /* the second round, when the first reached nothing: the map's other
    * guesses, their landing pass, then their starts one at a time. A plan
    * the first round reaches is as it was; only misses pay for it */
@@ -526,12 +533,7 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
         ran++;
       }
     }
-    for (int k = most; !settled && k < all && !reached && sts[k - 1] == RR_OK; k++) {
-      res[k].jacobian_check = -1;
-      sts[k] = run_start(&ctx, k, cb, user, &res[k]);
-      ran = k + 1;
-      reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
-    }
+    if (!settled) further_starts(&ctx, most, all, cb, user, res, sts, &ran, &reached);
   }
   /* the best verified result; the work of every start counts */
   int best = -1;
