@@ -52,7 +52,10 @@ rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
 typedef rr_Status (*rr__PlanStartFn)(void *ctx, int k, rr_PlanCallback cb, void *user,
                                      rr_PlanResult *r);
 /* Run starts 0..starts-1 in up to `workers` processes at once (plan_starts.c):
- * results[k] and status[k] for each; cb is called in this process. */
+ * results[k] and status[k] for each; cb is called in this process. Every
+ * slot is written: a start that did not run holds RR_PLAN_FAILED, its reason
+ * and an error status (RR_ERR_INTERRUPTED when an interrupt came first,
+ * RR_ERR_MEMORY when the pool could not be made, which is also returned). */
 rr_Status rr__plan_starts_parallel(int starts, int workers, rr__PlanStartFn fn, void *ctx,
                                    rr_PlanCallback cb, void *user,
                                    const volatile sig_atomic_t *interrupt, rr_PlanResult *results,

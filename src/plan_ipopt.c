@@ -440,9 +440,16 @@ static rr_Status landing_pass(StartCtx *c, int lo, int most, rr_PlanCallback cb,
 
 /* The map's further guesses lo to hi - 1, one start at a time, while none
  * has reached (*reached) and the last one ran (sts); *ran follows. */
+/* no start of the n so far ended in an error (an interrupt among them) */
+static int all_ran(const rr_Status *sts, int n) {
+  for (int k = 0; k < n; k++)
+    if (sts[k] != RR_OK) return 0;
+  return 1;
+}
+
 static void further_starts(StartCtx *c, int lo, int hi, rr_PlanCallback cb, void *user,
                            rr_PlanResult *res, rr_Status *sts, int *ran, int *reached) {
-  for (int k = lo; k < hi && !*reached && (k == 0 || sts[k - 1] == RR_OK); k++) {
+  for (int k = lo; k < hi && !*reached && all_ran(sts, k); k++) {
     res[k].jacobian_check = -1;
     sts[k] = run_start(c, k, cb, user, &res[k]);
     *ran = k + 1;
@@ -504,8 +511,9 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   if (settled) {
     ran = 1;
   } else if (workers > 1) {
-    st = rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, cb, user, interrupt, res,
-                                  sts);
+    /* each slot holds its start's status and message, a start not run too */
+    (void)rr__plan_starts_parallel(opt->starts, workers, run_start, &ctx, cb, user, interrupt, res,
+                                   sts);
   } else {
     for (int k = 0; k < opt->starts; k++) {
       res[k].jacobian_check = -1;
@@ -523,7 +531,7 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   /* the second round, when the first reached nothing: the map's other
    * guesses, their landing pass, then their starts one at a time. A plan
    * the first round reaches is as it was; only misses pay for it */
-  if (!settled && !reached && ran == most && all > most && sts[ran - 1] == RR_OK) {
+  if (!settled && !reached && ran == most && all > most && all_ran(sts, ran)) {
     if (land) {
       int second = -1;
       sts[ran] = landing_pass(&ctx, most, all, cb, user, &second, &res[ran], &land_sims, &land_rhs);

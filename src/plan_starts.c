@@ -149,11 +149,25 @@ static void on_done(void *user, const rr_PoolOutcome *o) {
   snprintf(r->message, sizeof r->message, "start %d: its worker process ended abnormally", k);
 }
 
+static void not_run(rr_PlanResult *r, rr_Status *st, int k, rr_Status why, const char *what) {
+  memset(r, 0, sizeof *r);
+  r->status = RR_PLAN_FAILED;
+  r->start = k;
+  r->jacobian_check = -1;
+  snprintf(r->message, sizeof r->message, "start %d: not run: %s", k, what);
+  *st = why;
+}
+
 rr_Status rr__plan_starts_parallel(int starts, int workers, rr__PlanStartFn fn, void *ctx,
                                    rr_PlanCallback cb, void *user,
                                    const volatile sig_atomic_t *interrupt, rr_PlanResult *results,
                                    rr_Status *status) {
   Starts s = {fn, ctx, cb, user, starts, 0, results, status};
+  /* a start the pool never hands out (an interrupt stops it first) keeps
+   * this: an error, never a zeroed slot, whose status would read as
+   * RR_PLAN_REACHED (0) */
+  for (int k = 0; k < starts; k++) not_run(&results[k], &status[k], k, RR_ERR_INTERRUPTED,
+                                           "the plan was interrupted first");
   rr_PoolConfig c;
   memset(&c, 0, sizeof c);
   c.kind = RR_POOL_PROCESSES;
@@ -165,8 +179,12 @@ rr_Status rr__plan_starts_parallel(int starts, int workers, rr__PlanStartFn fn, 
   c.next = next_start;
   c.progress = on_progress;
   c.done = on_done;
-  rr_Pool *p = rr_pool_create(&c, NULL, 0);
-  if (!p) return RR_ERR_MEMORY;
+  char why[160];
+  rr_Pool *p = rr_pool_create(&c, why, sizeof why);
+  if (!p) {
+    for (int k = 0; k < starts; k++) not_run(&results[k], &status[k], k, RR_ERR_MEMORY, why);
+    return RR_ERR_MEMORY;
+  }
   /* an interrupt (the flag set by the caller's handler) stops the workers:
    * SIGTERM, whose inherited handler ends each start, SIGKILL 5 s later */
   rr_pool_run(p, interrupt);

@@ -558,6 +558,41 @@ static void test_history_ipopt(void **state) {
   rr_model_destroy(m);
 }
 
+/* The caller's interrupt flag, set from the progress callback at the first
+ * report of a start in a worker process. */
+static volatile sig_atomic_t interrupted_flag;
+
+static int interrupt_at_first(const rr_PlanProgress *pr, void *user) {
+  (void)pr;
+  (void)user;
+  interrupted_flag = 1;
+  return 0;
+}
+
+/* Three starts in two worker processes, interrupted at the first report:
+ * the pool stops the two running (SIGTERM) and never hands out the third.
+ * That start did not run; the plan must say it was interrupted and must not
+ * report a reach (a slot left zeroed reads as RR_PLAN_REACHED). */
+static void test_interrupted_starts(void **state) {
+  (void)state;
+  rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
+  rr_PlanOptions o = quick_options();
+  rr_PlanProblem p = reachable(m, &o);
+  o.starts = 3;
+  o.threads = 2;
+  interrupted_flag = 0;
+  rr_PlanResult r;
+  char err[512] = "";
+  rr_Status st = rr_plan(&p, &o, interrupt_at_first, NULL, &interrupted_flag, &r, err, sizeof err);
+  assert_int_equal(interrupted_flag, 1);
+  if (st != RR_ERR_INTERRUPTED)
+    fail_msg("status %d (%s), plan status %d: %s", st, rr_status_str(st), r.status, r.message);
+  if (!strstr(err, "start 2: not run")) fail_msg("error message: %s", err);
+  assert_true(r.status != RR_PLAN_REACHED);
+  rr_plan_result_free(&r);
+  rr_model_destroy(m);
+}
+
 /* NLopt: every improvement of the cost, then the last evaluation, so the
  * last entry is the result's evaluations and best cost. */
 static void test_history_nlopt(void **state) {
@@ -663,7 +698,8 @@ int main(void) {
       cmocka_unit_test(test_result_round_trip), cmocka_unit_test(test_warm_start_order),
       cmocka_unit_test(test_warm_newton), cmocka_unit_test(test_warm_newton_fallback),
       cmocka_unit_test(test_reach_newton), cmocka_unit_test(test_verification_verdict),
-      cmocka_unit_test(test_history_ipopt), cmocka_unit_test(test_history_nlopt),
+      cmocka_unit_test(test_history_ipopt), cmocka_unit_test(test_interrupted_starts),
+      cmocka_unit_test(test_history_nlopt),
       cmocka_unit_test(test_history_bounded),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
