@@ -111,7 +111,7 @@ enum { LAND_USUAL, LAND_ONLY, LAND_TRIED, LAND_FALLBACK, LAND_POLISH };
 static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                              const rr__PlanGuesses *guesses, int land, rr_GaitParams *keep,
                              int *kept, const rr_GaitParams *from, rr_Shooting *sh, int k,
-                             rr_PlanCallback cb, void *user,
+                             int starts, rr_PlanCallback cb, void *user,
                              const volatile sig_atomic_t *interrupt, int stall, rr_PlanResult *r,
                              char *err, size_t errlen) {
   const int n = rr_shooting_nvar(sh);
@@ -169,7 +169,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
   if (polish && opt->polish == RR_POLISH_DESCENT && rr_shooting_nvar(sh) == rr_shooting_ngait(sh) &&
       !rr_shooting_differences(sh) && opt->objective != RR_OBJECTIVE_NONE &&
       opt->objective != RR_OBJECTIVE_TIME) {
-    const rr__DescentReport rep = {cb, user, k, opt->starts};
+    const rr__DescentReport rep = {cb, user, k, starts};
     if (!rr__plan_descend_start(prob, opt, sh, z, fmin(viol, 1e-4), &rep, interrupt, r, &st) && st == RR_OK &&
         r->status != RR_PLAN_NOT_REACHED) {
       r->status = RR_PLAN_NOT_REACHED; /* the verification's message, and what failed */
@@ -245,7 +245,7 @@ static rr_Status ipopt_start(const rr_PlanProblem *prob, const rr_PlanOptions *o
     free(z);
     return RR_ERR_MEMORY;
   }
-  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, stall, cb, user, k, opt->starts, interrupt, &hist,
+  st = rr_solve_ipopt(sh, opt, fmin(viol, 1e-4), z, stall, cb, user, k, starts, interrupt, &hist,
                       &out, err, errlen);
   if (st == RR_OK && !rr__history_into(r, &hist)) st = RR_ERR_MEMORY;
   rr__history_free(&hist);
@@ -312,6 +312,7 @@ typedef struct StartCtx {
   const rr_PlanOptions *opt;
   const volatile sig_atomic_t *interrupt;
   int threads;
+  int starts;                     /* the most this plan may run (its progress's "of how many") */
   const rr__PlanGuesses *guesses; /* the global first guess (plan_guess.c) */
   int land_only;                  /* the landing pass runs */
   int fallback;                   /* rr__plan_reach_fallback runs */
@@ -350,7 +351,7 @@ static rr_Status solve_start(void *vctx, const rr_PlanProblem *prob, const rr_Pl
   rr_GaitParams keep;
   const rr_GaitParams *from = land == LAND_TRIED && (c->kept >> k & 1u) ? &c->from[k] : NULL;
   rr_Status st = ipopt_start(prob, opt, c->guesses, how == RR_SOLVE_POLISH ? LAND_POLISH : land, &keep,
-                             &kept, from, sh, k, sc->cb, sc->user, c->interrupt,
+                             &kept, from, sh, k, c->starts, sc->cb, sc->user, c->interrupt,
                              how == RR_SOLVE_REACH ? RR_GUESS_REACH_STALL_FROM : 0, r, err, sizeof err);
   if (kept && c->land_only && mine) {
     c->from[k] = keep;
@@ -492,6 +493,7 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
   /* the first round's starts, and both rounds' (plan_guess.c) */
   const int most = rr__plan_guess_fallbacks(&guesses, opt, RR_GUESS_TRIES);
   const int all = rr__plan_guess_fallbacks(&guesses, opt, RR_GUESS_TRIES_ALL);
+  ctx.starts = all;
   rr_PlanResult *res = calloc((size_t)all, sizeof *res);
   rr_Status *sts = calloc((size_t)all, sizeof *sts);
   if (!res || !sts) {

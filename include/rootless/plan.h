@@ -257,7 +257,8 @@ void rr_plan_result_free(rr_PlanResult *r); /* frees the arrays, not r */
 
 /* Progress reports while a solver works; return nonzero to stop. */
 typedef struct rr_PlanProgress {
-  int start, starts;        /* which initial guess, of how many */
+  int start, starts;        /* which initial guess, of how many at most (plan.starts, or the
+                               gait-cycle map's guesses where the plan may try more) */
   int iteration;
   double objective;
   double infeasibility;     /* constraint violation (max norm, scaled) */

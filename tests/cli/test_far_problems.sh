@@ -12,7 +12,8 @@
 # cores: both starts run. A target no map guess reaches (rod12-ahead-10s's
 # position with the heading turned back by pi) gets both rounds of guesses:
 # the first three, then the other two (5 starts, 3 before the second
-# round), the best start's capped reach stopped by the stall rule, exit 3.
+# round), the best start's capped reach stopped by the stall rule, exit 3,
+# and the progress lines count the starts against those five.
 source "$(dirname "$0")/lib.sh"
 
 CHECKS=$((CHECKS + 1))
@@ -45,7 +46,10 @@ grep -A1 '"starts"' "$WORK/two.json" | grep -q '"run":[[:space:]]*2' ||
   fail "rod12-ahead-12s, plan.starts 2 on one thread: not both starts ran ($(grep -A1 '"starts"' "$WORK/two.json" | tr -d '\n'))"
 
 run 3 plan "$SRC/problems/far/rod12-ahead-10s.yaml" --set 'target.pose=[1.829993, -0.064936, 2.72]' \
-  --set plan.objective=none --out "$WORK/round2.json" --quiet
+  --set plan.objective=none --out "$WORK/round2.json"
+# the progress counts each start against the most the plan may run (5), not plan.starts (1)
+counts=$(sed -n 's/^  start \([0-9]*\/[0-9]*\) .*/\1/p' "$WORK/err" | sort -u | tr '\n' ' ')
+[ "$counts" = "1/5 2/5 3/5 4/5 5/5 " ] || fail "rod12-ahead-10s, heading turned back: progress shows starts $counts"
 grep -A1 '"starts"' "$WORK/round2.json" | grep -q '"run":[[:space:]]*5' ||
   fail "rod12-ahead-10s, heading turned back: not every map guess ran ($(grep -A1 '"starts"' "$WORK/round2.json" | tr -d '\n'))"
 grep -q 'Ipopt: Stalled' "$WORK/round2.json" || fail "rod12-ahead-10s, heading turned back: no start stopped by the stall rule"
