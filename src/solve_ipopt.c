@@ -170,7 +170,8 @@ static int set_str(IpoptProblem p, const char *key, const char *v) {
 /* Options refused in plan.ipopt: they write or read files, or print to the
  * standard output the CLI writes results to, all outside the outputs the
  * user named (issue 12). Names by prefix or suffix catch the solver
- * packages' own (ma57_print_level, pardiso_msglvl, ...). */
+ * packages' own (ma57_print_level, pardiso_msglvl, ...). And an exact
+ * Hessian, which Ipopt would ask of eval_h, which computes none. */
 static const char *refused_option(const rr_SolverOption *o) {
   static const char *const names[] = {"output_file", "option_file_name",
                                       "print_options_documentation", "print_user_options",
@@ -198,6 +199,9 @@ static const char *refused_option(const rr_SolverOption *o) {
     return "mc19 loads HSL, a shared library, at run time";
   if (strcmp(n, "nlp_scaling_method") == 0 && str && strcmp(o->string, "equilibration-based") == 0)
     return "equilibration-based loads HSL, a shared library, at run time";
+  /* not a hazard, but Ipopt would end Invalid_Option at the solve, far from the file */
+  if (strcmp(n, "hessian_approximation") == 0 && (!str || strcmp(o->string, "limited-memory") != 0))
+    return "only limited-memory (rootless gives Ipopt no Hessian of the Lagrangian)";
   return NULL;
 }
 
@@ -361,7 +365,8 @@ rr_Status rr_solve_ipopt(rr_Shooting *sh, const rr_PlanOptions *opt, double viol
   out->eval_status = c.eval_status;
   snprintf(out->eval_error, sizeof out->eval_error, "%s", c.eval_err);
   if (code == Invalid_Option) {
-    snprintf(err, errlen, "Ipopt rejected an option (plan.ipopt)");
+    snprintf(err, errlen, "Ipopt rejected the options of plan.ipopt together, at the solve "
+                          "(each was accepted alone; see Ipopt's options reference)");
     return RR_ERR_INPUT;
   }
   return RR_OK;

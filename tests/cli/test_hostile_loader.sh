@@ -127,7 +127,7 @@ ipopt_case 'ipopt.yaml:7:[0-9]+: plan.ipopt.output_file: refused' plan "$WORK/ip
 ipopt_case 'ipopt.yaml:7:[0-9]+: plan.ipopt.output_file: refused' simulate "$WORK/ipopt.yaml" --quiet --out "$OUT"
 for o in output_file=ipopt.out option_file_name=ipopt.opt print_options_documentation=yes \
   print_user_options=yes print_level=12 file_print_level=5 sb=no linear_solver=ma27 \
-  linear_system_scaling=mc19; do
+  linear_system_scaling=mc19 hessian_approximation=exact; do
   ipopt_case "^rootless plan: --set plan.ipopt.$o: plan.ipopt.${o%%=*}: refused" \
     plan "$F" --set "plan.ipopt.$o" --quiet --out "$JSON"
 done
