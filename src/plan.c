@@ -158,8 +158,7 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
     err = dummy;
     errlen = sizeof dummy;
   }
-  memset(out, 0, sizeof *out);
-  out->jacobian_check = -1;
+  rr__plan_result_blank(out); /* an error return leaves no reach behind */
   err[0] = '\0';
   rr_Status st = rr_plan_options_check(opt, &prob->target, err, errlen);
   if (st != RR_OK) return st;
@@ -175,5 +174,11 @@ rr_Status rr_plan(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_Plan
   else
     st = rr__plan_ipopt(prob, &resolved, cb, user, interrupt, out, err, errlen);
   out->segments = resolved.segments;
+  /* a stop asked for while the last start ended, or a fallback skipped for
+   * it: the plan is what was done by then, said to be partial */
+  if (st == RR_OK && interrupt && *interrupt) {
+    st = RR_ERR_INTERRUPTED;
+    snprintf(err, errlen, "interrupted");
+  }
   return st;
 }

@@ -192,6 +192,12 @@ int rr__plan_better(const rr_PlanResult *a, const rr_PlanResult *b) {
 }
 
 
+void rr__plan_result_blank(rr_PlanResult *r) {
+  memset(r, 0, sizeof *r);
+  r->status = RR_PLAN_FAILED;
+  r->jacobian_check = -1;
+}
+
 void rr__plan_take(rr_PlanResult *dst, rr_PlanResult *src) {
   rr_plan_result_free(dst);
   *dst = *src;

@@ -224,6 +224,7 @@ void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
 rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                                 const rr__PlanGuesses *g, const volatile sig_atomic_t *interrupt,
                                 rr_PlanResult *r, char *err, int errlen) {
+  r->status = RR_PLAN_FAILED; /* until the verification below */
   if (!rr__plan_result_alloc(r, 1)) return RR_ERR_MEMORY;
   r->params[0] = g->n > 0 ? g->gait[0] : prob->gait;
   r->phases[0] = r->phase0 = prob->phase0;
@@ -419,8 +420,7 @@ rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_Pla
   reach.objective = RR_OBJECTIVE_NONE;
   reach.derivative_check = again.derivative_check = 0; /* the first solve checked */
   rr_PlanResult second;
-  memset(&second, 0, sizeof second);
-  second.jacobian_check = -1;
+  rr__plan_result_blank(&second);
   rr_Status st = solve(ctx, prob, &reach, k, RR_SOLVE_FULL, &second);
   int minimized = 0;
   if (st == RR_OK && second.status == RR_PLAN_REACHED)

@@ -42,6 +42,10 @@ double rr__plan_wall(void);
 int rr__plan_result_alloc(rr_PlanResult *r, int nnodes);
 /* move src into dst (dst's arrays freed first, src cleared) */
 void rr__plan_take(rr_PlanResult *dst, rr_PlanResult *src);
+/* A result that holds no arrays, made blank: zeroed, but RR_PLAN_FAILED
+ * (zero is RR_PLAN_REACHED) and no Jacobian check, until a verification
+ * says otherwise. */
+void rr__plan_result_blank(rr_PlanResult *r);
 
 /* The planner on Ipopt (plan_ipopt.c), rr_plan's contract after its checks. */
 rr_Status rr__plan_ipopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, rr_PlanCallback cb,

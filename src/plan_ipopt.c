@@ -415,8 +415,7 @@ static rr_Status landing_pass(StartCtx *c, int lo, int most, rr_PlanCallback cb,
     rr_PlanProblem aimed = *c->prob;
     rr__plan_guess_aim(g, j, &aimed);
     rr_PlanResult a;
-    memset(&a, 0, sizeof a);
-    a.jacobian_check = -1;
+    rr__plan_result_blank(&a);
     st = solve_start(&sc, &aimed, &reach, j, RR_SOLVE_FULL, &a);
     if (st == RR_OK && a.status == RR_PLAN_REACHED) {
       *k = j;
@@ -451,7 +450,6 @@ static int all_ran(const rr_Status *sts, int n) {
 static void further_starts(StartCtx *c, int lo, int hi, rr_PlanCallback cb, void *user,
                            rr_PlanResult *res, rr_Status *sts, int *ran, int *reached) {
   for (int k = lo; k < hi && !*reached && all_ran(sts, k); k++) {
-    res[k].jacobian_check = -1;
     sts[k] = run_start(c, k, cb, user, &res[k]);
     *ran = k + 1;
     *reached = sts[k] == RR_OK && res[k].status == RR_PLAN_REACHED;
@@ -501,6 +499,7 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
     free(sts);
     return RR_ERR_MEMORY;
   }
+  for (int k = 0; k < all; k++) rr__plan_result_blank(&res[k]);
   int ran = opt->starts, first = -1, settled = 0;
   double land_sims = 0;
   long land_rhs = 0;
@@ -518,7 +517,6 @@ static rr_Status plan_from_guesses(const rr_PlanProblem *prob, const rr_PlanOpti
                                    sts);
   } else {
     for (int k = 0; k < opt->starts; k++) {
-      res[k].jacobian_check = -1;
       sts[k] = run_start(&ctx, k, cb, user, &res[k]);
       if (sts[k] != RR_OK) {
         ran = k + 1;
@@ -601,8 +599,7 @@ static rr_Status grid_after_library(const rr_PlanProblem *prob, const rr_PlanOpt
   grid.map_motions = NULL;
   grid.nmap_motions = 0;
   rr_PlanResult second;
-  memset(&second, 0, sizeof second);
-  second.jacobian_check = -1;
+  rr__plan_result_blank(&second);
   rr_Status st = plan_from_guesses(&grid, opt, cb, user, interrupt, &second, err, errlen);
   if (!second.params) {
     rr_plan_result_free(&second); /* the library's result stands */

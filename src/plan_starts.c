@@ -126,36 +126,37 @@ static int decode(const unsigned char *d, size_t len, rr_Status *st, rr_PlanResu
   return 0;
 }
 
+/* slot k for a start that did not run or send its result */
+static void not_run(rr_PlanResult *r, rr_Status *st, int k, rr_Status why, const char *what) {
+  rr__plan_result_blank(r);
+  r->start = k;
+  snprintf(r->message, sizeof r->message, "start %d: not run: %s", k, what);
+  *st = why;
+}
+
 static void on_done(void *user, const rr_PoolOutcome *o) {
   Starts *s = user;
   int k = (int)o->job;
   rr_PlanResult *r = &s->results[k];
-  memset(r, 0, sizeof *r);
+  char why[200];
   if (o->start_error) {
-    s->status[k] = RR_ERR_MEMORY;
-    r->start = k;
-    snprintf(r->message, sizeof r->message, "start %d: cannot start its worker process: %s", k,
-             strerror(o->start_error));
+    snprintf(why, sizeof why, "cannot start its worker process: %s", strerror(o->start_error));
+    not_run(r, &s->status[k], k, RR_ERR_MEMORY, why);
     return;
   }
+  memset(r, 0, sizeof *r);
   if (WIFEXITED(o->wstatus) && WEXITSTATUS(o->wstatus) == 0 &&
       decode(o->data, o->len, &s->status[k], r) == 0)
     return;
-  memset(r, 0, sizeof *r);
-  s->status[k] = RR_OK;
-  r->status = RR_PLAN_FAILED;
+  rr__plan_result_blank(r);
   r->start = k;
-  r->jacobian_check = -1;
-  snprintf(r->message, sizeof r->message, "start %d: its worker process ended abnormally", k);
-}
-
-static void not_run(rr_PlanResult *r, rr_Status *st, int k, rr_Status why, const char *what) {
-  memset(r, 0, sizeof *r);
-  r->status = RR_PLAN_FAILED;
-  r->start = k;
-  r->jacobian_check = -1;
-  snprintf(r->message, sizeof r->message, "start %d: not run: %s", k, what);
-  *st = why;
+  if (o->stopped) { /* the interrupt's SIGTERM ended it before it sent a result */
+    s->status[k] = RR_ERR_INTERRUPTED;
+    snprintf(r->message, sizeof r->message, "start %d: stopped by the interrupt", k);
+  } else {
+    s->status[k] = RR_OK;
+    snprintf(r->message, sizeof r->message, "start %d: its worker process ended abnormally", k);
+  }
 }
 
 rr_Status rr__plan_starts_parallel(int starts, int workers, rr__PlanStartFn fn, void *ctx,

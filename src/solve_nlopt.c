@@ -467,12 +467,12 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   rr_PlanResult best, cur, all; /* all: every start's history */
   memset(&best, 0, sizeof best);
   memset(&all, 0, sizeof all);
-  int have = 0;
+  int have = 0, ran = 0;
   double sims = 0;
   long rhs = 0;
   for (int k = 0; k < opt->starts && st == RR_OK; k++) {
-    memset(&cur, 0, sizeof cur);
-    cur.jacobian_check = -1;
+    rr__plan_result_blank(&cur);
+    ran = k + 1;
     st = run_start(&c, a, k, &cur, err, errlen);
     sims += cur.simulations;
     rhs += cur.rhs_evaluations;
@@ -495,7 +495,7 @@ rr_Status rr__plan_nlopt(const rr_PlanProblem *prob, const rr_PlanOptions *opt, 
   out->history = all.history;
   out->nhistory = all.nhistory;
   out->jacobian_check = -1;
-  out->starts = opt->starts;
+  out->starts = ran; /* an interrupt may end the starts early */
   out->simulations = sims;
   out->rhs_evaluations = rhs;
   out->wall_time = rr__plan_wall() - t0;

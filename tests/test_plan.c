@@ -569,27 +569,33 @@ static int interrupt_at_first(const rr_PlanProgress *pr, void *user) {
   return 0;
 }
 
-/* Three starts in two worker processes, interrupted at the first report:
- * the pool stops the two running (SIGTERM) and never hands out the third.
- * That start did not run; the plan must say it was interrupted and must not
- * report a reach (a slot left zeroed reads as RR_PLAN_REACHED). */
+/* Starts in two worker processes, interrupted at the first report: the
+ * pool stops the two running (SIGTERM, which ends them here: no handler)
+ * and, of three, never hands out the third. No start finished: the plan
+ * must say it was interrupted and must not report a reach (a slot left
+ * zeroed, or a blank result, reads as RR_PLAN_REACHED, 0). */
 static void test_interrupted_starts(void **state) {
   (void)state;
   rr_Model *m = tu_rod(RR_DRIVE_COMPLIANT, 1);
   rr_PlanOptions o = quick_options();
   rr_PlanProblem p = reachable(m, &o);
-  o.starts = 3;
-  o.threads = 2;
-  interrupted_flag = 0;
-  rr_PlanResult r;
-  char err[512] = "";
-  rr_Status st = rr_plan(&p, &o, interrupt_at_first, NULL, &interrupted_flag, &r, err, sizeof err);
-  assert_int_equal(interrupted_flag, 1);
-  if (st != RR_ERR_INTERRUPTED)
-    fail_msg("status %d (%s), plan status %d: %s", st, rr_status_str(st), r.status, r.message);
-  if (!strstr(err, "start 2: not run")) fail_msg("error message: %s", err);
-  assert_true(r.status != RR_PLAN_REACHED);
-  rr_plan_result_free(&r);
+  for (int starts = 2; starts <= 3; starts++) {
+    o.starts = starts;
+    o.threads = 2;
+    interrupted_flag = 0;
+    rr_PlanResult r;
+    char err[512] = "";
+    rr_Status st =
+        rr_plan(&p, &o, interrupt_at_first, NULL, &interrupted_flag, &r, err, sizeof err);
+    assert_int_equal(interrupted_flag, 1);
+    if (st != RR_ERR_INTERRUPTED)
+      fail_msg("%d starts: status %d (%s), plan status %d: %s", starts, st, rr_status_str(st),
+               r.status, r.message);
+    if (!strstr(err, "interrupt")) fail_msg("%d starts: error message: %s", starts, err);
+    if (r.status == RR_PLAN_REACHED) fail_msg("%d starts: reported reached", starts);
+    assert_null(r.params);
+    rr_plan_result_free(&r);
+  }
   rr_model_destroy(m);
 }
 

@@ -310,7 +310,10 @@ rr_ReplayOptions rr_plan_replay_options(const rr_PlanProblem *prob, const rr_Pla
 /* Plan. Fills *out (to free with rr_plan_result_free) unless it returns an
  * input error; a numerical failure or a missed target is reported in
  * out->status with RR_OK returned. interrupt (may be NULL) stops the work
- * when nonzero.
+ * when nonzero: RR_ERR_INTERRUPTED is returned, and *out holds the best
+ * verified start finished by then (out->params NULL, RR_PLAN_FAILED, when
+ * none had). After any other error *out is RR_PLAN_FAILED too, never a
+ * reach that was not verified.
  *
  * What it does to the calling program. With plan.starts > 1 and more than
  * one core (plan.threads, or the cores OpenMP sees) the starts run in
