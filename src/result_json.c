@@ -137,18 +137,20 @@ char *rr_result_to_json(const rr_PlanResult *r, const rr_Problem *p, int partial
     add_number(tol, "position", p->target.tol_position);
     add_number(tol, "heading", p->target.tol_heading);
   }
-  cJSON *rc = cJSON_AddObjectToObject(o, "reached");
-  cJSON_AddItemToObject(rc, "pose", vec(r->reached, 3));
-  cJSON_AddItemToObject(rc, "head", vec(r->head, 3));
-  cJSON_AddItemToObject(rc, "com", vec(r->com, 2));
-  cJSON *e = cJSON_AddObjectToObject(o, "error");
-  add_number(e, "position", r->err_position);
-  add_number(e, "heading", r->err_heading);
+  if (r->status != RR_PLAN_FAILED) { /* failed: no verification run ended, no pose to give */
+    cJSON *rc = cJSON_AddObjectToObject(o, "reached");
+    cJSON_AddItemToObject(rc, "pose", vec(r->reached, 3));
+    cJSON_AddItemToObject(rc, "head", vec(r->head, 3));
+    cJSON_AddItemToObject(rc, "com", vec(r->com, 2));
+    cJSON *e = cJSON_AddObjectToObject(o, "error");
+    add_number(e, "position", r->err_position);
+    add_number(e, "heading", r->err_heading);
+  }
   if (r->params) cJSON_AddItemToObject(o, "gait", gait_json(r));
   add_number(o, "horizon", r->horizon);
   cJSON *ob = cJSON_AddObjectToObject(o, "objective");
   cJSON_AddStringToObject(ob, "kind", p ? objective_name(p->plan.objective) : "?");
-  add_number(ob, "value", r->objective);
+  if (r->status != RR_PLAN_FAILED) add_number(ob, "value", r->objective); /* the verified one */
   add_number(ob, "solver_value", r->solver_objective);
   add_number(o, "iterations", r->iterations);
   /* horizon equivalents are sums of segment shares (1/S, or t/T when the

@@ -96,14 +96,15 @@ int rr_bench_write_csv(const rr_Bench *b, const char *path, char *err, int errle
         Cell c = cell(b, p, s, b->modes[m]);
         if (!c.r) continue;
         int h = c.r->have_row;
+        int v = h && strcmp(c.r->status, "failed") != 0; /* failed: nothing verified */
         csv_text(f, b->problems[p].name);
         fputc(',', f);
         csv_text(f, b->solvers[s]);
         fprintf(f, ",%s,", rr_bench_mode_str(b->modes[m]));
         csv_text(f, c.r->status);
-        csv_number(f, "%.6e", c.r->position_error, h);
-        csv_number(f, "%.6e", c.r->heading_error, h);
-        csv_number(f, "%.6e", c.r->objective, h);
+        csv_number(f, "%.6e", c.r->position_error, v);
+        csv_number(f, "%.6e", c.r->heading_error, v);
+        csv_number(f, "%.6e", c.r->objective, v);
         csv_number(f, "%.4f", c.wall, 1);
         csv_number(f, "%.0f", (double)c.r->iterations, h);
         csv_number(f, "%.6g", c.r->simulations, h);

@@ -263,15 +263,23 @@ static void component(char *buf, size_t len, double v) {
 static void summary(const rr_PlanResult *r, const rr_Problem *p) {
   char c[3][32];
   for (int i = 0; i < 3; i++) component(c[i], sizeof c[i], p->target.pose[i]);
+  /* failed: no verification run ended, so there is no pose, error or
+   * objective to show (only the verified ones are) */
+  const int verified = r->status != RR_PLAN_FAILED;
   fprintf(stderr,
           "rootless plan: %s -> %s (%s)\n"
-          "  target        (%s, %s, %s) %s, tolerance %.3g m, %.3g rad\n"
-          "  reached       x = %.6f m, y = %.6f m, phi = %.6f rad (verified at rtol %.0e)\n"
-          "  error         %.3e m, %.3e rad\n",
+          "  target        (%s, %s, %s) %s, tolerance %.3g m, %.3g rad\n",
           p->source, rr_plan_status_str(r->status), r->message, c[0], c[1], c[2],
           p->target.point == RR_TARGET_COM ? "of the centre of mass" : "of the head",
-          p->target.tol_position, p->target.tol_heading, r->reached[0], r->reached[1],
-          r->reached[2], p->plan.verify_rtol, r->err_position, r->err_heading);
+          p->target.tol_position, p->target.tol_heading);
+  if (verified)
+    fprintf(stderr,
+            "  reached       x = %.6f m, y = %.6f m, phi = %.6f rad (verified at rtol %.0e)\n"
+            "  error         %.3e m, %.3e rad\n",
+            r->reached[0], r->reached[1], r->reached[2], p->plan.verify_rtol, r->err_position,
+            r->err_heading);
+  else
+    fprintf(stderr, "  reached       none verified (no verification run of the gait ended)\n");
   if (r->nnodes == 1)
     fprintf(stderr, "  gait          A = %.6f rad, omega = %.6f rad/s, beta = %.6f rad, gamma = %.6f rad\n",
             r->params[0].amplitude, r->params[0].frequency, r->params[0].phase_lag,
@@ -297,7 +305,9 @@ static void summary(const rr_PlanResult *r, const rr_Problem *p) {
   if (r->segments > 0)
     fprintf(stderr, "  segments      %d%s\n", r->segments,
             p->plan.segments == RR_PLAN_SEGMENTS_AUTO ? " (plan.segments auto)" : "");
-  fprintf(stderr, "  objective     %.6g (%s), horizon %.4g s\n", r->objective,
+  char value[32] = "-";
+  if (verified) snprintf(value, sizeof value, "%.6g", r->objective);
+  fprintf(stderr, "  objective     %s (%s), horizon %.4g s\n", value,
           p->plan.objective == RR_OBJECTIVE_EFFORT   ? "effort, N^2 m^2 s"
           : p->plan.objective == RR_OBJECTIVE_ENERGY ? "positive work, J"
           : p->plan.objective == RR_OBJECTIVE_TIME   ? "time, s"

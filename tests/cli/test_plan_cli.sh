@@ -78,9 +78,13 @@ run 0 -- plan "$P" --set plan.segments=auto --warm-start "$WORK/auto.json" --out
 [ "$(json "$WORK/auto2.json" status)" = reached ] || fail "warm start from an auto result: $(json "$WORK/auto2.json" status)"
 
 # the planner follows the problem's integrator settings (simulation.*): a step
-# bound no run can keep fails the plan, naming it
-run 3 -- plan "$P" --set simulation.max_steps=5 --out "$WORK/steps.json" --quiet
+# bound no run can keep fails the plan, naming it; nothing was verified, so
+# neither the summary nor the result gives a pose, an error or an objective
+run 3 -- plan "$P" --set simulation.max_steps=5 --out "$WORK/steps.json"
 grep -q "simulation.max_steps" "$WORK/steps.json" || fail "max_steps: $(json "$WORK/steps.json" message)"
+stderr_has "^  reached       none verified"
+grep -Eq "^  (error|reached +x =)" "$WORK/err" && fail "max_steps: the summary gives an unverified pose or error"
+grep -Eq '"(reached|error|value)"' "$WORK/steps.json" && fail "max_steps: the result gives an unverified pose, error or objective"
 
 # a schedule's summary shows its node values
 run 0 -- plan "$SRC/problems/bench/sidestep-paper-schedule.yaml" --out "$WORK/sched.json"
