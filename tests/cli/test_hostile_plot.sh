@@ -24,6 +24,8 @@ grep -q AddressSanitizer "$ROOTLESS" && VLIMIT=unlimited
 marked() { [ -n "$(ls -A "$MARK")" ]; }
 # a process that runs (a zombie is dead: in a container nothing may reap it)
 alive() { [ -e "/proc/$1" ] && ! grep -q '^State:.*Z' "/proc/$1/status" 2>/dev/null; }
+# still alive 5 s on (a loaded machine may take a moment to deliver and reap)
+lingers() { for _ in $(seq 100); do alive "$1" || return 1; sleep 0.05; done; }
 
 # --- 12.1: every piece of gnuplot syntax that could reach a shell or a new
 # command, alone and at random in titles, labels and input file names ---
@@ -83,8 +85,7 @@ for sig in TERM INT HUP; do
   CHECKS=$((CHECKS + 1))
   [ $code = 130 ] || fail "SIG$sig during gnuplot: exit $code, expected 130 ($(cat "$WORK/err"))"
   gp=$(cat "$WORK/gp.pid")
-  sleep 0.2
-  alive "$gp" && { fail "SIG$sig: gnuplot ($gp) still runs"; kill "$gp"; }
+  lingers "$gp" && { fail "SIG$sig: gnuplot ($gp) still runs"; kill "$gp"; }
   LAST="SIG$sig"; no_file "$WORK/sig.svg"
 done
 # a rootless killed outright takes its gnuplot with it
@@ -93,9 +94,9 @@ ROOTLESS_GNUPLOT="$WORK/gp-slow" "$ROOTLESS" plot "$A" --out "$WORK/sig.svg" 2>/
 pid=$!
 for _ in $(seq 100); do [ -s "$WORK/gp.pid" ] && break; sleep 0.05; done
 kill -KILL $pid; wait $pid 2>/dev/null
-gp=$(cat "$WORK/gp.pid"); sleep 0.3
+gp=$(cat "$WORK/gp.pid")
 CHECKS=$((CHECKS + 1))
-alive "$gp" && { fail "SIGKILL of rootless: gnuplot ($gp) orphaned"; kill "$gp"; }
+lingers "$gp" && { fail "SIGKILL of rootless: gnuplot ($gp) orphaned"; kill "$gp"; }
 rm -f "$WORK"/sig.svg.tmp.*
 
 # --- 12.11: a full device or a file size limit is never a success, and names why ---
