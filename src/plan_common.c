@@ -100,6 +100,17 @@ rr_Status rr__plan_verify(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
   r->peak_torque_time = v.peak_torque_time;
   r->peak_torque_joint = v.peak_torque_joint;
   if (st != RR_OK) return st;
+  /* a pose or objective that is not a number would compare as no better
+   * and no worse than any other (rr__plan_better): a failure, said so */
+  for (int i = 0; i < 3; i++)
+    if (!isfinite(v.head[i]) || (i < 2 && !isfinite(v.com[i]))) {
+      snprintf(err, errlen, "the verification run ended at a non-finite pose");
+      return RR_ERR_NONFINITE;
+    }
+  if (!isfinite(v.quad[RR_QUAD_EFFORT]) || !isfinite(v.quad[RR_QUAD_ENERGY])) {
+    snprintf(err, errlen, "the verification run gave a non-finite effort or energy");
+    return RR_ERR_NONFINITE;
+  }
   memcpy(r->head, v.head, sizeof r->head);
   memcpy(r->com, v.com, sizeof r->com);
   r->objective = opt->objective == RR_OBJECTIVE_EFFORT   ? v.quad[RR_QUAD_EFFORT]

@@ -135,7 +135,8 @@ class Problem:
         Returns the result as a dict, equal to the JSON that ``rootless plan
         --out`` writes: status ("reached", "not_reached", "infeasible",
         "failed", or "interrupted" with partial True when the callback stopped
-        it), error, gait, horizon, objective, ...,
+        it), reached and error (absent when failed: no verification run
+        ended), gait, horizon, objective, ...,
         and the resolved problem. A target that is not reached is a result, not
         an exception. Raises ProblemError for bad input."""
         sets = list(self._sets)
