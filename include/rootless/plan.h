@@ -222,6 +222,9 @@ typedef struct rr_PlanResult {
   double *phases;           /* (nnodes) psi at each node (rad) */
   double phase0;
   double horizon;           /* T (s) */
+  /* reached, head, com, err_* and objective: the verification run's, and
+   * meaningless when status is RR_PLAN_FAILED (no verification run ended;
+   * the CLI and the result JSON then give none of them) */
   double reached[3];        /* the verified terminal x, y (of the target point), phi */
   double head[3];           /* the verified terminal head pose */
   double com[2];            /* the verified terminal centre of mass */
