@@ -40,8 +40,9 @@ turn = rootless.load(os.path.join(problems, "turn.yaml"))
 iterations = []
 result = turn.plan(callback=lambda it: iterations.append(it["infeasibility"]))
 planned = turn.simulate(plan=result)
-print(f"{turn.name}: {result['status']} after {result['iterations']} iterations, "
-      f"error {result['error']['position']:.2e} m, {result['error']['heading']:.2e} rad")
+error = result.get("error")  # absent when the plan failed: nothing was verified
+print(f"{turn.name}: {result['status']} after {result['iterations']} iterations"
+      + (f", error {error['position']:.2e} m, {error['heading']:.2e} rad" if error else ""))
 print("gait:", ", ".join(f"{k} = {result['gait'][k]:.4f}"
                          for k in ("amplitude", "frequency", "phase_lag", "offset")))
 

@@ -238,7 +238,10 @@ rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions
   r->rhs_evaluations = g->rhs_evaluations;
   rr__plan_guess_report(g, prob, opt, r);
   rr_Status st;
-  if (!rr__plan_verified(prob, opt, r, interrupt, "nearest gait", NULL, NULL, 0, &st)) return st;
+  if (!rr__plan_verified(prob, opt, r, interrupt, "nearest gait", NULL, NULL, 0, &st)) {
+    if (st != RR_OK) rr_plan_result_free(r); /* interrupted: no gait was verified */
+    return st;
+  }
   (void)err, (void)errlen;
   r->status = RR_PLAN_NOT_REACHED;
   const double factor = RR_MAP_REACH_FACTOR;

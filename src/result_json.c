@@ -345,10 +345,10 @@ rr_Status rr_result_parse_json(const char *text, const char *name, rr_PlanResult
   if (!st && r->nnodes > 1 && fabs(r->times[r->nnodes - 1] - r->horizon) > 1e-9 * r->horizon)
     st = fail(&R, "gait.nodes", "the last node time must equal the horizon");
   const cJSON *s = st ? NULL : cJSON_GetObjectItemCaseSensitive(o, "status");
+  r->status = RR_PLAN_FAILED; /* without a status string: not a reach (0 would be one) */
   if (!st && cJSON_IsString(s)) {
     static const rr_PlanStatus all[] = {RR_PLAN_REACHED, RR_PLAN_NOT_REACHED, RR_PLAN_INFEASIBLE,
                                         RR_PLAN_FAILED};
-    r->status = RR_PLAN_FAILED;
     for (int i = 0; i < 4; i++)
       if (strcmp(s->valuestring, rr_plan_status_str(all[i])) == 0) r->status = all[i];
   }

@@ -591,7 +591,9 @@ static void test_interrupted_starts(void **state) {
     if (st != RR_ERR_INTERRUPTED)
       fail_msg("%d starts: status %d (%s), plan status %d: %s", starts, st, rr_status_str(st),
                r.status, r.message);
-    if (!strstr(err, "interrupt")) fail_msg("%d starts: error message: %s", starts, err);
+    /* each slot says why: killed by the interrupt's SIGTERM, or never run */
+    if (!strstr(err, "stopped by the interrupt") && !strstr(err, "not run"))
+      fail_msg("%d starts: error message: %s", starts, err);
     if (r.status == RR_PLAN_REACHED) fail_msg("%d starts: reported reached", starts);
     assert_null(r.params);
     rr_plan_result_free(&r);

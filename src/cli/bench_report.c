@@ -296,6 +296,8 @@ static void per_problem(const rr_Bench *b, FILE *f, rr_BenchMode m) {
       Cell c = cell(b, p, s, m);
       if (!c.r) fprintf(f, " - |");
       else if (reached(&c)) fprintf(f, " %s%.3g s, %.4g |", correct(b, p, &c) ? "reached " : "**reached** ", c.wall, c.r->simulations);
+      else if (c.r->have_row && strcmp(c.r->status, "failed") == 0) /* nothing verified */
+        fprintf(f, " failed %.3g s, %.4g |", c.wall, c.r->simulations);
       else if (c.r->have_row)
         fprintf(f, " %s %.3g s, %.4g, %.2g m |", c.r->status, c.wall, c.r->simulations,
                 c.r->position_error);

@@ -450,7 +450,7 @@ int rr_cmd_plan(int argc, char **argv) {
     /* a start that finished before the signal has a verified gait: it is
      * written, marked "partial": true and "status": "interrupted" */
     code = RR_EXIT_INTERRUPTED;
-    if (!r.params) {
+    if (!r.params || r.status == RR_PLAN_FAILED) { /* failed: no verified gait */
       rr_cli_error("plan", "interrupted; no start had finished, no result written");
       goto done;
     }
