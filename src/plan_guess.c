@@ -224,7 +224,6 @@ void rr__plan_guess_start(const rr__PlanGuesses *g, const rr_PlanProblem *prob,
 rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                                 const rr__PlanGuesses *g, const volatile sig_atomic_t *interrupt,
                                 rr_PlanResult *r, char *err, int errlen) {
-  r->status = RR_PLAN_FAILED; /* until the verification below */
   if (!rr__plan_result_alloc(r, 1)) return RR_ERR_MEMORY;
   r->params[0] = g->n > 0 ? g->gait[0] : prob->gait;
   r->phases[0] = r->phase0 = prob->phase0;

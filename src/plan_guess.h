@@ -136,8 +136,9 @@ rr_Status rr__plan_reach_fallback(rr__PlanSolveFn solve, void *ctx, const rr_Pla
  * past plan.starts only while no start has reached. */
 int rr__plan_guess_fallbacks(const rr__PlanGuesses *g, const rr_PlanOptions *opt, int tries);
 
-/* The result of a target beyond reach: the nearest guess verified, status
- * not_reached, and why (the distance the robot can cover). */
+/* The result of a target beyond reach into r (blank: rr__plan_result_blank):
+ * the nearest guess verified, status not_reached, and why (the distance the
+ * robot can cover). */
 rr_Status rr__plan_beyond_reach(const rr_PlanProblem *prob, const rr_PlanOptions *opt,
                                 const rr__PlanGuesses *g, const volatile sig_atomic_t *interrupt,
                                 rr_PlanResult *out, char *err, int errlen);

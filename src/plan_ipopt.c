@@ -438,8 +438,6 @@ static rr_Status landing_pass(StartCtx *c, int lo, int most, rr_PlanCallback cb,
   return st;
 }
 
-/* The map's further guesses lo to hi - 1, one start at a time, while none
- * has reached (*reached) and the last one ran (sts); *ran follows. */
 /* no start of the n so far ended in an error (an interrupt among them) */
 static int all_ran(const rr_Status *sts, int n) {
   for (int k = 0; k < n; k++)
@@ -447,6 +445,8 @@ static int all_ran(const rr_Status *sts, int n) {
   return 1;
 }
 
+/* The map's further guesses lo to hi - 1, one start at a time, while none
+ * has reached (*reached) and every start so far ran (sts); *ran follows. */
 static void further_starts(StartCtx *c, int lo, int hi, rr_PlanCallback cb, void *user,
                            rr_PlanResult *res, rr_Status *sts, int *ran, int *reached) {
   for (int k = lo; k < hi && !*reached && all_ran(sts, k); k++) {

@@ -144,7 +144,6 @@ static void on_done(void *user, const rr_PoolOutcome *o) {
     not_run(r, &s->status[k], k, RR_ERR_MEMORY, why);
     return;
   }
-  memset(r, 0, sizeof *r);
   if (WIFEXITED(o->wstatus) && WEXITSTATUS(o->wstatus) == 0 &&
       decode(o->data, o->len, &s->status[k], r) == 0)
     return;

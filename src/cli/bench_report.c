@@ -56,6 +56,11 @@ static Cell cell(const rr_Bench *b, int p, int s, rr_BenchMode m) {
 }
 
 static int reached(const Cell *c) { return c->r && !strcmp(c->r->status, "reached"); }
+/* a row whose gait a verification run judged: a failed one has no pose,
+ * error or objective (nothing verified) */
+static int verified(const Cell *c) {
+  return c->r && c->r->have_row && strcmp(c->r->status, "failed") != 0;
+}
 
 static int correct(const rr_Bench *b, int p, const Cell *c) {
   if (!c->r) return 0;
@@ -96,7 +101,7 @@ int rr_bench_write_csv(const rr_Bench *b, const char *path, char *err, int errle
         Cell c = cell(b, p, s, b->modes[m]);
         if (!c.r) continue;
         int h = c.r->have_row;
-        int v = h && strcmp(c.r->status, "failed") != 0; /* failed: nothing verified */
+        int v = verified(&c);
         csv_text(f, b->problems[p].name);
         fputc(',', f);
         csv_text(f, b->solvers[s]);
@@ -296,11 +301,11 @@ static void per_problem(const rr_Bench *b, FILE *f, rr_BenchMode m) {
       Cell c = cell(b, p, s, m);
       if (!c.r) fprintf(f, " - |");
       else if (reached(&c)) fprintf(f, " %s%.3g s, %.4g |", correct(b, p, &c) ? "reached " : "**reached** ", c.wall, c.r->simulations);
-      else if (c.r->have_row && strcmp(c.r->status, "failed") == 0) /* nothing verified */
-        fprintf(f, " failed %.3g s, %.4g |", c.wall, c.r->simulations);
-      else if (c.r->have_row)
+      else if (verified(&c))
         fprintf(f, " %s %.3g s, %.4g, %.2g m |", c.r->status, c.wall, c.r->simulations,
                 c.r->position_error);
+      else if (c.r->have_row) /* failed: nothing verified */
+        fprintf(f, " failed %.3g s, %.4g |", c.wall, c.r->simulations);
       else {
         fprintf(f, " failed: ");
         md(f, c.r->note);
